@@ -13,18 +13,14 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
 namespace cli = capillary_cli;
-using cli::split_csv;
 using cli::trim;
 using cli::quantity_kind;
 
@@ -68,68 +64,24 @@ std::string number_text(const char* what, double v) {
 }
 
 int run_csv(const force_options& o, const cli::configured_law& law, const cli::rupture_entry& rupture) {
-  std::ifstream file;
-  std::istream* in = &std::cin;
-  const std::string source = o.csv == "-" ? std::string("<stdin>") : o.csv;
-  if (o.csv != "-") {
-    file.open(o.csv);
-    if (!file) cli::fail("invalid csv = '" + o.csv + "': cannot open the file for reading");
-    in = &file;
-  }
-  static const char* const columns[] = {"r1", "r2", "gap", "volume", "gamma", "theta_deg"};
-  std::string line, out;
-  std::size_t line_no = 0;
-  std::vector<std::size_t> index(6, std::numeric_limits<std::size_t>::max());
-  std::size_t n_fields = 0;
-  bool header_seen = false;
-  while (std::getline(*in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trim(line).empty()) continue;
-    const std::vector<std::string> cells = split_csv(line);
-    const std::string where = " (" + source + " line " + std::to_string(line_no) + ")";
-    if (!header_seen) {
-      header_seen = true;
-      n_fields = cells.size();
-      for (std::size_t i = 0; i < cells.size(); ++i)
-        for (std::size_t c = 0; c < 6; ++c)
-          if (trim(cells[i]) == columns[c]) index[c] = i;
-      for (std::size_t c = 0; c < 6; ++c)
-        if (index[c] == std::numeric_limits<std::size_t>::max())
-          cli::fail(std::string("invalid csv header: column '") + columns[c] +
-                    "' is missing; the header must name r1,r2,gap,volume,gamma,theta_deg" + where);
-      out += line + ",force_N,rupture_distance_m\n";
-      continue;
-    }
-    if (cells.size() != n_fields)
-      cli::fail("invalid csv row: " + std::to_string(cells.size()) + " fields, the header has " +
-                std::to_string(n_fields) + where);
-    try {
-      const double r1 = cli::parse_quantity(cells[index[0]], quantity_kind::length, "r1");
-      const std::string r2_text = trim(cells[index[1]]);
-      const bool wall = r2_text.empty() || r2_text == "inf" || r2_text == "+inf" || r2_text == "Inf";
-      const double r2 = wall ? r1 : cli::parse_quantity(r2_text, quantity_kind::length, "r2");
-      const double gap = cli::parse_quantity(cells[index[2]], quantity_kind::length, "gap");
-      const double V = cli::parse_quantity(cells[index[3]], quantity_kind::volume, "volume");
-      const double gamma = cli::parse_quantity(cells[index[4]], quantity_kind::surface_tension, "gamma");
-      // theta_deg: a plain number is in degrees here.
-      const double theta = cli::parse_quantity(cells[index[5]], quantity_kind::angle, "theta_deg",
-                                               capillary::constants<double>::deg);
-      const cli::geometry g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, r2, gap);
-      const cli::fluid f{gamma, theta};
-      validate_inputs(g, f, V);
-      const evaluation e = evaluate(law, rupture, g, f, V);
-      out += line + "," + number_text("force_N", e.force) + "," + number_text("rupture_distance_m", e.rupture_distance) +
-             "\n";
-    } catch (const capillary::invalid_argument& e) {
-      cli::fail(e.what() + where);
-    } catch (const cli::quantity_error& e) {
-      cli::fail(e.what() + where);
-    }
-  }
-  if (!header_seen) cli::fail("invalid csv = '" + o.csv + "': empty, expected a header r1,r2,gap,volume,gamma,theta_deg");
-  std::cout << out;
-  return 0;
+  const std::vector<std::string> columns{"r1", "r2", "gap", "volume", "gamma", "theta_deg"};
+  return cli::run_csv_batch(o.csv, columns, {}, "force_N,rupture_distance_m", [&](const cli::csv_row& c) {
+    const double r1 = cli::parse_quantity(c[0], quantity_kind::length, "r1");
+    const std::string r2_text = trim(c[1]);
+    const bool wall = r2_text.empty() || r2_text == "inf" || r2_text == "+inf" || r2_text == "Inf";
+    const double r2 = wall ? r1 : cli::parse_quantity(r2_text, quantity_kind::length, "r2");
+    const double gap = cli::parse_quantity(c[2], quantity_kind::length, "gap");
+    const double V = cli::parse_quantity(c[3], quantity_kind::volume, "volume");
+    const double gamma = cli::parse_quantity(c[4], quantity_kind::surface_tension, "gamma");
+    // theta_deg: a plain number is in degrees here.
+    const double theta =
+        cli::parse_quantity(c[5], quantity_kind::angle, "theta_deg", capillary::constants<double>::deg);
+    const cli::geometry g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, r2, gap);
+    const cli::fluid f{gamma, theta};
+    validate_inputs(g, f, V);
+    const evaluation e = evaluate(law, rupture, g, f, V);
+    return number_text("force_N", e.force) + "," + number_text("rupture_distance_m", e.rupture_distance);
+  });
 }
 
 // ---- single evaluation -------------------------------------------------------------------

@@ -13,18 +13,14 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
 namespace cli = capillary_cli;
-using cli::split_csv;
 using cli::trim;
 namespace m = capillary::meniscus;
 using cli::quantity_kind;
@@ -78,75 +74,30 @@ void write_profile(const std::string& file, const m::bridge& b) {
 }
 
 int run_csv(const meniscus_options& o) {
-  std::ifstream file;
-  std::istream* in = &std::cin;
-  const std::string source = o.csv == "-" ? std::string("<stdin>") : o.csv;
-  if (o.csv != "-") {
-    file.open(o.csv);
-    if (!file) cli::fail("invalid csv = '" + o.csv + "': cannot open the file for reading");
-    in = &file;
-  }
-  static const char* const columns[] = {"r1", "r2", "gap", "volume", "gamma", "theta_deg"};
-  constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
-  std::vector<std::size_t> index(6, none);
-  std::size_t theta2_index = none, n_fields = 0, line_no = 0;
-  bool header_seen = false;
-  std::string line, out;
+  const std::vector<std::string> columns{"r1", "r2", "gap", "volume", "gamma", "theta_deg"};
   m::young_laplace_solver solver;
   const double deg = capillary::constants<double>::deg;
-  while (std::getline(*in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trim(line).empty()) continue;
-    const std::vector<std::string> cells = split_csv(line);
-    const std::string where = " (" + source + " line " + std::to_string(line_no) + ")";
-    if (!header_seen) {
-      header_seen = true;
-      n_fields = cells.size();
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        for (std::size_t c = 0; c < 6; ++c)
-          if (trim(cells[i]) == columns[c]) index[c] = i;
-        if (trim(cells[i]) == "theta2_deg") theta2_index = i;
-      }
-      for (std::size_t c = 0; c < 6; ++c)
-        if (index[c] == none)
-          cli::fail(std::string("invalid csv header: column '") + columns[c] +
-                    "' is missing; the header must name r1,r2,gap,volume,gamma,theta_deg" + where);
-      out += line +
-             ",force_N,force_contact_line_N,pressure_Pa,rupture_distance_m,half_filling_angle_1_rad,"
-             "neck_radius_m,volume_m3,status\n";
-      continue;
-    }
-    if (cells.size() != n_fields)
-      cli::fail("invalid csv row: " + std::to_string(cells.size()) + " fields, the header has " +
-                std::to_string(n_fields) + where);
-    try {
-      m::bridge_input b;
-      b.r1 = cli::parse_quantity(cells[index[0]], quantity_kind::length, "r1");
-      const std::string r2_text = trim(cells[index[1]]);
-      b.wall = r2_text.empty() || r2_text == "inf" || r2_text == "+inf" || r2_text == "Inf";
-      b.r2 = b.wall ? b.r1 : cli::parse_quantity(r2_text, quantity_kind::length, "r2");
-      b.gap = cli::parse_quantity(cells[index[2]], quantity_kind::length, "gap");
-      b.volume = cli::parse_quantity(cells[index[3]], quantity_kind::volume, "volume");
-      b.surface_tension = cli::parse_quantity(cells[index[4]], quantity_kind::surface_tension, "gamma");
-      b.theta1 = cli::parse_quantity(cells[index[5]], quantity_kind::angle, "theta_deg", deg);
-      b.theta2 = theta2_index == none || trim(cells[theta2_index]).empty()
-                     ? b.theta1
-                     : cli::parse_quantity(cells[theta2_index], quantity_kind::angle, "theta2_deg", deg);
-      check_input(b);
-      const outcome e = evaluate(solver, b, !o.no_rupture);
-      out += line + "," + cell(e.b.force) + "," + cell(e.b.force_contact_line) + "," + cell(e.b.pressure) + "," +
-             cell(e.rupture) + "," + cell(e.b.half_filling_angle1) + "," + cell(e.b.neck_radius) + "," +
-             cell(e.b.volume) + "," + m::to_string(e.b.state) + "\n";
-    } catch (const capillary::invalid_argument& e) {
-      cli::fail(e.what() + where);
-    } catch (const cli::quantity_error& e) {
-      cli::fail(e.what() + where);
-    }
-  }
-  if (!header_seen) cli::fail("invalid csv = '" + o.csv + "': empty, expected a header r1,r2,gap,volume,gamma,theta_deg");
-  std::cout << out;
-  return 0;
+  return cli::run_csv_batch(
+      o.csv, columns, {"theta2_deg"},
+      "force_N,force_contact_line_N,pressure_Pa,rupture_distance_m,half_filling_angle_1_rad,neck_radius_m,"
+      "volume_m3,status",
+      [&](const cli::csv_row& c) {
+        m::bridge_input b;
+        b.r1 = cli::parse_quantity(c[0], quantity_kind::length, "r1");
+        const std::string r2_text = trim(c[1]);
+        b.wall = r2_text.empty() || r2_text == "inf" || r2_text == "+inf" || r2_text == "Inf";
+        b.r2 = b.wall ? b.r1 : cli::parse_quantity(r2_text, quantity_kind::length, "r2");
+        b.gap = cli::parse_quantity(c[2], quantity_kind::length, "gap");
+        b.volume = cli::parse_quantity(c[3], quantity_kind::volume, "volume");
+        b.surface_tension = cli::parse_quantity(c[4], quantity_kind::surface_tension, "gamma");
+        b.theta1 = cli::parse_quantity(c[5], quantity_kind::angle, "theta_deg", deg);
+        b.theta2 = trim(c[6]).empty() ? b.theta1 : cli::parse_quantity(c[6], quantity_kind::angle, "theta2_deg", deg);
+        check_input(b);
+        const outcome e = evaluate(solver, b, !o.no_rupture);
+        return cell(e.b.force) + "," + cell(e.b.force_contact_line) + "," + cell(e.b.pressure) + "," +
+               cell(e.rupture) + "," + cell(e.b.half_filling_angle1) + "," + cell(e.b.neck_radius) + "," +
+               cell(e.b.volume) + "," + m::to_string(e.b.state);
+      });
 }
 
 int run_single(const meniscus_options& o) {
