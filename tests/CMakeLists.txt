@@ -37,6 +37,33 @@ function(capillary_add_fail_test name)
   endforeach()
 endfunction()
 
+# capillary_add_cli_script_tests(<prefix> SCRIPT s.py TIMEOUT sec): a Python 3 script
+# (standard library only) that runs the built `capillary` CLI. `s.py --list` prints its case
+# names; each case becomes the ctest entry <prefix>:<case>, run as `s.py <capillary> <case>`.
+# Skipped (with a message) without the CLI target or python3.
+function(capillary_add_cli_script_tests prefix)
+  cmake_parse_arguments(ARG "" "SCRIPT;TIMEOUT" "" ${ARGN})
+  if(NOT TARGET capillary_cli)
+    return()
+  endif()
+  find_program(CAPILLARY_PYTHON3 NAMES python3 HINTS /usr/bin)
+  if(NOT CAPILLARY_PYTHON3)
+    message(STATUS "capillary: python3 not found, ${prefix} tests skipped")
+    return()
+  endif()
+  # The case list comes from the script; editing it re-runs the configure step.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ARG_SCRIPT})
+  execute_process(COMMAND ${CAPILLARY_PYTHON3} ${ARG_SCRIPT} --list
+                  OUTPUT_VARIABLE _cases OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc)
+  if(NOT _rc EQUAL 0 OR _cases STREQUAL "")
+    message(FATAL_ERROR "capillary: ${ARG_SCRIPT} --list failed")
+  endif()
+  foreach(_case IN LISTS _cases)
+    add_test(NAME ${prefix}:${_case} COMMAND ${CAPILLARY_PYTHON3} ${ARG_SCRIPT} $<TARGET_FILE:capillary_cli> ${_case})
+    set_tests_properties(${prefix}:${_case} PROPERTIES TIMEOUT ${ARG_TIMEOUT} FAIL_REGULAR_EXPRESSION "FAIL ")
+  endforeach()
+endfunction()
+
 file(GLOB _capillary_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(_d IN LISTS _capillary_test_dirs)
   if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt)

@@ -1,22 +1,3 @@
-# Tests of the `capillary` CLI binary: tests/cli/cli_test.py (Python 3, standard library only)
-# runs the built executable; one ctest entry per case of the script (cli:<case>).
-if(NOT TARGET capillary_cli)
-  return()
-endif()
-find_program(CAPILLARY_PYTHON3 NAMES python3 HINTS /usr/bin)
-if(NOT CAPILLARY_PYTHON3)
-  message(STATUS "capillary: python3 not found, CLI tests skipped")
-  return()
-endif()
-set(_script ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py)
-# The case list comes from the script; editing it re-runs the configure step.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_script})
-execute_process(COMMAND ${CAPILLARY_PYTHON3} ${_script} --list
-                OUTPUT_VARIABLE _cases OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc)
-if(NOT _rc EQUAL 0 OR _cases STREQUAL "")
-  message(FATAL_ERROR "capillary: ${_script} --list failed")
-endif()
-foreach(_case IN LISTS _cases)
-  add_test(NAME cli:${_case} COMMAND ${CAPILLARY_PYTHON3} ${_script} $<TARGET_FILE:capillary_cli> ${_case})
-  set_tests_properties(cli:${_case} PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL ")
-endforeach()
+# Tests of the `capillary` CLI binary: cli_test.py runs the built executable; one ctest entry
+# per case of the script (cli:<case>).
+capillary_add_cli_script_tests(cli SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py TIMEOUT 120)

@@ -1,20 +1,5 @@
 # Tests of `capillary meniscus` (the exact-bridge subcommand): cli_meniscus_test.py runs the
 # built CLI; one ctest entry per case (cli_meniscus:<case>).
-if(NOT TARGET capillary_cli OR NOT TARGET capillary::meniscus)
-  return()
+if(TARGET capillary::meniscus)
+  capillary_add_cli_script_tests(cli_meniscus SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/cli_meniscus_test.py TIMEOUT 600)
 endif()
-find_program(CAPILLARY_PYTHON3 NAMES python3 HINTS /usr/bin)
-if(NOT CAPILLARY_PYTHON3)
-  return()
-endif()
-set(_script ${CMAKE_CURRENT_SOURCE_DIR}/cli_meniscus_test.py)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_script})
-execute_process(COMMAND ${CAPILLARY_PYTHON3} ${_script} --list
-                OUTPUT_VARIABLE _cases OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc)
-if(NOT _rc EQUAL 0 OR _cases STREQUAL "")
-  message(FATAL_ERROR "capillary: ${_script} --list failed")
-endif()
-foreach(_case IN LISTS _cases)
-  add_test(NAME cli_meniscus:${_case} COMMAND ${CAPILLARY_PYTHON3} ${_script} $<TARGET_FILE:capillary_cli> ${_case})
-  set_tests_properties(cli_meniscus:${_case} PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "FAIL ")
-endforeach()
