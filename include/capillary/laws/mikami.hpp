@@ -72,7 +72,7 @@ struct mikami {
     using N = typename U::number;
     constexpr E pi = constants<E>::pi;
     // Derjaguin radius; a flat wall is the equivalent pair, R = 2 r1.
-    const L R = g.wall ? L(E(2) * g.r1) : harmonic_mean_radius(g.r1, g.r2);
+    const L R = harmonic_mean_radius(g);
     const L zero_l = math::broadcast<L>(E(0));
     const N h = N(math::max(g.separation, zero_l) / R);
     const N v = N(V / (R * R * R));

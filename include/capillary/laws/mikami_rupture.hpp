@@ -32,7 +32,7 @@ struct mikami_rupture {
     using E = typename U::element;
     using L = typename U::length;
     using N = typename U::number;
-    const L R = g.wall ? L(E(2) * g.r1) : harmonic_mean_radius(g.r1, g.r2);
+    const L R = harmonic_mean_radius(g);
     const N v = N(V / (R * R * R));
     // h_c* = (0.62 theta + 0.99) V*^0.34
     const N hc = (E(0.62) * f.contact_angle_rad() + E(0.99)) * math::pow(v, E(0.34));

@@ -49,7 +49,7 @@ struct toroidal {
     using N = typename U::number;
     constexpr E pi = constants<E>::pi;
     // Eq. 3: R = 2 r_i r_j / (r_i + r_j); a flat wall is r_j -> inf, R = 2 r_i.
-    const L R = g.wall ? L(E(2) * g.r1) : harmonic_mean_radius(g.r1, g.r2);
+    const L R = harmonic_mean_radius(g);
     // SPEC 1, "printed" wall reading: R = r_i inside the root (and in Eq. 4).
     const L R_in = (g.wall && wall == wall_reading::printed) ? L(g.r1) : R;
     // Eq. 4: h_eff = max(h, lambda R); also covers overlap (h < 0).

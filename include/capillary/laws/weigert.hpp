@@ -64,7 +64,7 @@ struct weigert {
     using mask = typename math::math_traits<N>::mask;
     constexpr E pi = constants<E>::pi;
     // Derjaguin radius; a flat wall is r2 -> inf, R = 2 r1. d = 2R is the particle diameter.
-    const L R = g.wall ? L(E(2) * g.r1) : harmonic_mean_radius(g.r1, g.r2);
+    const L R = harmonic_mean_radius(g);
     const L d = E(2) * R;
     const L zero_l = math::broadcast<L>(E(0));
     const N zero = math::broadcast<N>(E(0));

@@ -35,7 +35,7 @@ struct willett_rupture {
     using E = typename U::element;
     using L = typename U::length;
     using N = typename U::number;
-    const L R = g.wall ? L(E(2) * g.r1) : harmonic_mean_radius(g.r1, g.r2);
+    const L R = harmonic_mean_radius(g);
     const N v_star = N(V / (R * R * R));
     const N c = math::cbrt(v_star);  // V*^(1/3)
     // Eq. 15: S_c / R = (1 + 0.5 theta) (V*^(1/3) + 0.1 V*^(2/3))
