@@ -148,6 +148,22 @@ struct shot {
   double dV_dH = NAN, dV_dpsi = NAN;      ///< volume sensitivities
 };
 
+/// One profile integrated from contact line 1 for given (psi1, H) with the second solid
+/// placed where the profile meets it at the right angle ("free" shot: the gap is an output).
+/// For a plate the contact is the first point with alpha = theta2 and h = z there; for a
+/// sphere of radius rho it is the first point with alpha = asin(r / rho) + theta2 and the
+/// sphere through that point has its bottom at h = z + sqrt(rho^2 - r^2) - rho. The map
+/// (psi1, H) -> (h, V) and its Jacobian (variational equations + event shift) need no
+/// shooting: one integration per evaluation.
+struct free_shot {
+  bool ok = false;
+  double h = NAN, volume = NAN, psi2 = 0, s = 0;
+  std::array<double, 4> y{};  ///< state at the contact with solid 2
+  double h_psi = NAN, h_H = NAN, V_psi = NAN, V_H = NAN;
+  /// Jacobian determinant d(h, V)/d(psi1, H); zero at the fold (rupture).
+  double det() const noexcept { return h_psi * V_H - h_H * V_psi; }
+};
+
 }  // namespace detail
 
 /// The exact solver. Holds the GSL workspaces; reuse one object for many solves (not
@@ -214,6 +230,11 @@ class young_laplace_solver {
     if (msg.empty()) {
       begin(p);
       s = rupture(p.volume, h, msg);
+      if (s != status::success) {  // continuation failed: the slow bisection on solvability
+        begin(p);
+        msg.clear();
+        s = rupture_bisection(p.volume, h, msg);
+      }
     }
     if (st) *st = s;
     if (message) *message = msg;
@@ -245,6 +266,13 @@ class young_laplace_solver {
     begin(p);
     rhs_.H = H;
     return integrate(psi1, false, nullptr);
+  }
+
+  /// Diagnostic: the free shot from (psi1, H) for the radii and angles of p (p.gap ignored):
+  /// the gap h and the volume V at which this profile is a bridge, with d(h, V)/d(psi1, H).
+  detail::free_shot shoot_free(const problem& p, double psi1, double H) {
+    begin(p);
+    return integrate_free(psi1, H);
   }
 
   /// The fixed-gap family: volume of the bridge with half-filling angle psi1 at the gap of p,
@@ -306,6 +334,7 @@ class young_laplace_solver {
     h_ = p.gap;
     integrations_ = 0;
     rho_ = p.wall ? INFINITY : p.radius_ratio;
+    s_max_free_ = 4 * (std::max(p.gap, 3 * std::cbrt(p.volume)) + 0.5);
   }
   double caps(double psi1, double psi2) const noexcept {
     // Spherical caps of height a = R (1 - cos psi) = 2 R sin^2(psi/2): pi a^2 (3R - a) / 3.
@@ -429,6 +458,129 @@ class young_laplace_solver {
       }
     }
     return out;
+  }
+
+  /// Free shot from (psi1, H): integrate until the profile meets a solid 2 placed to fit the
+  /// contact angle (see detail::free_shot). `s_max` bounds the arc length.
+  detail::free_shot integrate_free(double psi1, double H, std::vector<profile_point>* nodes = nullptr) {
+    using detail::pi;
+    detail::free_shot out;
+    ++integrations_;
+    if (integrations_ > opt_.max_integrations) return out;
+    if (!(psi1 > 0 && psi1 < pi / 2) || !std::isfinite(H)) return out;
+    rhs_.H = H;
+    const double L = std::sin(psi1);
+    const double big = 1e30;
+    const double scale[12] = {L, L, 1.0, std::max(p_.volume, 1e-30), big, big, big, big, big, big, big, big};
+    gsl::handle<gsl_odeiv2_control> control(
+        gsl_odeiv2_control_scaled_new(opt_.ode_eps_abs, opt_.ode_eps_rel, 1.0, 0.0, scale, 12));
+    gsl_odeiv2_step_reset(step12_.get());
+    gsl_odeiv2_evolve_reset(evolve12_.get());
+    double y[12] = {L, -2 * std::sin(psi1 / 2) * std::sin(psi1 / 2), pi - psi1 - p_.theta1, 0.0,
+                    0, 0, 0, 0,
+                    std::cos(psi1), -std::sin(psi1), -1.0, 0.0};
+    double s = 0, ds = 0.05 * L;
+    const double s_max = s_max_free_ + 10 * L;
+    // event q = alpha - psi2(r) - theta2, psi2(r) = asin(r / rho) (0 for a plate)
+    const auto event = [&](const double* yy, double& q, double& dq) {
+      const double ca = std::cos(yy[2]), sa = std::sin(yy[2]);
+      const double r = yy[0] > 1e-300 ? yy[0] : 1e-300;
+      const double da = rhs_.H - sa / r;
+      if (p_.wall) {
+        q = yy[2] - p_.theta2;
+        dq = da;
+        return;
+      }
+      const double u = std::min(yy[0] / rho_, 1.0);
+      const double w = rho_ * std::sqrt(std::max(1 - u * u, 1e-300));
+      q = yy[2] - std::asin(u) - p_.theta2;
+      dq = da - ca / w;
+    };
+    double q, dq;
+    event(y, q, dq);
+    if (nodes) nodes->push_back({0.0, y[0], y[1], y[2]});
+    for (int n = 0; n < 4000; ++n) {
+      double y_prev[12];
+      std::copy(y, y + 12, y_prev);
+      const double s_prev = s, q_prev = q;
+      const int rc =
+          gsl_odeiv2_evolve_apply(evolve12_.get(), control.get(), step12_.get(), &sys12_, &s, s_max, &ds, y);
+      if (rc != GSL_SUCCESS) return out;
+      event(y, q, dq);
+      if (q <= 0 && q_prev > 0) {
+        const double full = s - s_prev;
+        double lo = 0, hi = full, d = full * q_prev / (q_prev - q);
+        double yy[12];
+        for (int it = 0; it < 30; ++it) {
+          std::copy(y_prev, y_prev + 12, yy);
+          step12_to(s_prev, d, yy);
+          double qq, dqq;
+          event(yy, qq, dqq);
+          if (qq > 0) lo = d; else hi = d;
+          double dn = d - qq / dqq;
+          if (!(dn > lo && dn < hi)) dn = 0.5 * (lo + hi);
+          const bool done = std::abs(dn - d) <= 1e-14 * full || std::abs(qq) < 1e-15;
+          d = dn;
+          if (done) break;
+        }
+        std::copy(y_prev, y_prev + 12, yy);
+        step12_to(s_prev, d, yy);
+        out.s = s_prev + d;
+        for (int i = 0; i < 4; ++i) out.y[i] = yy[i];
+        if (nodes) nodes->push_back({out.s, yy[0], yy[1], yy[2]});
+        finish_free(psi1, yy, out);
+        return out;
+      }
+      if (nodes) nodes->push_back({s, y[0], y[1], y[2]});
+      const double d1 = std::sqrt(y[0] * y[0] + (y[1] + 1) * (y[1] + 1)) - 1;
+      if (y[2] >= pi + 0.1 || y[0] < 1e-9 * L || (s > 0.05 * L && d1 < -1e-9 * L) || s >= s_max ||
+          (!p_.wall && y[0] >= rho_))
+        return out;
+    }
+    return out;
+  }
+
+  /// Gap, volume and their derivatives at the free contact (state yy, 12 components).
+  void finish_free(double psi1, const double* yy, detail::free_shot& out) const {
+    using detail::pi;
+    double f[4];
+    rhs_(0.0, yy, f);
+    const double r = yy[0];
+    double w = 0, gq_r = 0, gh_r = 0, gp_r = 0;  // d(asin(r/rho))/dr, dh/dr, dpsi2/dr
+    if (p_.wall) {
+      out.h = yy[1];
+      out.psi2 = 0;
+    } else {
+      const double u = r / rho_;
+      if (!(u < 1)) return;
+      w = rho_ * std::sqrt(1 - u * u);
+      out.psi2 = std::asin(u);
+      out.h = yy[1] + w - rho_;
+      gq_r = 1 / w;
+      gh_r = -r / w;
+      gp_r = 1 / w;
+    }
+    const double dqds = f[2] - gq_r * f[0];
+    if (!(dqds < 0)) return;  // not a transversal crossing
+    out.volume = yy[3] - caps(psi1, out.psi2);
+    const double a2 = 2 * rho_ * std::sin(out.psi2 / 2) * std::sin(out.psi2 / 2);
+    const double dcap2 = p_.wall ? 0.0 : pi * a2 * (2 * rho_ - a2) * rho_ * std::sin(out.psi2);
+    const double a1 = 2 * std::sin(psi1 / 2) * std::sin(psi1 / 2);
+    const double dcap1 = pi * a1 * (2 - a1) * std::sin(psi1);
+    double dh[2], dv[2];
+    for (int k = 0; k < 2; ++k) {
+      const double* v = yy + 4 + 4 * k;
+      const double dsdp = -(v[2] - gq_r * v[0]) / dqds;
+      double Y[4];
+      for (int i = 0; i < 4; ++i) Y[i] = v[i] + f[i] * dsdp;
+      dh[k] = Y[1] + gh_r * Y[0];
+      dv[k] = Y[3] - dcap2 * gp_r * Y[0] - (k == 1 ? dcap1 : 0.0);
+    }
+    out.h_H = dh[0];
+    out.h_psi = dh[1];
+    out.V_H = dv[0];
+    out.V_psi = dv[1];
+    out.ok = std::isfinite(out.h) && std::isfinite(out.volume) && std::isfinite(out.det());
   }
 
   /// Residual, volume and their sensitivities at the contact event (state yy, 12 components).
@@ -917,26 +1069,292 @@ class young_laplace_solver {
     return false;
   }
 
-  // ---- rupture ---------------------------------------------------------------------------
-  /// Minimum over psi1 of the bridge volume at gap h (the fold of the fixed-gap family).
-  double min_volume(double h) {
-    h_ = h;
-    H_warm_ = NAN;
-    last_psi_ = NAN;
-    branch_ = 1;
-    double x = 0, v = 0, xp = 0;
-    if (!stable_point(p_.volume, x, v)) return NAN;
-    if (descend_a(x, xp, NAN) != 0) return NAN;
-    fold_info fi;
-    if (!fold(x, NAN, fi)) return NAN;
-    return fi.v_fold;
+  // ---- free-shot Newton, continuation and the fold ----------------------------------------
+  /// Natural scale of H for a bridge with contact radius sin psi1 (used to limit steps).
+  static double pressure_scale(double psi, double H) noexcept { return std::abs(H) + 1 / std::sin(psi); }
+
+  /// A free shot whose profile nodes go to `nodes_` when the profile is kept.
+  detail::free_shot shoot(double psi, double H) {
+    nodes_.clear();
+    return integrate_free(psi, H, opt_.keep_profile ? &nodes_ : nullptr);
+  }
+  bool acceptable(const detail::free_shot& f) const noexcept {
+    return f.ok && f.volume > 0 && f.volume < 30 * p_.volume;
   }
 
-  /// Rupture distance: the largest gap with a stable bridge of volume V, bracketed from the
+  /// Damped Newton on (psi1, H) for h(psi1, H) = ht and V(psi1, H) = Vt, with the analytic
+  /// Jacobian of the free shot (one integration per iteration). On success (psi, H) is the
+  /// solution and fs its shot (profile in nodes_). Does not check the branch.
+  bool newton_hv(double ht, double Vt, double& psi, double& H, detail::free_shot& fs, int max_it = 40) {
+    const double hs = std::cbrt(Vt);
+    fs = shoot(psi, H);
+    if (!acceptable(fs)) return false;
+    const auto norm = [&](const detail::free_shot& f) {
+      const double a = (f.h - ht) / hs, b = (f.volume - Vt) / Vt;
+      return std::sqrt(a * a + b * b);
+    };
+    double r = norm(fs);
+    for (int it = 0; it < max_it; ++it) {
+      if (r <= 1e-12) return true;
+      const double det = fs.det();
+      if (!(std::abs(det) > 0)) return false;
+      const double eh = ht - fs.h, ev = Vt - fs.volume;
+      const double dpsi = (fs.V_H * eh - fs.h_H * ev) / det;
+      const double dH = (-fs.V_psi * eh + fs.h_psi * ev) / det;
+      double lam = 1;
+      const double Hs = pressure_scale(psi, H);
+      if (std::abs(dpsi) > 0.3 * psi) lam = 0.3 * psi / std::abs(dpsi);
+      if (psi + lam * dpsi > psi_max) lam = std::max(0.5 * (psi_max - psi) / dpsi, 0.0);
+      if (lam * std::abs(dH) > 0.5 * Hs) lam = 0.5 * Hs / std::abs(dH);
+      if (!(lam > 0)) return false;
+      bool moved = false;
+      for (int k = 0; k < 12; ++k, lam *= 0.5) {
+        const double pn = psi + lam * dpsi, Hn = H + lam * dH;
+        detail::free_shot fn = shoot(pn, Hn);
+        if (!acceptable(fn)) continue;
+        const double rn = norm(fn);
+        if (rn < r || rn <= 1e-12) {
+          psi = pn;
+          H = Hn;
+          fs = fn;
+          r = rn;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) {
+        if (r <= 1e-10) {  // at the noise level of the integration: take the last good point
+          fs = shoot(psi, H);
+          return acceptable(fs);
+        }
+        return false;
+      }
+      if (std::abs(lam * dpsi) <= 1e-13 * psi && std::abs(lam * dH) <= 1e-13 * Hs && r <= 1e-10) return true;
+    }
+    return false;
+  }
+
+  /// A point of the stable branch at fixed volume (the gap, psi1, H and the Jacobian
+  /// determinant, which is < 0 on the stable branch and vanishes at rupture).
+  struct branch_point {
+    double h, psi, H, det;
+    double dpsi_dh, dH_dh;  ///< tangent of the branch at fixed volume
+  };
+  static branch_point make_point(double psi, double H, const detail::free_shot& f) {
+    const double d = f.det();
+    return {f.h, psi, H, d, f.V_H / d, -f.V_psi / d};
+  }
+
+  /// First stable point at the gap ht from the geometric/toroidal guess (direct Newton).
+  bool direct(double ht, double Vt, double& psi, double& H, detail::free_shot& fs) {
+    h_ = ht;
+    psi = psi_guess(Vt);
+    H = pressure_guess(psi);
+    return newton_hv(ht, Vt, psi, H, fs) && fs.det() < 0;
+  }
+
+  /// Follow the stable branch at fixed volume Vt from `from` to the gap ht, by Newton with
+  /// the tangent predictor and an adaptive step in h. On success `to` is the point at ht and
+  /// fs its shot; false if the branch cannot be followed (e.g. beyond the fold).
+  bool follow(const branch_point& from, double ht, double Vt, branch_point& to, detail::free_shot& fs) {
+    branch_point cur = from;
+    double dh = ht - cur.h;
+    for (int k = 0; k < 200; ++k) {
+      const double hn = (std::abs(ht - cur.h) <= std::abs(dh)) ? ht : cur.h + dh;
+      double psi = cur.psi + cur.dpsi_dh * (hn - cur.h), H = cur.H + cur.dH_dh * (hn - cur.h);
+      h_ = hn;
+      if (psi > 0 && psi < psi_max && newton_hv(hn, Vt, psi, H, fs, 12) && fs.det() < 0) {
+        cur = make_point(psi, H, fs);
+        cur.h = hn;
+        if (hn == ht) {
+          to = cur;
+          return true;
+        }
+        dh *= 1.5;
+      } else {
+        dh *= 0.3;
+        if (std::abs(dh) < 1e-9 * std::max(std::abs(ht), std::cbrt(Vt))) return false;
+      }
+    }
+    return false;
+  }
+
+  /// Fold (rupture) at volume Vt: Newton on (psi1, H) for V = Vt and det d(h, V)/d(psi1, H) = 0,
+  /// the gradient of det by one-sided differences (three integrations per iteration).
+  bool fold_newton(double Vt, double& psi, double& H, detail::free_shot& fs) {
+    for (int it = 0; it < 30; ++it) {
+      fs = integrate_free(psi, H);
+      if (!acceptable(fs)) return false;
+      const double Hs = pressure_scale(psi, H);
+      const double ep = 1e-6 * psi, eH = 1e-6 * Hs;
+      const detail::free_shot a = integrate_free(psi + ep, H), b = integrate_free(psi, H + eH);
+      if (!a.ok || !b.ok) return false;
+      const double d0 = fs.det();
+      const double gp = (a.det() - d0) / ep, gH = (b.det() - d0) / eH;
+      const double J = fs.V_psi * gH - fs.V_H * gp;
+      if (!(std::abs(J) > 0)) return false;
+      const double ev = Vt - fs.volume, ed = -d0;
+      double dpsi = (gH * ev - fs.V_H * ed) / J;
+      double dH = (-gp * ev + fs.V_psi * ed) / J;
+      double lam = 1;
+      if (std::abs(dpsi) > 0.2 * psi) lam = 0.2 * psi / std::abs(dpsi);
+      if (lam * std::abs(dH) > 0.3 * Hs) lam = 0.3 * Hs / std::abs(dH);
+      if (psi + lam * dpsi > psi_max) return false;
+      if (lam == 1 && std::abs(dpsi) <= 1e-10 * psi && std::abs(dH) <= 1e-10 * Hs &&
+          std::abs(ev) <= 1e-10 * Vt)
+        return true;
+      psi += lam * dpsi;
+      H += lam * dH;
+    }
+    return false;
+  }
+
+  /// Rupture distance at volume V: the gap of the fold of the fixed-volume family, where the
+  /// stable branch ends (h maximal along the curve V(psi1, H) = V; there the Jacobian
+  /// determinant d(h, V)/d(psi1, H) vanishes). The curve is followed by pseudo-arclength
+  /// continuation in the scaled plane (psi1/psi1_0, H/H_0) from a stable point at half of
+  /// Lian's estimate (or at contact): tangent predictor, then a Newton corrector on V along
+  /// grad V (one integration per iteration). g = dh/dsigma = grad h . t (analytic, from the
+  /// free shot) is positive on the stable branch; its sign change brackets the fold, which
+  /// is then located by Illinois regula falsi on g. The stable points visited are returned in
+  /// `path` (increasing h).
+  struct curve_point {
+    double psi = 0, H = 0;
+    double g = 0;             ///< dh/dsigma along the curve (unit scaled tangent)
+    double tu = 0, tw = 0;    ///< unit tangent in the scaled plane
+    detail::free_shot fs;
+  };
+  bool curve_eval(double V, double psi0, double Hs0, double psi, double H, double tu_prev, double tw_prev,
+                  curve_point& c) {
+    for (int it = 0; it < 10; ++it) {
+      detail::free_shot f = integrate_free(psi, H);
+      if (!acceptable(f)) return false;
+      const double a = f.V_psi * psi0, b = f.V_H * Hs0, n2 = a * a + b * b;
+      if (!(n2 > 0)) return false;
+      const double e = f.volume - V;
+      if (std::abs(e) <= 1e-13 * V || it == 9) {
+        if (std::abs(e) > 1e-9 * V) return false;
+        const double n = std::sqrt(n2);
+        double tu = b / n, tw = -a / n;
+        if (tu * tu_prev + tw * tw_prev < 0) {
+          tu = -tu;
+          tw = -tw;
+        }
+        c.psi = psi;
+        c.H = H;
+        c.tu = tu;
+        c.tw = tw;
+        c.g = f.h_psi * psi0 * tu + f.h_H * Hs0 * tw;
+        c.fs = f;
+        return true;
+      }
+      psi -= e * a / n2 * psi0;
+      H -= e * b / n2 * Hs0;
+      if (!(psi > 0 && psi < psi_max)) return false;
+    }
+    return false;
+  }
+
+  status rupture(double V, double& h_out, std::string& msg, std::vector<branch_point>* path = nullptr) {
+    detail::free_shot fs;
+    double psi = 0, H = 0;
+    const double h_lian = (1 + 0.25 * (p_.theta1 + p_.theta2)) * std::cbrt(V);
+    bool ok = direct(0.5 * h_lian, V, psi, H, fs);
+    if (!ok) ok = direct(0.0, V, psi, H, fs);
+    if (!ok) {
+      msg = "no stable bridge of this volume found at contact or at half of Lian's rupture estimate";
+      return status::no_convergence;
+    }
+    std::vector<branch_point> pts;
+    pts.push_back(make_point(psi, H, fs));
+    const double psi0 = psi, Hs0 = pressure_scale(psi, H);
+    curve_point cur;
+    {
+      const double a = fs.V_psi * psi0, b = fs.V_H * Hs0, n = std::hypot(a, b);
+      double tu = b / n, tw = -a / n;
+      if (fs.h_psi * psi0 * tu + fs.h_H * Hs0 * tw < 0) {
+        tu = -tu;
+        tw = -tw;
+      }
+      if (!curve_eval(V, psi0, Hs0, psi, H, tu, tw, cur)) {
+        msg = "could not start the continuation";
+        return status::no_convergence;
+      }
+    }
+    // step: initially aim at Lian's estimate (with a margin)
+    double ds = std::max(0.3 * (h_lian - cur.fs.h) / cur.g, 1e-3);
+    curve_point lo = cur, hi{};
+    bool bracketed = false;
+    for (int k = 0; k < 200 && !bracketed; ++k) {
+      const double du = ds * lo.tu, dw = ds * lo.tw;
+      curve_point nx;
+      bool eok = curve_eval(V, psi0, Hs0, lo.psi + du * psi0, lo.H + dw * Hs0, lo.tu, lo.tw, nx);
+      if (eok) {  // the corrector must stay near the predictor and the tangent turn little
+        const double cu = (nx.psi - lo.psi) / psi0 - du, cw = (nx.H - lo.H) / Hs0 - dw;
+        eok = std::hypot(cu, cw) <= 0.3 * ds && nx.tu * lo.tu + nx.tw * lo.tw > 0.9;
+      }
+#ifdef CAPILLARY_MENISCUS_DEBUG
+      std::fprintf(stderr, "rupture: ds %g from psi %g H %g h %g g %g: ok %d psi %g H %g h %g g %g V %g\n", ds, lo.psi, lo.H,
+                   lo.fs.h, lo.g, eok, nx.psi, nx.H, nx.fs.h, nx.g, nx.fs.volume);
+#endif
+      if (eok) {
+        if (nx.g <= 0) {
+          hi = nx;
+          hi_ds_ = ds;
+          bracketed = true;
+        } else {
+          lo = nx;
+          pts.push_back(make_point(nx.psi, nx.H, nx.fs));
+          // secant estimate of the fold along the curve; stay inside it
+          ds = std::min(2 * ds, std::max(ds, 1.5 * ds * nx.g / std::max(cur.g - nx.g, 1e-300)));
+          cur = nx;
+        }
+      } else {
+        ds *= 0.3;
+        if (ds < 1e-9) break;
+      }
+    }
+    if (!bracketed) {
+      if (path) *path = pts;
+      msg = "could not follow the bridge family to its fold";
+      return status::no_convergence;
+    }
+    // Illinois on g(sigma) in [0, hi_ds_] measured from lo along lo's tangent.
+    double sa = 0, ga = lo.g, sb = hi_ds_, gb = hi.g;
+    curve_point best = lo.fs.h > hi.fs.h ? lo : hi;
+    int side = 0;
+    for (int k = 0; k < 60; ++k) {
+      const double sm = (sa * gb - sb * ga) / (gb - ga);
+      curve_point c;
+      if (!curve_eval(V, psi0, Hs0, lo.psi + sm * lo.tu * psi0, lo.H + sm * lo.tw * Hs0, lo.tu, lo.tw, c)) break;
+#ifdef CAPILLARY_MENISCUS_DEBUG
+      std::fprintf(stderr, "rupture: illinois s %g: h %.12g g %g\n", sm, c.fs.h, c.g);
+#endif
+      if (c.fs.h > best.fs.h) best = c;
+      if (c.g > 0) {
+        sa = sm;
+        ga = c.g;
+        if (side == -1) gb *= 0.5;
+        side = -1;
+      } else {
+        sb = sm;
+        gb = c.g;
+        if (side == 1) ga *= 0.5;
+        side = 1;
+      }
+      if (sb - sa <= 1e-7 * hi_ds_ || c.g == 0) break;
+    }
+    if (path) *path = pts;
+    h_out = best.fs.h;
+    return status::success;
+  }
+
+  /// Fallback (slow: seconds) when the continuation fails. Rupture distance: the largest gap
+  /// with a stable bridge of volume V, bracketed from the
   /// Lian et al. estimate and bisected (to 1e-7 relative) on the outcome of direct solves:
   /// success below rupture, no_solution (the fold volume of the fixed-gap family exceeds V)
   /// above.
-  status rupture(double V, double& h_out, std::string& msg) {
+  status rupture_bisection(double V, double& h_out, std::string& msg) {
     struct guard {
       bool& flag;
       explicit guard(bool& f) : flag(f) { flag = true; }
@@ -1087,6 +1505,9 @@ class young_laplace_solver {
   problem p_{};
   double h_ = 0, rho_ = 1;
   bool in_rupture_ = false;
+  double hi_ds_ = 0;
+  std::vector<profile_point> nodes_;  // profile of the last free shot
+  double s_max_free_ = 10;  // arc-length bound of a free shot (set per problem)
   double branch_ = 1;  // +1: pressure root with dres/dH > 0 (branch A), -1: branch B
   double H_warm_ = NAN, last_psi_ = NAN, last_H_ = NAN, last_dV_ = NAN, last_dH_ = NAN;
   detail::shot last_shot_{};
