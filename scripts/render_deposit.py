@@ -104,7 +104,8 @@ def main():
     ax.set_xlabel("x [mm] (side view, depth coloured)")
     ax.set_ylabel("height above base [mm]")
     ax.axhline(0, color="k", lw=0.8)
-    ax.legend(loc="upper right", fontsize=7, frameon=False)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="upper right", fontsize=7, frameon=False)
 
     rho = np.array([float(p["rho_mid_m"]) for p in prof])
     zm = np.array([float(p["z_mean_m"]) for p in prof])
@@ -124,7 +125,8 @@ def main():
     ax2.set_ylim(0, zr)
     ax2.set_aspect("equal")
     ax2.set_xlabel("rho [mm]")
-    ax2.legend(loc="upper right", fontsize=7, frameon=False)
+    if ax2.get_legend_handles_labels()[0]:
+        ax2.legend(loc="upper right", fontsize=7, frameon=False)
     if a.title:
         ax.set_title(a.title, fontsize=10, loc="left")
     fig.tight_layout()
