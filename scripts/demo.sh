@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# Quick-start demo of the `capillary` CLI: builds it into build/ and runs two commands.
-#   ./scripts/demo.sh
-# 1. capillary predict --w 1%   : Bond number and repose angle of the paper (SPEC.md section 6)
-# 2. capillary force ...        : one toroidal bridge force between two 1 mm spheres
+# Quick-start demo: the hollow-cylinder repose-angle test of the paper, dry against wet.
+#   ./scripts/demo.sh            # small preset (D = 30 mm, 3,146 beads), w = 0 and w = 1 %
+#   ./scripts/demo.sh --quick    # only the predictions (seconds)
+# Builds the `capillary` CLI into build/, prints the paper's Bond number and repose-angle
+# prediction at 1 % water (capillary predict), then runs `capillary repose` dry and wet side
+# by side (one thread each; one after the other on a single core) and prints both angles.
+# Run directories (frames, profile, fits, deposit.png): build/demo/w0 and build/demo/w1.
+# CAPILLARY_DEMO_ARGS adds options to both runs, e.g. "--seed 2" or "--diameter 20mm".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build >/dev/null
-cmake --build build --target capillary_cli -j2 >/dev/null
+cmake --build build --target capillary_cli -j"$(nproc)" >/dev/null
 capillary=build/examples/cli/capillary
 
 show() {
@@ -16,5 +20,48 @@ show() {
   echo
 }
 show predict --w 1%
-show predict --w 1% --convention consistent
-show force --law toroidal --r1 1mm --r2 1mm --gap 10um --volume 5nL --gamma 72mN/m --theta 20deg
+[ "${1:-}" = "--quick" ] && exit 0
+
+out=build/demo
+rm -rf "$out"
+mkdir -p "$out"
+echo "\$ capillary repose --w 0  --out $out/w0    # dry"
+echo "\$ capillary repose --w 1% --out $out/w1    # wet, 1 % water"
+echo "(small preset: settle, lift the cylinder at 2 cm/s, rest; a few minutes, progress every 30 s)"
+start=$(date +%s)
+run() {  # run NAME W
+  # shellcheck disable=SC2086  # word splitting of the extra options is wanted
+  "$capillary" repose --w "$2" --threads 1 --progress 30 --out "$out/$1" ${CAPILLARY_DEMO_ARGS:-} \
+    >"$out/$1.json" 2>"$out/$1.log"
+}
+if [ "$(nproc)" -ge 2 ]; then
+  run w0 0 & p0=$!
+  run w1 1% & p1=$!
+  while kill -0 "$p0" 2>/dev/null || kill -0 "$p1" 2>/dev/null; do
+    sleep 30
+    for k in w0 w1; do
+      line=$(tail -n 1 "$out/$k.log" 2>/dev/null | sed -e 's/^capillary repose: //' | cut -c1-110)
+      [ -n "$line" ] && echo "  [$k] $line"
+    done
+  done
+  wait "$p0"
+  wait "$p1"
+else
+  run w0 0
+  run w1 1%
+fi
+/usr/bin/env python3 - "$out" "$(( $(date +%s) - start ))" <<'EOF'
+import json, sys
+out, wall = sys.argv[1], sys.argv[2]
+def fmt(x, f="{:.1f}"):
+    return "-" if x is None else f.format(x)
+card = json.load(open(f"{out}/w0.json")).get("card", {})
+print(f"\nHollow-cylinder test, {card.get('preset', 'small')} preset, seed {json.load(open(f'{out}/w0.json'))['seed']} ({wall} s wall for both runs):")
+print(f"{'w':>5} {'alpha A [deg]':>15} {'B silhouette':>13} {'C height':>9} {'beads':>6} {'stuck':>6}  picture")
+for k, w in (("w0", "0"), ("w1", "1 %")):
+    r = json.load(open(f"{out}/{k}.json"))
+    a = f"{r['alpha_deg']:.1f} +- {r['alpha_std_deg']:.1f}"
+    print(f"{w:>5} {a:>15} {fmt(r.get('alpha_silhouette_deg')):>13} {fmt(r.get('alpha_height_deg')):>9}"
+          f" {r['particles']:>6} {r['stuck_to_wall']:>6}  {out}/{k}/deposit.png")
+print("Dry: a cone; wet: the steeper 'inverted bowl' of the paper's Figs. 3 and 5 (docs/dem.md).")
+EOF
