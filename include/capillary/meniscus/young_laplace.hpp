@@ -164,6 +164,51 @@ struct free_shot {
   double det() const noexcept { return h_psi * V_H - h_H * V_psi; }
 };
 
+/// A profile integrated from contact line 1 (psi1, H) to a given arc length s, evaluated as a
+/// candidate bridge: the contact condition q = alpha - psi2(r) - theta2 at s, the gap h of
+/// the solid 2 through that point and the volume V; J = d(q, h, V)/d(s, psi1, H).
+struct arc_shot {
+  bool ok = false;
+  double q = NAN, h = NAN, volume = NAN, psi2 = 0, s = 0;
+  std::array<double, 4> y{};
+  double J[3][3] = {{NAN, NAN, NAN}, {NAN, NAN, NAN}, {NAN, NAN, NAN}};
+  /// det J: > 0 on the stable branch, 0 at the fold (rupture).
+  double det() const noexcept {
+    return J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) - J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+           J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+  }
+};
+/// Unknowns of a bridge: contact arc length s on solid 2, half-filling angle psi1, pressure H.
+struct bridge_point {
+  double s = 0, psi = 0, H = 0;
+};
+/// Solve the 3x3 system A x = b (Gaussian elimination with partial pivoting); false if singular.
+inline bool solve3(const double (&A)[3][3], std::array<double, 3> b, double* x) {
+  double M[3][4];
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) M[i][j] = A[i][j];
+    M[i][3] = b[i];
+  }
+  for (int c = 0; c < 3; ++c) {
+    int piv = c;
+    for (int i = c + 1; i < 3; ++i)
+      if (std::abs(M[i][c]) > std::abs(M[piv][c])) piv = i;
+    if (!(std::abs(M[piv][c]) > 0)) return false;
+    if (piv != c)
+      for (int j = 0; j < 4; ++j) std::swap(M[c][j], M[piv][j]);
+    for (int i = c + 1; i < 3; ++i) {
+      const double f = M[i][c] / M[c][c];
+      for (int j = c; j < 4; ++j) M[i][j] -= f * M[c][j];
+    }
+  }
+  for (int i = 2; i >= 0; --i) {
+    double v = M[i][3];
+    for (int j = i + 1; j < 3; ++j) v -= M[i][j] * x[j];
+    x[i] = v / M[i][i];
+  }
+  return std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+}
+
 }  // namespace detail
 
 /// The exact solver. Holds the GSL workspaces; reuse one object for many solves (not
@@ -209,14 +254,32 @@ class young_laplace_solver {
     out.message = check(p);
     if (!out.message.empty()) return out;
     begin(p);
-    double psi = 0;
-    status st = solve_psi(p.gap, p.volume, psi, out.message);
-    if (st == status::no_convergence && integrations_ > opt_.max_integrations) {
-      st = status::no_convergence;
-      out.message = "integration budget (options.max_integrations) exhausted";
+    detail::bridge_point x;
+    detail::arc_shot fs;
+    const status st = solve_bridge(p.gap, p.volume, x, fs, out.message);
+    if (st == status::success) {
+      out.state = st;
+      finish_arc(x, fs, out);
+    } else if (st == status::no_convergence) {  // last resort: the shooting solver
+#ifdef CAPILLARY_MENISCUS_DEBUG
+      std::fprintf(stderr, "solve: fallback to the shooting solver (%s)\n", out.message.c_str());
+#endif
+      begin(p);
+      std::string m2;
+      double psi = 0;
+      const status s2 = solve_psi(p.gap, p.volume, psi, m2);
+      if (s2 == status::success) {
+        out.message.clear();
+        out.state = s2;
+        finish(psi, out);
+      } else {
+        out.state = st;
+      }
+    } else {
+      out.state = st;
     }
-    out.state = st;
-    if (st == status::success) finish(psi, out);
+    if (out.state == status::no_convergence && integrations_ > opt_.max_integrations)
+      out.message = "integration budget (options.max_integrations) exhausted";
     out.integrations = integrations_;
     return out;
   }
@@ -1069,284 +1132,414 @@ class young_laplace_solver {
     return false;
   }
 
-  // ---- free-shot Newton, continuation and the fold ----------------------------------------
+  // ---- bridges as roots of (q, h, V) in (s, psi1, H) ---------------------------------------
+  /// Integrate from contact line 1 (psi1, H) to the arc length s_end and evaluate there the
+  /// contact condition q = alpha - psi2(r) - theta2 (psi2 = asin(r / rho), 0 for a plate),
+  /// the gap h of the solid 2 through that point and the volume V, with their derivatives
+  /// with respect to (s, psi1, H) (variational equations: no event location, so the map is
+  /// smooth also where the profile touches alpha = psi2 + theta2 tangentially and the
+  /// contact moves from the first to the second crossing).
+  detail::arc_shot integrate_arc(double psi1, double H, double s_end, std::vector<profile_point>* nodes) {
+    using detail::pi;
+    detail::arc_shot out;
+    ++integrations_;
+    if (nodes) nodes->clear();
+    if (integrations_ > opt_.max_integrations) return out;
+    if (!(psi1 > 0 && psi1 < pi / 2) || !std::isfinite(H) || !(s_end > 0) || !std::isfinite(s_end)) return out;
+    rhs_.H = H;
+    const double L = std::sin(psi1);
+    const double big = 1e30;
+    const double scale[12] = {L, L, 1.0, std::max(p_.volume, 1e-30), big, big, big, big, big, big, big, big};
+    gsl::handle<gsl_odeiv2_control> control(
+        gsl_odeiv2_control_scaled_new(opt_.ode_eps_abs, opt_.ode_eps_rel, 1.0, 0.0, scale, 12));
+    gsl_odeiv2_step_reset(step12_.get());
+    gsl_odeiv2_evolve_reset(evolve12_.get());
+    double y[12] = {L, -2 * std::sin(psi1 / 2) * std::sin(psi1 / 2), pi - psi1 - p_.theta1, 0.0,
+                    0, 0, 0, 0,
+                    std::cos(psi1), -std::sin(psi1), -1.0, 0.0};
+    double s = 0, ds = std::min(0.05 * L, s_end);
+    if (nodes) nodes->push_back({0.0, y[0], y[1], y[2]});
+    for (int n = 0; n < 4000 && s < s_end; ++n) {
+      const int rc =
+          gsl_odeiv2_evolve_apply(evolve12_.get(), control.get(), step12_.get(), &sys12_, &s, s_end, &ds, y);
+      if (rc != GSL_SUCCESS) return out;
+      if (nodes) nodes->push_back({s, y[0], y[1], y[2]});
+      const double d1 = std::sqrt(y[0] * y[0] + (y[1] + 1) * (y[1] + 1)) - 1;
+      if (y[2] >= pi + 0.1 || y[2] <= -0.5 || y[0] < 1e-9 * L || (s > 0.05 * L && d1 < -1e-9 * L) ||
+          (!p_.wall && y[0] >= rho_))
+        return out;
+    }
+    if (!(s >= s_end)) return out;
+    out.s = s;
+    for (int i = 0; i < 4; ++i) out.y[i] = y[i];
+    double f[4];
+    rhs_(0.0, y, f);
+    const double r = y[0];
+    double gq = 0, gh = 0;  // d psi2/dr (= dq/dr with a minus sign), dh/dr
+    if (p_.wall) {
+      out.h = y[1];
+      out.psi2 = 0;
+    } else {
+      const double u = r / rho_;
+      const double w = rho_ * std::sqrt(1 - u * u);
+      out.psi2 = std::asin(u);
+      out.h = y[1] + w - rho_;
+      gq = 1 / w;
+      gh = -r / w;
+    }
+    out.q = y[2] - out.psi2 - (p_.wall ? p_.theta2 : p_.theta2);
+    out.volume = y[3] - caps(psi1, out.psi2);
+    const double a2 = 2 * rho_ * std::sin(out.psi2 / 2) * std::sin(out.psi2 / 2);
+    const double dcap2 = p_.wall ? 0.0 : pi * a2 * (2 * rho_ - a2) * rho_ * std::sin(out.psi2);
+    const double a1 = 2 * std::sin(psi1 / 2) * std::sin(psi1 / 2);
+    const double dcap1 = pi * a1 * (2 - a1) * std::sin(psi1);
+    // column 0: d/ds (the right-hand side), 1: d/dpsi1, 2: d/dH (variational equations)
+    const double* col[3] = {f, y + 8, y + 4};
+    for (int c = 0; c < 3; ++c) {
+      const double* v = col[c];
+      out.J[0][c] = v[2] - gq * v[0];
+      out.J[1][c] = v[1] + gh * v[0];
+      out.J[2][c] = v[3] - dcap2 * gq * v[0] - (c == 1 ? dcap1 : 0.0);
+    }
+    out.ok = std::isfinite(out.q) && std::isfinite(out.h) && std::isfinite(out.volume) && std::isfinite(out.det());
+    return out;
+  }
+
   /// Natural scale of H for a bridge with contact radius sin psi1 (used to limit steps).
   static double pressure_scale(double psi, double H) noexcept { return std::abs(H) + 1 / std::sin(psi); }
 
-  /// A free shot whose profile nodes go to `nodes_` when the profile is kept.
-  detail::free_shot shoot(double psi, double H) {
-    nodes_.clear();
-    return integrate_free(psi, H, opt_.keep_profile ? &nodes_ : nullptr);
-  }
-  bool acceptable(const detail::free_shot& f) const noexcept {
+  bool acceptable(const detail::arc_shot& f) const noexcept {
     return f.ok && f.volume > 0 && f.volume < 30 * p_.volume;
   }
+  /// Shot at x with its nodes in `trial_` (swapped into nodes_ when the point is accepted).
+  detail::arc_shot shoot_arc(const detail::bridge_point& x) { return integrate_arc(x.psi, x.H, x.s, &trial_); }
 
-  /// Damped Newton on (psi1, H) for h(psi1, H) = ht and V(psi1, H) = Vt, with the analytic
-  /// Jacobian of the free shot (one integration per iteration). On success (psi, H) is the
-  /// solution and fs its shot (profile in nodes_). Does not check the branch.
-  bool newton_hv(double ht, double Vt, double& psi, double& H, detail::free_shot& fs, int max_it = 40) {
+  /// Starting point on q = 0 from (psi1, H): the first contact of a free shot.
+  bool start_point(double psi, double H, detail::bridge_point& x) {
+    const detail::free_shot f = integrate_free(psi, H);
+    if (!f.ok) return false;
+    x = {f.s, psi, H};
+    return true;
+  }
+
+  /// Damped Newton on (s, psi1, H) for q = 0, h = ht, V = Vt (analytic 3x3 Jacobian, one
+  /// integration per iteration). On success x is the root and fs its shot (profile in nodes_).
+  /// Does not check the branch.
+  bool newton3(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, int max_it = 40) {
     const double hs = std::cbrt(Vt);
-    fs = shoot(psi, H);
+    fs = shoot_arc(x);
     if (!acceptable(fs)) return false;
-    const auto norm = [&](const detail::free_shot& f) {
-      const double a = (f.h - ht) / hs, b = (f.volume - Vt) / Vt;
-      return std::sqrt(a * a + b * b);
+    nodes_.swap(trial_);
+    const auto norm = [&](const detail::arc_shot& f) {
+      const double a = f.q, b = (f.h - ht) / hs, c = (f.volume - Vt) / Vt;
+      return std::sqrt(a * a + b * b + c * c);
     };
     double r = norm(fs);
     for (int it = 0; it < max_it; ++it) {
       if (r <= 1e-12) return true;
-      const double det = fs.det();
-      if (!(std::abs(det) > 0)) return false;
-      const double eh = ht - fs.h, ev = Vt - fs.volume;
-      const double dpsi = (fs.V_H * eh - fs.h_H * ev) / det;
-      const double dH = (-fs.V_psi * eh + fs.h_psi * ev) / det;
+      double d[3];
+      if (!detail::solve3(fs.J, {-fs.q, ht - fs.h, Vt - fs.volume}, d)) return false;
       double lam = 1;
-      const double Hs = pressure_scale(psi, H);
-      if (std::abs(dpsi) > 0.3 * psi) lam = 0.3 * psi / std::abs(dpsi);
-      if (psi + lam * dpsi > psi_max) lam = std::max(0.5 * (psi_max - psi) / dpsi, 0.0);
-      if (lam * std::abs(dH) > 0.5 * Hs) lam = 0.5 * Hs / std::abs(dH);
+      const double Hs = pressure_scale(x.psi, x.H);
+      if (std::abs(d[1]) > 0.3 * x.psi) lam = 0.3 * x.psi / std::abs(d[1]);
+      if (x.psi + lam * d[1] > psi_max) lam = std::max(0.5 * (psi_max - x.psi) / d[1], 0.0);
+      if (lam * std::abs(d[2]) > 0.5 * Hs) lam = 0.5 * Hs / std::abs(d[2]);
+      if (lam * std::abs(d[0]) > 0.5 * x.s) lam = 0.5 * x.s / std::abs(d[0]);
       if (!(lam > 0)) return false;
       bool moved = false;
-      for (int k = 0; k < 12; ++k, lam *= 0.5) {
-        const double pn = psi + lam * dpsi, Hn = H + lam * dH;
-        detail::free_shot fn = shoot(pn, Hn);
+      for (int k = 0; k < 10; ++k, lam *= 0.5) {
+        const detail::bridge_point xn{x.s + lam * d[0], x.psi + lam * d[1], x.H + lam * d[2]};
+        detail::arc_shot fn = shoot_arc(xn);
         if (!acceptable(fn)) continue;
         const double rn = norm(fn);
         if (rn < r || rn <= 1e-12) {
-          psi = pn;
-          H = Hn;
+          x = xn;
           fs = fn;
           r = rn;
+          nodes_.swap(trial_);
           moved = true;
           break;
         }
       }
-      if (!moved) {
-        if (r <= 1e-10) {  // at the noise level of the integration: take the last good point
-          fs = shoot(psi, H);
-          return acceptable(fs);
-        }
-        return false;
-      }
-      if (std::abs(lam * dpsi) <= 1e-13 * psi && std::abs(lam * dH) <= 1e-13 * Hs && r <= 1e-10) return true;
+      if (!moved) return r <= 1e-10;  // at the noise level of the integration: keep x
+      if (r <= 1e-10 && std::abs(lam * d[1]) <= 1e-13 * x.psi && std::abs(lam * d[2]) <= 1e-13 * Hs) return true;
     }
     return false;
   }
 
-  /// A point of the stable branch at fixed volume (the gap, psi1, H and the Jacobian
-  /// determinant, which is < 0 on the stable branch and vanishes at rupture).
-  struct branch_point {
-    double h, psi, H, det;
-    double dpsi_dh, dH_dh;  ///< tangent of the branch at fixed volume
-  };
-  static branch_point make_point(double psi, double H, const detail::free_shot& f) {
-    const double d = f.det();
-    return {f.h, psi, H, d, f.V_H / d, -f.V_psi / d};
+  /// Whether the converged profile (nodes_) stays outside solid 2 up to its contact line (a
+  /// root of (q, h, V) whose meridian crossed solid 2 earlier is not a bridge).
+  bool outside_solid2(double h) const noexcept {
+    for (std::size_t k = 0; k + 1 < nodes_.size(); ++k) {
+      const profile_point& n = nodes_[k];
+      const double tol = 1e-9 * n.r + 1e-12;
+      if (p_.wall ? (n.z > h + tol) : (std::hypot(n.r, n.z - h - rho_) - rho_ < -tol)) return false;
+    }
+    return true;
   }
 
-  /// First stable point at the gap ht from the geometric/toroidal guess (direct Newton).
-  bool direct(double ht, double Vt, double& psi, double& H, detail::free_shot& fs) {
+  /// A stable bridge at (ht, Vt) by Newton from x: converged, on the stable side of the fold
+  /// (det d(q, h, V)/d(s, psi1, H) > 0) and outside solid 2.
+  bool stable_root(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, int max_it = 40) {
     h_ = ht;
-    psi = psi_guess(Vt);
-    H = pressure_guess(psi);
-    return newton_hv(ht, Vt, psi, H, fs) && fs.det() < 0;
+    const bool conv = newton3(ht, Vt, x, fs, max_it);
+#ifdef CAPILLARY_MENISCUS_DEBUG
+    std::fprintf(stderr, "stable_root h %g: conv %d det %g outside %d (s %g psi %g H %g)\n", ht, conv, fs.det(),
+                 conv ? int(outside_solid2(ht)) : -1, x.s, x.psi, x.H);
+#endif
+    return conv && fs.det() > 0 && outside_solid2(ht);
   }
 
-  /// Follow the stable branch at fixed volume Vt from `from` to the gap ht, by Newton with
-  /// the tangent predictor and an adaptive step in h. On success `to` is the point at ht and
-  /// fs its shot; false if the branch cannot be followed (e.g. beyond the fold).
-  bool follow(const branch_point& from, double ht, double Vt, branch_point& to, detail::free_shot& fs) {
-    branch_point cur = from;
-    double dh = ht - cur.h;
-    for (int k = 0; k < 200; ++k) {
-      const double hn = (std::abs(ht - cur.h) <= std::abs(dh)) ? ht : cur.h + dh;
-      double psi = cur.psi + cur.dpsi_dh * (hn - cur.h), H = cur.H + cur.dH_dh * (hn - cur.h);
-      h_ = hn;
-      if (psi > 0 && psi < psi_max && newton_hv(hn, Vt, psi, H, fs, 12) && fs.det() < 0) {
-        cur = make_point(psi, H, fs);
-        cur.h = hn;
-        if (hn == ht) {
-          to = cur;
-          return true;
-        }
-        dh *= 1.5;
-      } else {
-        dh *= 0.3;
-        if (std::abs(dh) < 1e-9 * std::max(std::abs(ht), std::cbrt(Vt))) return false;
+  /// Direct solve from the geometric guess of psi1 and the toroidal estimate of H.
+  bool direct(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs) {
+    h_ = ht;
+    const double psi = psi_guess(Vt);
+    if (!start_point(psi, pressure_guess(psi), x)) return false;
+    return stable_root(ht, Vt, x, fs);
+  }
+
+  /// A point of the fixed-volume curve {q = 0, V = Vt} in the scaled space
+  /// (s / s0, psi1 / psi0, H / Hs0), with its unit tangent and g = dh/dsigma along it.
+  struct curve_point {
+    detail::bridge_point x;
+    double t[3] = {0, 0, 0};
+    double g = 0;
+    double d = 0;             ///< det d(q, h, V)/d(s, psi1, H), normalised by the row norms
+    detail::arc_shot fs;
+  };
+  struct curve_scale {
+    double k[3];  // s0, psi0, Hs0
+  };
+  /// Corrector: minimum-norm Newton on (q, V - Vt) from the predictor x; tangent oriented
+  /// along t_prev.
+  bool curve_eval(double Vt, const curve_scale& sc, detail::bridge_point x, const double* t_prev,
+                  curve_point& c) {
+    for (int it = 0; it < 10; ++it) {
+      const detail::arc_shot f = integrate_arc(x.psi, x.H, x.s, nullptr);
+      if (!acceptable(f)) return false;
+      double a[3], b[3];  // scaled gradients of q and V
+      for (int j = 0; j < 3; ++j) {
+        a[j] = f.J[0][j] * sc.k[j];
+        b[j] = f.J[2][j] * sc.k[j] / Vt;
       }
-    }
-    return false;
-  }
-
-  /// Fold (rupture) at volume Vt: Newton on (psi1, H) for V = Vt and det d(h, V)/d(psi1, H) = 0,
-  /// the gradient of det by one-sided differences (three integrations per iteration).
-  bool fold_newton(double Vt, double& psi, double& H, detail::free_shot& fs) {
-    for (int it = 0; it < 30; ++it) {
-      fs = integrate_free(psi, H);
-      if (!acceptable(fs)) return false;
-      const double Hs = pressure_scale(psi, H);
-      const double ep = 1e-6 * psi, eH = 1e-6 * Hs;
-      const detail::free_shot a = integrate_free(psi + ep, H), b = integrate_free(psi, H + eH);
-      if (!a.ok || !b.ok) return false;
-      const double d0 = fs.det();
-      const double gp = (a.det() - d0) / ep, gH = (b.det() - d0) / eH;
-      const double J = fs.V_psi * gH - fs.V_H * gp;
-      if (!(std::abs(J) > 0)) return false;
-      const double ev = Vt - fs.volume, ed = -d0;
-      double dpsi = (gH * ev - fs.V_H * ed) / J;
-      double dH = (-gp * ev + fs.V_psi * ed) / J;
-      double lam = 1;
-      if (std::abs(dpsi) > 0.2 * psi) lam = 0.2 * psi / std::abs(dpsi);
-      if (lam * std::abs(dH) > 0.3 * Hs) lam = 0.3 * Hs / std::abs(dH);
-      if (psi + lam * dpsi > psi_max) return false;
-      if (lam == 1 && std::abs(dpsi) <= 1e-10 * psi && std::abs(dH) <= 1e-10 * Hs &&
-          std::abs(ev) <= 1e-10 * Vt)
+      const double ev = (f.volume - Vt) / Vt;
+      if ((std::abs(f.q) <= 1e-13 && std::abs(ev) <= 1e-13) || it == 9) {
+        if (std::abs(f.q) > 1e-9 || std::abs(ev) > 1e-9) return false;
+        double t[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+        const double n = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+        if (!(n > 0)) return false;
+        const double sg = (t[0] * t_prev[0] + t[1] * t_prev[1] + t[2] * t_prev[2]) < 0 ? -1.0 : 1.0;
+        c.g = 0;
+        for (int j = 0; j < 3; ++j) {
+          c.t[j] = sg * t[j] / n;
+          c.g += f.J[1][j] * sc.k[j] * c.t[j];
+        }
+        c.x = x;
+        c.fs = f;
+        double rn[3] = {0, 0, 0};
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) rn[i] += (f.J[i][j] * sc.k[j]) * (f.J[i][j] * sc.k[j]);
+        c.d = f.det() * sc.k[0] * sc.k[1] * sc.k[2] / std::sqrt(rn[0] * rn[1] * rn[2]);
         return true;
-      psi += lam * dpsi;
-      H += lam * dH;
+      }
+      // minimum-norm step: d = -[a b] (G^-1) (q, ev), G the Gram matrix
+      const double aa = a[0] * a[0] + a[1] * a[1] + a[2] * a[2], bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+      const double ab = a[0] * b[0] + a[1] * b[1] + a[2] * b[2], G = aa * bb - ab * ab;
+      if (!(G > 0)) return false;
+      const double la = (bb * f.q - ab * ev) / G, lb = (aa * ev - ab * f.q) / G;
+      x.s -= (la * a[0] + lb * b[0]) * sc.k[0];
+      x.psi -= (la * a[1] + lb * b[1]) * sc.k[1];
+      x.H -= (la * a[2] + lb * b[2]) * sc.k[2];
+      if (!(x.psi > 0 && x.psi < psi_max && x.s > 0)) return false;
     }
     return false;
   }
 
   /// Rupture distance at volume V: the gap of the fold of the fixed-volume family, where the
-  /// stable branch ends (h maximal along the curve V(psi1, H) = V; there the Jacobian
-  /// determinant d(h, V)/d(psi1, H) vanishes). The curve is followed by pseudo-arclength
-  /// continuation in the scaled plane (psi1/psi1_0, H/H_0) from a stable point at half of
-  /// Lian's estimate (or at contact): tangent predictor, then a Newton corrector on V along
-  /// grad V (one integration per iteration). g = dh/dsigma = grad h . t (analytic, from the
-  /// free shot) is positive on the stable branch; its sign change brackets the fold, which
-  /// is then located by Illinois regula falsi on g. The stable points visited are returned in
-  /// `path` (increasing h).
-  struct curve_point {
-    double psi = 0, H = 0;
-    double g = 0;             ///< dh/dsigma along the curve (unit scaled tangent)
-    double tu = 0, tw = 0;    ///< unit tangent in the scaled plane
-    detail::free_shot fs;
-  };
-  bool curve_eval(double V, double psi0, double Hs0, double psi, double H, double tu_prev, double tw_prev,
-                  curve_point& c) {
-    for (int it = 0; it < 10; ++it) {
-      detail::free_shot f = integrate_free(psi, H);
-      if (!acceptable(f)) return false;
-      const double a = f.V_psi * psi0, b = f.V_H * Hs0, n2 = a * a + b * b;
-      if (!(n2 > 0)) return false;
-      const double e = f.volume - V;
-      if (std::abs(e) <= 1e-13 * V || it == 9) {
-        if (std::abs(e) > 1e-9 * V) return false;
-        const double n = std::sqrt(n2);
-        double tu = b / n, tw = -a / n;
-        if (tu * tu_prev + tw * tw_prev < 0) {
-          tu = -tu;
-          tw = -tw;
-        }
-        c.psi = psi;
-        c.H = H;
-        c.tu = tu;
-        c.tw = tw;
-        c.g = f.h_psi * psi0 * tu + f.h_H * Hs0 * tw;
-        c.fs = f;
-        return true;
-      }
-      psi -= e * a / n2 * psi0;
-      H -= e * b / n2 * Hs0;
-      if (!(psi > 0 && psi < psi_max)) return false;
-    }
-    return false;
-  }
-
-  status rupture(double V, double& h_out, std::string& msg, std::vector<branch_point>* path = nullptr) {
-    detail::free_shot fs;
-    double psi = 0, H = 0;
+  /// stable branch ends (h maximal along the curve {q = 0, V(s, psi1, H) = V}; there the
+  /// determinant of d(q, h, V)/d(s, psi1, H) vanishes). The curve is followed by
+  /// pseudo-arclength continuation (tangent predictor, minimum-norm Newton corrector, one
+  /// integration per iteration) from a stable bridge at half of Lian's estimate (or at
+  /// contact). g = dh/dsigma (analytic) is positive on the stable branch; its sign change
+  /// brackets the fold, which is then located by Illinois regula falsi on g. The stable
+  /// points visited (increasing h) are returned in `path`.
+  status rupture(double V, double& h_out, std::string& msg, std::vector<curve_point>* path = nullptr) {
+    detail::arc_shot fs;
+    detail::bridge_point x;
     const double h_lian = (1 + 0.25 * (p_.theta1 + p_.theta2)) * std::cbrt(V);
-    bool ok = direct(0.5 * h_lian, V, psi, H, fs);
-    if (!ok) ok = direct(0.0, V, psi, H, fs);
+    bool ok = direct(0.5 * h_lian, V, x, fs);
+    if (!ok) ok = direct(0.0, V, x, fs);
     if (!ok) {
       msg = "no stable bridge of this volume found at contact or at half of Lian's rupture estimate";
       return status::no_convergence;
     }
-    std::vector<branch_point> pts;
-    pts.push_back(make_point(psi, H, fs));
-    const double psi0 = psi, Hs0 = pressure_scale(psi, H);
-    curve_point cur;
+    const curve_scale sc{{x.s, x.psi, pressure_scale(x.psi, x.H)}};
+    curve_point lo;
     {
-      const double a = fs.V_psi * psi0, b = fs.V_H * Hs0, n = std::hypot(a, b);
-      double tu = b / n, tw = -a / n;
-      if (fs.h_psi * psi0 * tu + fs.h_H * Hs0 * tw < 0) {
-        tu = -tu;
-        tw = -tw;
-      }
-      if (!curve_eval(V, psi0, Hs0, psi, H, tu, tw, cur)) {
+      const double up[3] = {0, 0, 0};
+      if (!curve_eval(V, sc, x, up, lo)) {
         msg = "could not start the continuation";
         return status::no_convergence;
       }
+      if (lo.g < 0) {
+        for (double& v : lo.t) v = -v;
+        lo.g = -lo.g;
+      }
     }
-    // step: initially aim at Lian's estimate (with a margin)
-    double ds = std::max(0.3 * (h_lian - cur.fs.h) / cur.g, 1e-3);
-    curve_point lo = cur, hi{};
+    std::vector<curve_point> pts{lo};
+    double ds = std::max(0.3 * (h_lian - lo.fs.h) / lo.g, 1e-3);
+    curve_point hi;
+    double s_hi = 0;
     bool bracketed = false;
     for (int k = 0; k < 200 && !bracketed; ++k) {
-      const double du = ds * lo.tu, dw = ds * lo.tw;
+      const detail::bridge_point pred{lo.x.s + ds * lo.t[0] * sc.k[0], lo.x.psi + ds * lo.t[1] * sc.k[1],
+                                      lo.x.H + ds * lo.t[2] * sc.k[2]};
       curve_point nx;
-      bool eok = curve_eval(V, psi0, Hs0, lo.psi + du * psi0, lo.H + dw * Hs0, lo.tu, lo.tw, nx);
+      bool eok = curve_eval(V, sc, pred, lo.t, nx);
       if (eok) {  // the corrector must stay near the predictor and the tangent turn little
-        const double cu = (nx.psi - lo.psi) / psi0 - du, cw = (nx.H - lo.H) / Hs0 - dw;
-        eok = std::hypot(cu, cw) <= 0.3 * ds && nx.tu * lo.tu + nx.tw * lo.tw > 0.9;
+        const double c0 = (nx.x.s - pred.s) / sc.k[0], c1 = (nx.x.psi - pred.psi) / sc.k[1],
+                     c2 = (nx.x.H - pred.H) / sc.k[2];
+        eok = std::sqrt(c0 * c0 + c1 * c1 + c2 * c2) <= 0.1 * ds &&
+              nx.t[0] * lo.t[0] + nx.t[1] * lo.t[1] + nx.t[2] * lo.t[2] > 0.95;
+        // h along the step must follow the trapezoidal rule of g (no fold pair jumped over)
+        const double dh_trap = 0.5 * (lo.g + nx.g) * ds;
+        eok = eok && std::abs(nx.fs.h - lo.fs.h - dh_trap) <= 0.05 * std::abs(lo.g * ds) + 1e-12 * h_lian;
       }
 #ifdef CAPILLARY_MENISCUS_DEBUG
-      std::fprintf(stderr, "rupture: ds %g from psi %g H %g h %g g %g: ok %d psi %g H %g h %g g %g V %g\n", ds, lo.psi, lo.H,
-                   lo.fs.h, lo.g, eok, nx.psi, nx.H, nx.fs.h, nx.g, nx.fs.volume);
+      std::fprintf(stderr, "rupture: ds %g from s %g psi %g H %g h %g g %g: ok %d -> h %g g %g\n", ds, lo.x.s, lo.x.psi,
+                   lo.x.H, lo.fs.h, lo.g, eok, nx.fs.h, nx.g);
 #endif
-      if (eok) {
-        if (nx.g <= 0) {
-          hi = nx;
-          hi_ds_ = ds;
-          bracketed = true;
-        } else {
-          lo = nx;
-          pts.push_back(make_point(nx.psi, nx.H, nx.fs));
-          // secant estimate of the fold along the curve; stay inside it
-          ds = std::min(2 * ds, std::max(ds, 1.5 * ds * nx.g / std::max(cur.g - nx.g, 1e-300)));
-          cur = nx;
-        }
-      } else {
+      if (!eok) {
         ds *= 0.3;
         if (ds < 1e-9) break;
+        continue;
+      }
+      if (nx.d <= 0 || nx.g <= 0) {  // past the fold (g < 0) or a branch point (det < 0, g > 0)
+        hi = nx;
+        s_hi = ds;
+        bracketed = true;
+      } else {
+        // secant estimate of the distance to the fold; do not step more than twice as far
+        const double est = ds * nx.g / std::max(lo.g - nx.g, 1e-300);
+        lo = nx;
+        pts.push_back(nx);
+        ds = std::min(2 * ds, std::max(ds, 1.5 * est));
       }
     }
+    if (path) *path = pts;
     if (!bracketed) {
-      if (path) *path = pts;
       msg = "could not follow the bridge family to its fold";
       return status::no_convergence;
     }
-    // Illinois on g(sigma) in [0, hi_ds_] measured from lo along lo's tangent.
-    double sa = 0, ga = lo.g, sb = hi_ds_, gb = hi.g;
-    curve_point best = lo.fs.h > hi.fs.h ? lo : hi;
+    // Illinois on the normalised det(sigma), sigma in [0, s_hi] from lo along lo's tangent
+    // (the corrector brings each predictor back to the curve). At a fold det ~ g ~ sigma and
+    // h is stationary; at a symmetry-breaking branch point det changes sign while h still
+    // grows, so sigma is refined to 1e-9 of the step.
+    double sa = 0, ga = lo.d, sb = s_hi, gb = hi.d;
+    double h_a = lo.fs.h;
     int side = 0;
-    for (int k = 0; k < 60; ++k) {
+    for (int k = 0; k < 100 && sb - sa > 1e-9 * s_hi; ++k) {
       const double sm = (sa * gb - sb * ga) / (gb - ga);
+      const detail::bridge_point pred{lo.x.s + sm * lo.t[0] * sc.k[0], lo.x.psi + sm * lo.t[1] * sc.k[1],
+                                      lo.x.H + sm * lo.t[2] * sc.k[2]};
       curve_point c;
-      if (!curve_eval(V, psi0, Hs0, lo.psi + sm * lo.tu * psi0, lo.H + sm * lo.tw * Hs0, lo.tu, lo.tw, c)) break;
+      if (!curve_eval(V, sc, pred, lo.t, c)) break;
 #ifdef CAPILLARY_MENISCUS_DEBUG
-      std::fprintf(stderr, "rupture: illinois s %g: h %.12g g %g\n", sm, c.fs.h, c.g);
+      std::fprintf(stderr, "rupture: illinois sigma %.15g: h %.14g g %g det %g\n", sm, c.fs.h, c.g, c.d);
 #endif
-      if (c.fs.h > best.fs.h) best = c;
-      if (c.g > 0) {
+      if (c.d > 0) {
         sa = sm;
-        ga = c.g;
+        ga = c.d;
+        h_a = c.fs.h;
         if (side == -1) gb *= 0.5;
         side = -1;
       } else {
         sb = sm;
-        gb = c.g;
+        gb = c.d;
         if (side == 1) ga *= 0.5;
         side = 1;
       }
-      if (sb - sa <= 1e-7 * hi_ds_ || c.g == 0) break;
+      if (std::abs(c.d) < 1e-15) break;
     }
-    if (path) *path = pts;
-    h_out = best.fs.h;
+    h_out = h_a;
     return status::success;
+  }
+
+  /// The stable bridge at gap ht: direct Newton from the geometric guess; if that fails or
+  /// lands on the unstable branch, the rupture continuation (which visits the stable branch
+  /// from half of Lian's estimate to the fold) decides no_solution (ht > h_r) or gives the
+  /// nearest stable point below ht, from which the branch is followed in h.
+  status solve_bridge(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, std::string& msg) {
+    if (direct(ht, Vt, x, fs)) return status::success;
+#ifdef CAPILLARY_MENISCUS_DEBUG
+    std::fprintf(stderr, "solve: direct Newton failed at h %g V %g: via the rupture path\n", ht, Vt);
+#endif
+    double hr = NAN;
+    std::vector<curve_point> path;
+    const status rs = rupture(Vt, hr, msg, &path);
+    h_ = ht;
+    if (rs == status::success && ht > hr) {
+      msg = "gap beyond rupture (no bridge of this volume; rupture distance " + std::to_string(hr) + ")";
+      return status::no_solution;
+    }
+    if (path.empty()) {
+      if (msg.empty()) msg = "no stable bridge found";
+      return status::no_convergence;
+    }
+    // nearest visited point at or below ht (the path increases in h), else the first one
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < path.size(); ++i)
+      if (path[i].fs.h <= ht) k = i;
+    if (follow(path[k], ht, Vt, x, fs)) {
+      msg.clear();
+      return status::success;
+    }
+    msg = "could not follow the stable branch to this gap";
+    return status::no_convergence;
+  }
+
+  /// Follow the stable branch at fixed volume from the curve point c to the gap ht (Newton in
+  /// (s, psi1, H) with the tangent predictor dx/dh, adaptive step in h).
+  bool follow(const curve_point& c, double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs) {
+    detail::bridge_point cur = c.x;
+    double h = c.fs.h;
+    double J[3][3];
+    std::copy(&c.fs.J[0][0], &c.fs.J[0][0] + 9, &J[0][0]);
+    double dh = ht - h;
+    for (int k = 0; k < 100; ++k) {
+      const double hn = std::abs(ht - h) <= std::abs(dh) ? ht : h + dh;
+      double d[3];  // tangent dx/dh at fixed q and V
+      if (!detail::solve3(J, {0.0, 1.0, 0.0}, d)) return false;
+      detail::bridge_point xn{cur.s + d[0] * (hn - h), cur.psi + d[1] * (hn - h), cur.H + d[2] * (hn - h)};
+      if (xn.psi > 0 && xn.psi < psi_max && xn.s > 0 && stable_root(hn, Vt, xn, fs, 15)) {
+        cur = xn;
+        h = hn;
+        std::copy(&fs.J[0][0], &fs.J[0][0] + 9, &J[0][0]);
+        if (hn == ht) {
+          x = cur;
+          return true;
+        }
+        dh *= 2;
+      } else {
+        dh *= 0.25;
+        if (std::abs(dh) < 1e-10 * std::cbrt(Vt)) return false;
+      }
+    }
+    return false;
+  }
+
+  /// Outputs from the converged root x (profile nodes in nodes_).
+  void finish_arc(const detail::bridge_point& x, const detail::arc_shot& fs, solution& out) {
+    rhs_.H = x.H;
+    detail::shot sh;
+    sh.psi2 = fs.psi2;
+    sh.s = fs.s;
+    sh.y = fs.y;
+    out.profile = nodes_;
+    fill(x.psi, x.H, sh, out);
+    if (opt_.cross_check) out.volume_quadrature = quadrature_volume(p_, out);
+    if (opt_.profile_samples > 1) resample(out);
+    if (!opt_.keep_profile) out.profile.clear();
   }
 
   /// Fallback (slow: seconds) when the continuation fails. Rupture distance: the largest gap
@@ -1505,8 +1698,7 @@ class young_laplace_solver {
   problem p_{};
   double h_ = 0, rho_ = 1;
   bool in_rupture_ = false;
-  double hi_ds_ = 0;
-  std::vector<profile_point> nodes_;  // profile of the last free shot
+  std::vector<profile_point> nodes_, trial_;  // profile of the accepted / trial shot
   double s_max_free_ = 10;  // arc-length bound of a free shot (set per problem)
   double branch_ = 1;  // +1: pressure root with dres/dH > 0 (branch A), -1: branch B
   double H_warm_ = NAN, last_psi_ = NAN, last_H_ = NAN, last_dV_ = NAN, last_dH_ = NAN;
