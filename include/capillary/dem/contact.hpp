@@ -70,41 +70,70 @@ struct contact_result {
   bool rr_slip; ///< rolling moment at its limit
 };
 
-/// One touching contact. kn from the deformability method (caller), mc the contact mass,
-/// rbar the rolling radius (R1 R2/(R1+R2), wall: R1). Updates h.fs and h.mr.
+/// The constants of one contact that depend only on the two bodies, not on the overlap:
+/// computed once per list pair (system::build_list) instead of once per contact and step.
+/// Each is the same expression, in the same evaluation order, as the per-step code had, so
+/// caching them changes no bit.
 template <class S>
-CAPILLARY_DEM_INLINE contact_result<S> rrlinear(const contact_coeffs<S>& c, S kn, S mc, S rbar, const v3<S>& n, S delta,
-                                  const v3<S>& vc, const v3<S>& dw, contact_history<S>& h) noexcept {
+struct contact_pair_coeffs {
+  S kn;        ///< normal stiffness (deformability method, caller)
+  S ks_dt;     ///< ks dt, ks = kn / kappa*
+  S c_n;       ///< normal dashpot 2 beta_n sqrt(m_c kn)
+  S c_s;       ///< shear dashpot 2 beta_s sqrt(m_c ks) = 2 beta_s sqrt(1/kappa*) sqrt(m_c kn)
+  S kr_dt;     ///< kr dt, kr = kr_factor ks Rbar^2
+  S mur_rbar;  ///< mu_r Rbar (rolling limit per unit Fn_l)
+};
+
+/// The body-pair constants for stiffness kn, contact mass mc and rolling radius rbar.
+template <class S>
+CAPILLARY_DEM_INLINE contact_pair_coeffs<S> make_pair_coeffs(const contact_coeffs<S>& c, S kn, S mc, S rbar) noexcept {
   const S ks = kn * c.inv_kratio;
-  // normal: linear spring, compression only (absolute update, lin_mode 0)
-  const S fn_l = kn * delta;
-  const S vn = dot(vc, n);
-  const S sq = std::sqrt(mc * kn);
   // dashpots by critical-damping ratio: c_n = 2 beta_n sqrt(m_c kn), c_s = 2 beta_s sqrt(m_c ks)
-  S fn = fn_l - c.two_beta_n * sq * vn;
+  const S sq = std::sqrt(mc * kn);
+  // rolling resistance: kr = ks Rbar^2 (times rr_kr_factor)
+  const S kr = c.kr_factor * ks * rbar * rbar;
+  return {kn, ks * c.dt, c.two_beta_n * sq, c.two_beta_s * c.sqrt_inv_kratio * sq, kr * c.dt, c.mu_r * rbar};
+}
+
+/// One touching contact with the precomputed body-pair constants pc. Updates h.fs and h.mr.
+template <class S>
+CAPILLARY_DEM_INLINE contact_result<S> rrlinear(const contact_coeffs<S>& c, const contact_pair_coeffs<S>& pc, const v3<S>& n,
+                                                S delta, const v3<S>& vc, const v3<S>& dw,
+                                                contact_history<S>& h) noexcept {
+  // normal: linear spring, compression only (absolute update, lin_mode 0), plus dashpot
+  const S fn_l = pc.kn * delta;
+  const S vn = dot(vc, n);
+  S fn = fn_l - pc.c_n * vn;
   if (c.no_tension && fn < S(0)) fn = S(0);
   // shear: incremental spring with history, Coulomb limit mu Fn_l
   const v3<S> vt = vc - vn * n;
   rotate_into_plane(h.fs, n);
-  v3<S> fs = h.fs - (ks * c.dt) * vt;
+  v3<S> fs = h.fs - pc.ks_dt * vt;
   const S fs_max = c.mu * fn_l;
   const S fs2 = norm2(fs);
   const bool slip = fs2 > fs_max * fs_max;
   if (slip) fs = (fs_max / std::sqrt(fs2)) * fs;
   h.fs = fs;
-  const S cs = (slip && c.slip_cut) ? S(0) : c.two_beta_s * c.sqrt_inv_kratio * sq;
+  const S cs = (slip && c.slip_cut) ? S(0) : pc.c_s;
   const v3<S> st = fs - cs * vt;
-  // rolling resistance: kr = ks Rbar^2, bend part of the relative rotation only, limit mu_r Rbar Fn_l
-  const S kr = c.kr_factor * ks * rbar * rbar;
+  // rolling resistance: bend part of the relative rotation only, limit mu_r Rbar Fn_l
   const v3<S> dwt = dw - dot(dw, n) * n;
   rotate_into_plane(h.mr, n);
-  v3<S> mr = h.mr - (kr * c.dt) * dwt;
-  const S mr_max = c.mu_r * rbar * fn_l;
+  v3<S> mr = h.mr - pc.kr_dt * dwt;
+  const S mr_max = pc.mur_rbar * fn_l;
   const S mr2 = norm2(mr);
   const bool rr_slip = mr2 > mr_max * mr_max;
   if (rr_slip) mr = (mr_max / std::sqrt(mr2)) * mr;
   h.mr = mr;
   return {fn * n + st, cross(n, st), slip, rr_slip};
+}
+
+/// One touching contact. kn from the deformability method (caller), mc the contact mass,
+/// rbar the rolling radius (R1 R2/(R1+R2), wall: R1). Updates h.fs and h.mr.
+template <class S>
+CAPILLARY_DEM_INLINE contact_result<S> rrlinear(const contact_coeffs<S>& c, S kn, S mc, S rbar, const v3<S>& n, S delta,
+                                  const v3<S>& vc, const v3<S>& dw, contact_history<S>& h) noexcept {
+  return rrlinear(c, make_pair_coeffs(c, kn, mc, rbar), n, delta, vc, dw, h);
 }
 
 }  // namespace capillary::dem

@@ -71,12 +71,19 @@ inline int max_threads() noexcept {
 }
 
 /// State of one pair (or one particle-wall couple): contact history and liquid bridge.
+/// The bridge (a capillary::bridge: volume and presence) is stored unpacked so that the
+/// record is 64 bytes for double (one cache line: the force loop streams one per list pair).
 template <class S>
 struct pair_state {
-  contact_history<S> c;      ///< shear spring and rolling moment (zero when apart)
-  bridge<raw<S>> b;          ///< liquid bridge (volume, present)
-  unsigned char touching = 0;  ///< surfaces overlap at the last force evaluation
-  unsigned char slip = 0;      ///< bit 0: shear slip, bit 1: rolling slip
+  contact_history<S> c;          ///< shear spring and rolling moment (zero when apart)
+  S volume = S(0);               ///< liquid bridge volume [m^3] (kept after a rupture, as bridge<>)
+  unsigned char bridged = 0;     ///< a liquid bridge exists
+  unsigned char touching = 0;    ///< surfaces overlap at the last force evaluation
+  unsigned char slip = 0;        ///< bit 0: shear slip, bit 1: rolling slip
+
+  /// The liquid bridge as a capillary::bridge.
+  bridge<raw<S>> b() const noexcept { return bridge<raw<S>>(volume, bridged != 0); }
+  void set_bridge(const bridge<raw<S>>& x) noexcept { volume = x.volume(); bridged = x.exists() ? 1 : 0; }
 };
 
 /// The DEM system. `S`: float type; `Law`: a capillary force law of the library;
@@ -171,6 +178,7 @@ class system {
     nl_begin_.swap(nb); nl_j_.swap(nj); hist_.swap(nh);
     build_incoming();
     out_.resize(nl_j_.size());
+    pc_valid_ = false;
   }
 
   /// Replaces the contact parameters (validated).
@@ -247,6 +255,7 @@ class system {
     if (!prepared_) {
       validate_dt();
       coeffs_ = make_coeffs();
+      pc_valid_ = false;
       fluid_ = fluid<policy>{S(liquid_.surface_tension), S(liquid_.contact_angle)};
       for (std::size_t i = 0; i < size(); ++i)
         liq_[i] = wet() ? liquid_per_particle<policy>(r_[i], S(liquid_.w), solid_density(i), S(liquid_.rho_w)) : S(0);
@@ -319,23 +328,23 @@ class system {
   /// Touching particle-particle pairs at the last force evaluation.
   std::size_t contacts() const { return count_pairs([](const pair_state<S>& h) { return h.touching != 0; }); }
   /// Particle-particle liquid bridges.
-  std::size_t bridges() const { return count_pairs([](const pair_state<S>& h) { return h.b.exists(); }); }
+  std::size_t bridges() const { return count_pairs([](const pair_state<S>& h) { return h.bridged != 0; }); }
   /// Touching particle-wall couples (all walls).
   std::size_t wall_contacts() const { return count_walls([](const pair_state<S>& h) { return h.touching != 0; }); }
   /// Particle-wall liquid bridges (all walls).
-  std::size_t wall_bridges() const { return count_walls([](const pair_state<S>& h) { return h.b.exists(); }); }
+  std::size_t wall_bridges() const { return count_walls([](const pair_state<S>& h) { return h.bridged != 0; }); }
   /// Whether particle i touches / is bridged to wall k.
   bool wall_contact(std::size_t k, index i) const { return wall_hist_[k][i].touching != 0; }
-  bool wall_bridge(std::size_t k, index i) const { return wall_hist_[k][i].b.exists(); }
+  bool wall_bridge(std::size_t k, index i) const { return wall_hist_[k][i].bridged != 0; }
   /// Total liquid held in bridges (particle-particle and particle-wall) [m^3]. Not conserved
   /// under Eq. 5 (DEM_NOTES section 2): compare with total_liquid().
   double liquid_in_bridges() const {
     double v = 0;
     for (const auto& h : hist_)
-      if (h.b.exists()) v += double(h.b.volume());
+      if (h.bridged) v += double(h.volume);
     for (const auto& wh : wall_hist_)
       for (const auto& h : wh)
-        if (h.b.exists()) v += double(h.b.volume());
+        if (h.bridged) v += double(h.volume);
     return v;
   }
   /// Total liquid carried by the particles, sum V_i [m^3].
@@ -379,7 +388,11 @@ class system {
 
   /// Restores a state written by serialize() (replaces everything, parameters included).
   void deserialize(std::istream& is) {
-    if (get<std::uint64_t>(is) != magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
+    const std::uint64_t m0 = get<std::uint64_t>(is);
+    if (m0 == magic_v1)
+      throw std::runtime_error("capillary::dem: state blob of format 1 (before the 64-byte pair record); "
+                               "this build reads format 2 only");
+    if (m0 != magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
     if (get<std::uint32_t>(is) != sizeof(S)) throw std::runtime_error("capillary::dem: state blob has another scalar type");
     contact_ = get<contact_params>(is); liquid_ = get<liquid_params>(is); run_ = get<run_params>(is);
     law_ = get<Law>(is); rupture_ = get<Rupture>(is);
@@ -400,6 +413,7 @@ class system {
     build_incoming();
     validate_params();
     prepared_ = false;
+    pc_valid_ = false;
   }
 
  private:
@@ -407,7 +421,10 @@ class system {
   /// Systems smaller than this run their loops on one thread (a parallel region costs more
   /// than it saves; the result does not depend on it).
   static constexpr std::ptrdiff_t parallel_min = 256;
-  static constexpr std::uint64_t magic = 0x314d454450414331ull;  // "1CAPDEM1"
+  /// Format tag of the state blob, "2CAPDEM1" (format 2: 64-byte pair_state). Format 1
+  /// ("1CAPDEM1", pair_state with a capillary::bridge member) is recognised and refused.
+  static constexpr std::uint64_t magic = 0x314d454450414332ull;
+  static constexpr std::uint64_t magic_v1 = 0x314d454450414331ull;
 
   /// Result of a pair whose particles lie in different thread chunks (phase A -> phase B).
   struct pair_out {
@@ -580,6 +597,7 @@ class system {
     for (int d = 0; d < 3; ++d) x0_[d] = x_[d];
     build_incoming();
     out_.resize(nl_j_.size());
+    pc_valid_ = false;
     list_dirty_ = false;
     ++rebuilds_;
   }
@@ -622,13 +640,13 @@ class system {
   /// Depends only on the state at the start of the force evaluation, so it gives the same
   /// bits wherever and by whichever thread it is evaluated.
   CAPILLARY_DEM_INLINE pair_result pair_force(const contact_coeffs<S>& cc, bool liquid_on, index i, index j,
-                                pair_state<S>& h) noexcept {
+                                              pair_state<S>& h, const contact_pair_coeffs<S>& pc) noexcept {
     const S* xs = x_[0].data(); const S* ys = x_[1].data(); const S* zs = x_[2].data();
     const v3<S> d{xs[j] - xs[i], ys[j] - ys[i], zs[j] - zs[i]};
     const S d2 = norm2(d);
     const S ri = r_[i], rj = r_[j], rsum = ri + rj;
     const v3<S> zero{S(0), S(0), S(0)};
-    if (d2 > rsum * rsum && !h.b.exists()) {  // apart, no bridge: the common case
+    if (d2 > rsum * rsum && !h.bridged) {  // apart, no bridge: the common case
       if (h.touching) { h.c = contact_history<S>{}; h.touching = 0; h.slip = 0; }
       return {zero, zero, zero, 0};
     }
@@ -643,13 +661,7 @@ class system {
       const v3<S> vj{v_[0][j], v_[1][j], v_[2][j]}, wj{w_[0][j], w_[1][j], w_[2][j]};
       // vc = (v_j + w_j x (x_c - x_j)) - (v_i + w_i x (x_c - x_i)), x_c - x_i = a1 n, x_c - x_j = -a2 n
       const v3<S> vc = (vj - vi) - cross(a1 * wi + a2 * wj, nrm);
-      const S rmin = ri < rj ? ri : rj;
-      const S inv_rsum = S(1) / rsum;
-      // deformability method: kn = A E*/L, A = pi min(r)^2, L = r_i + r_j (DEM_NOTES 1.2)
-      const S kn = cc.emod_pi * rmin * rmin * inv_rsum;
-      const S mc = S(1) / (inv_m_[i] + inv_m_[j]);  // m_i m_j / (m_i + m_j)
-      const S rbar = ri * rj * inv_rsum;
-      const contact_result<S> c = rrlinear(cc, kn, mc, rbar, nrm, delta, vc, wj - wi, h.c);
+      const contact_result<S> c = rrlinear(cc, pc, nrm, delta, vc, wj - wi, h.c);
       res.f2 = c.f2;
       res.t1 = -(a1 * c.nxs) - h.c.mr;
       res.t2 = h.c.mr - a2 * c.nxs;
@@ -662,19 +674,45 @@ class system {
     }
     if (liquid_on) {
       const pair_geometry<policy> g = pair_geometry<policy>::spheres(ri, rj, gap);
-      h.b.set_volume(pair_volume(i, j));
+      bridge<policy> b = h.b();
+      b.set_volume(pair_volume(i, j));
       // touching (h <= 0): the bridge forms or holds whatever L_r >= 0 is, so the rupture
       // criterion (a cube root for Lian) is evaluated only for separated surfaces
-      h.b.update(gap, gap > S(0) ? rupture_.template distance<policy>(g, fluid_, h.b.volume()) : S(0));
-      if (h.b.exists()) {
-        const S fc = law_.template force<policy>(g, fluid_, h.b.volume());
+      b.update(gap, gap > S(0) ? rupture_.template distance<policy>(g, fluid_, b.volume()) : S(0));
+      h.set_bridge(b);
+      if (b.exists()) {
+        const S fc = law_.template force<policy>(g, fluid_, b.volume());
         res.f2 -= fc * nrm;  // attractive: pulls j towards i
         res.bridged = 1;
       }
-    } else if (h.b.exists()) {
-      h.b = bridge<policy>{};
+    } else if (h.bridged) {
+      h.set_bridge(bridge<policy>{});
     }
     return res;
+  }
+
+  /// The body-pair contact constants of list pair (i, j) (deformability kn = pi E* min(r)^2
+  /// / (r_i + r_j), DEM_NOTES 1.2; m_c = m_i m_j / (m_i + m_j); Rbar = r_i r_j / (r_i + r_j)).
+  contact_pair_coeffs<S> pair_coeffs(const contact_coeffs<S>& cc, index i, index j) const noexcept {
+    const S ri = r_[i], rj = r_[j], rsum = ri + rj;
+    const S rmin = ri < rj ? ri : rj;
+    const S inv_rsum = S(1) / rsum;
+    const S kn = cc.emod_pi * rmin * rmin * inv_rsum;
+    const S mc = S(1) / (inv_m_[i] + inv_m_[j]);  // m_i m_j / (m_i + m_j)
+    const S rbar = ri * rj * inv_rsum;
+    return make_pair_coeffs(cc, kn, mc, rbar);
+  }
+
+  /// Fills pc_ for the current list and coefficients (after a rebuild or a parameter change).
+  void build_pair_coeffs() {
+    const std::ptrdiff_t n = std::ptrdiff_t(size());
+    pc_.resize(nl_j_.size());
+    const contact_coeffs<S> cc = coeffs_;
+    CAPILLARY_DEM_PRAGMA(omp parallel for schedule(static) if (n >= parallel_min))
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+      for (index p = nl_begin_[std::size_t(i)]; p < nl_begin_[std::size_t(i) + 1]; ++p)
+        pc_[p] = pair_coeffs(cc, index(i), nl_j_[p]);
+    pc_valid_ = true;
   }
 
   /// Forces, torques and bridge counts; then (when `kick`) the second half kick.
@@ -694,7 +732,9 @@ class system {
     const bool liquid_on = wet();
     const index* begin = nl_begin_.data(); const index* js = nl_j_.data();
     const index* ib = in_begin_.data(); const index* ip = in_pair_.data();
+    if (!pc_valid_) build_pair_coeffs();
     pair_state<S>* hs = hist_.data();
+    const contact_pair_coeffs<S>* pcs = pc_.data();
     pair_out* out = out_.data();
     S* fx = f_[0].data(); S* fy = f_[1].data(); S* fz = f_[2].data();
     S* tx = t_[0].data(); S* ty = t_[1].data(); S* tz = t_[2].data();
@@ -726,7 +766,7 @@ class system {
       if (nt > 1) {
         for (index i = lo; i < hi; ++i)
           for (index p = begin[i + 1]; p > begin[i] && js[p - 1] >= hi; --p) {
-            const pair_result r = pair_force(cc, liquid_on, i, js[p - 1], hs[p - 1]);
+            const pair_result r = pair_force(cc, liquid_on, i, js[p - 1], hs[p - 1], pcs[p - 1]);
             out[p - 1] = pair_out{r.f2, r.t1, r.t2, r.bridged};
           }
         CAPILLARY_DEM_PRAGMA(omp barrier)
@@ -753,7 +793,7 @@ class system {
         for (index p = begin[i]; p < begin[i + 1]; ++p) {
           const index j = js[p];
           if (j < hi) {
-            const pair_result r = pair_force(cc, liquid_on, i, j, hs[p]);
+            const pair_result r = pair_force(cc, liquid_on, i, j, hs[p], pcs[p]);
             if (r.bridged | hs[p].touching) {
               F -= r.f2;
               T += r.t1;
@@ -800,24 +840,29 @@ class system {
   CAPILLARY_DEM_INLINE std::uint32_t wall_force(const contact_coeffs<S>& cc, const wall<S>& w, pair_state<S>& h, index i, bool liquid_on,
                            v3<S>& F, v3<S>& T) const noexcept {
     const S xi = x_[0][i], yi = x_[1][i], zi = x_[2][i], ri = r_[i];
-    S dist;      // centre to wall surface
-    v3<S> nrm;   // unit normal from the particle towards the wall
+    S dist;          // centre to wall surface
+    S rho = S(0);    // cylinder: distance of the centre from the axis
     bool in_range = w.active;
     if (w.kind == wall_kind::plane) {
       dist = (xi - w.px) * w.nx + (yi - w.py) * w.ny + (zi - w.pz) * w.nz;
-      nrm = v3<S>{-w.nx, -w.ny, -w.nz};
       in_range = in_range && dist > S(0);
     } else {
       const S dx = xi - w.px, dy = yi - w.py;
-      const S rho = std::sqrt(dx * dx + dy * dy);
+      rho = std::sqrt(dx * dx + dy * dy);
       dist = w.radius - rho;
-      nrm = rho > S(0) ? v3<S>{dx / rho, dy / rho, S(0)} : v3<S>{S(1), S(0), S(0)};
       in_range = in_range && zi >= w.z_bottom && zi <= w.z_top && dist > S(0);
     }
     const S gap = dist - ri;
-    if (!in_range || (gap > S(0) && !h.b.exists())) {
-      if (h.touching || h.b.exists()) h = pair_state<S>{};
+    if (!in_range || (gap > S(0) && !h.bridged)) {
+      if (h.touching || h.bridged) h = pair_state<S>{};
       return 0;
+    }
+    // unit normal from the particle towards the wall (the cylinder's divisions only for
+    // particles within reach)
+    v3<S> nrm{-w.nx, -w.ny, -w.nz};
+    if (w.kind != wall_kind::plane) {
+      const S dx = xi - w.px, dy = yi - w.py;
+      nrm = rho > S(0) ? v3<S>{dx / rho, dy / rho, S(0)} : v3<S>{S(1), S(0), S(0)};
     }
     if (gap < S(0)) {
       const S delta = -gap, a1 = ri - S(0.5) * delta;
@@ -837,14 +882,16 @@ class system {
       h.slip = 0;
     }
     if (!liquid_on) {
-      h.b = bridge<policy>{};
+      h.set_bridge(bridge<policy>{});
       return 0;
     }
     const pair_geometry<policy> g = pair_geometry<policy>::sphere_wall(ri, gap);
-    h.b.set_volume(wall_volume(i));
-    h.b.update(gap, gap > S(0) ? rupture_.template distance<policy>(g, fluid_, h.b.volume()) : S(0));
-    if (!h.b.exists()) return 0;
-    const S fc = law_.template force<policy>(g, fluid_, h.b.volume());
+    bridge<policy> b = h.b();
+    b.set_volume(wall_volume(i));
+    b.update(gap, gap > S(0) ? rupture_.template distance<policy>(g, fluid_, b.volume()) : S(0));
+    h.set_bridge(b);
+    if (!b.exists()) return 0;
+    const S fc = law_.template force<policy>(g, fluid_, b.volume());
     F += fc * nrm;  // attractive: towards the wall
     return 1;
   }
@@ -895,6 +942,7 @@ class system {
 
   std::vector<index> nl_begin_{0}, nl_j_;
   std::vector<pair_state<S>> hist_;
+  std::vector<contact_pair_coeffs<S>> pc_;  ///< per list pair, derived (not serialised)
   std::vector<index> in_begin_{0}, in_pair_;
   std::vector<pair_out> out_;
   // scratch of build_list()
@@ -904,7 +952,7 @@ class system {
 
   std::uint64_t steps_ = 0, rebuilds_ = 0;
   double time_ = 0;
-  bool list_dirty_ = true, forces_valid_ = false, prepared_ = false;
+  bool list_dirty_ = true, forces_valid_ = false, prepared_ = false, pc_valid_ = false;
 };
 
 }  // namespace capillary::dem
