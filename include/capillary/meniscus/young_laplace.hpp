@@ -260,27 +260,64 @@ class young_laplace_solver {
     if (st == status::success) {
       out.state = st;
       finish_arc(x, fs, out);
-    } else if (st == status::no_convergence) {  // last resort: the shooting solver
-#ifdef CAPILLARY_MENISCUS_DEBUG
-      std::fprintf(stderr, "solve: fallback to the shooting solver (%s)\n", out.message.c_str());
-#endif
-      begin(p);
-      std::string m2;
-      double psi = 0;
-      const status s2 = solve_psi(p.gap, p.volume, psi, m2);
-      if (s2 == status::success) {
-        out.message.clear();
-        out.state = s2;
-        finish(psi, out);
-      } else {
-        out.state = st;
-      }
     } else {
       out.state = st;
     }
     if (out.state == status::no_convergence && integrations_ > opt_.max_integrations)
       out.message = "integration budget (options.max_integrations) exhausted";
     out.integrations = integrations_;
+    return out;
+  }
+
+  /// Warm-started solve: `previous` is a successful solution for the same radii, angles and
+  /// volume at another gap (e.g. the neighbour in a gap sweep). The stable branch is followed
+  /// from it to p.gap (typically 3-6 integrations instead of 5-40); if that fails the call
+  /// falls back to solve(p). A previous solution that is not a success is ignored.
+  solution solve(const problem& p, const solution& previous) {
+    if (previous.state != status::success || !std::isfinite(previous.arc_length) || !std::isfinite(previous.gap))
+      return solve(p);
+    solution out;
+    out.message = check(p);
+    if (!out.message.empty()) return out;
+    begin(p);
+    detail::bridge_point x0{previous.arc_length, previous.psi1, previous.pressure}, x;
+    detail::arc_shot f0, fs;
+    if (stable_root(previous.gap, p.volume, x0, f0, 8) && follow(x0, f0, p.gap, p.volume, x, fs)) {
+      out.state = status::success;
+      finish_arc(x, fs, out);
+      out.integrations = integrations_;
+      return out;
+    }
+    const int spent = integrations_;
+    out = solve(p);
+    out.integrations += spent;
+    return out;
+  }
+
+  /// Solve at every gap of `gaps` (p.gap ignored; any order, results in the same order) along
+  /// the stable branch: ascending gaps, each warm-started from the previous success (see
+  /// solve(p, previous)); once a gap is beyond rupture (no_solution), so are all larger ones.
+  /// `integrations` of each result counts that gap's own work.
+  std::vector<solution> solve_sweep(const problem& p, const std::vector<double>& gaps) {
+    std::vector<std::size_t> order(gaps.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gaps[a] < gaps[b]; });
+    std::vector<solution> out(gaps.size());
+    solution prev;
+    std::string beyond;
+    for (std::size_t i : order) {
+      problem q = p;
+      q.gap = gaps[i];
+      if (!beyond.empty() && check(q).empty()) {
+        out[i].state = status::no_solution;
+        out[i].message = beyond;
+        continue;
+      }
+      solution s = solve(q, prev);
+      if (s.state == status::no_solution) beyond = s.message;
+      if (s.state == status::success) prev = s;
+      out[i] = std::move(s);
+    }
     return out;
   }
 
@@ -1225,7 +1262,8 @@ class young_laplace_solver {
   /// Damped Newton on (s, psi1, H) for q = 0, h = ht, V = Vt (analytic 3x3 Jacobian, one
   /// integration per iteration). On success x is the root and fs its shot (profile in nodes_).
   /// Does not check the branch.
-  bool newton3(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, int max_it = 40) {
+  bool newton3(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, int max_it = 40,
+               double tol = 1e-12, int max_halvings = 10) {
     const double hs = std::cbrt(Vt);
     fs = shoot_arc(x);
     if (!acceptable(fs)) return false;
@@ -1236,7 +1274,7 @@ class young_laplace_solver {
     };
     double r = norm(fs);
     for (int it = 0; it < max_it; ++it) {
-      if (r <= 1e-12) return true;
+      if (r <= tol) return true;
       double d[3];
       if (!detail::solve3(fs.J, {-fs.q, ht - fs.h, Vt - fs.volume}, d)) return false;
       double lam = 1;
@@ -1247,12 +1285,12 @@ class young_laplace_solver {
       if (lam * std::abs(d[0]) > 0.5 * x.s) lam = 0.5 * x.s / std::abs(d[0]);
       if (!(lam > 0)) return false;
       bool moved = false;
-      for (int k = 0; k < 10; ++k, lam *= 0.5) {
+      for (int k = 0; k <= max_halvings; ++k, lam *= 0.5) {
         const detail::bridge_point xn{x.s + lam * d[0], x.psi + lam * d[1], x.H + lam * d[2]};
         detail::arc_shot fn = shoot_arc(xn);
         if (!acceptable(fn)) continue;
         const double rn = norm(fn);
-        if (rn < r || rn <= 1e-12) {
+        if (rn < r || rn <= tol) {
           x = xn;
           fs = fn;
           r = rn;
@@ -1261,7 +1299,7 @@ class young_laplace_solver {
           break;
         }
       }
-      if (!moved) return r <= 1e-10;  // at the noise level of the integration: keep x
+      if (!moved) return r <= std::max(tol, 1e-10);  // at the noise level of the integration: keep x
       if (r <= 1e-10 && std::abs(lam * d[1]) <= 1e-13 * x.psi && std::abs(lam * d[2]) <= 1e-13 * Hs) return true;
     }
     return false;
@@ -1280,9 +1318,10 @@ class young_laplace_solver {
 
   /// A stable bridge at (ht, Vt) by Newton from x: converged, on the stable side of the fold
   /// (det d(q, h, V)/d(s, psi1, H) > 0) and outside solid 2.
-  bool stable_root(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, int max_it = 40) {
+  bool stable_root(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, int max_it = 40,
+                   double tol = 1e-12, int max_halvings = 10) {
     h_ = ht;
-    const bool conv = newton3(ht, Vt, x, fs, max_it);
+    const bool conv = newton3(ht, Vt, x, fs, max_it, tol, max_halvings);
 #ifdef CAPILLARY_MENISCUS_DEBUG
     std::fprintf(stderr, "stable_root h %g: conv %d det %g outside %d (s %g psi %g H %g)\n", ht, conv, fs.det(),
                  conv ? int(outside_solid2(ht)) : -1, x.s, x.psi, x.H);
@@ -1290,12 +1329,33 @@ class young_laplace_solver {
     return conv && fs.det() > 0 && outside_solid2(ht);
   }
 
-  /// Direct solve from the geometric guess of psi1 and the toroidal estimate of H.
+  /// Toroidal first guess at the current gap: for contact angle psi1 on sphere 1, the
+  /// meridian as a circular arc of radius rm meeting both solids at their contact angles
+  /// (the toroidal approximation): the pressure 1/rn - 1/rm and the arc length of the arc.
+  detail::bridge_point toroidal_guess(double psi1) const noexcept {
+    const double rc = std::sin(psi1), zc = -(1 - std::cos(psi1));
+    double psi2 = 0, z2 = h_;
+    if (!p_.wall) {
+      psi2 = std::asin(std::min(rc / rho_, 1.0));
+      z2 = h_ + rho_ * (1 - std::cos(psi2));
+    }
+    const double c = std::max(std::cos(p_.theta1 + psi1) + std::cos(p_.theta2 + psi2), 0.05);
+    const double rm = (z2 - zc) / c;
+    const double rn = std::max(rc - rm * (1 - std::sin(p_.theta1 + psi1)), 0.1 * rc);
+    const double turn = (detail::pi - psi1 - p_.theta1) - (psi2 + p_.theta2);  // alpha turns by this
+    return {std::max(rm * turn, 0.5 * (z2 - zc)), psi1, 1 / rn - 1 / rm};
+  }
+
+  /// Direct solve: Newton from the toroidal guess at the geometric filling angle (and at
+  /// 1.3 and 0.8 times it when that fails or lands on the unstable branch).
   bool direct(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs) {
     h_ = ht;
-    const double psi = psi_guess(Vt);
-    if (!start_point(psi, pressure_guess(psi), x)) return false;
-    return stable_root(ht, Vt, x, fs);
+    const double psi_g = psi_guess(Vt);
+    for (double m : {1.0, 1.3, 0.8}) {
+      x = toroidal_guess(std::min(m * psi_g, psi_max));
+      if (stable_root(ht, Vt, x, fs)) return true;
+    }
+    return false;
   }
 
   /// A point of the fixed-volume curve {q = 0, V = Vt} in the scaled space
@@ -1359,18 +1419,24 @@ class young_laplace_solver {
   /// stable branch ends (h maximal along the curve {q = 0, V(s, psi1, H) = V}; there the
   /// determinant of d(q, h, V)/d(s, psi1, H) vanishes). The curve is followed by
   /// pseudo-arclength continuation (tangent predictor, minimum-norm Newton corrector, one
-  /// integration per iteration) from a stable bridge at half of Lian's estimate (or at
-  /// contact). g = dh/dsigma (analytic) is positive on the stable branch; its sign change
+  /// integration per iteration) from a stable bridge at h = 0.25 V^(1/3) (or at contact). g = dh/dsigma (analytic) is positive on the stable branch; its sign change
   /// brackets the fold, which is then located by Illinois regula falsi on g. The stable
   /// points visited (increasing h) are returned in `path`.
-  status rupture(double V, double& h_out, std::string& msg, std::vector<curve_point>* path = nullptr) {
+  status rupture(double V, double& h_out, std::string& msg, std::vector<curve_point>* path = nullptr,
+                 const detail::bridge_point* start = nullptr) {
     detail::arc_shot fs;
     detail::bridge_point x;
     const double h_lian = (1 + 0.25 * (p_.theta1 + p_.theta2)) * std::cbrt(V);
-    bool ok = direct(0.5 * h_lian, V, x, fs);
+    bool ok = false;
+    if (start) {  // a stable root of the connected branch: polish it to full accuracy
+      x = *start;
+      const double h0 = integrate_arc(x.psi, x.H, x.s, nullptr).h;
+      ok = std::isfinite(h0) && stable_root(h0, V, x, fs);
+    }
+    if (!ok) ok = direct(0.25 * std::cbrt(V), V, x, fs);
     if (!ok) ok = direct(0.0, V, x, fs);
     if (!ok) {
-      msg = "no stable bridge of this volume found at contact or at half of Lian's rupture estimate";
+      msg = "no stable bridge of this volume found at contact or at h = 0.25 V^(1/3)";
       return status::no_convergence;
     }
     const curve_scale sc{{x.s, x.psi, pressure_scale(x.psi, x.H)}};
@@ -1465,18 +1531,33 @@ class young_laplace_solver {
     return status::success;
   }
 
-  /// The stable bridge at gap ht: direct Newton from the geometric guess; if that fails or
-  /// lands on the unstable branch, the rupture continuation (which visits the stable branch
-  /// from half of Lian's estimate to the fold) decides no_solution (ht > h_r) or gives the
-  /// nearest stable point below ht, from which the branch is followed in h.
+  /// The stable bridge at gap ht, on the branch connected to contact. Up to the gap
+  /// h_safe = 0.25 V^(1/3) the direct Newton from the toroidal guess is used alone (one stable
+  /// root there). Beyond it, the solution at h_safe is followed to ht (follow()), so that a
+  /// stable-looking root of another branch (which exists for theta >= 40 deg, also beyond
+  /// rupture) is never returned. If that fails, the rupture continuation (which visits the
+  /// connected branch up to its end) decides no_solution (ht > h_r) or gives the nearest
+  /// point below ht, from which the branch is followed again.
   status solve_bridge(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, std::string& msg) {
-    if (direct(ht, Vt, x, fs)) return status::success;
+    const double h_safe = 0.25 * std::cbrt(Vt);
+    bool reached = false;  // a stable root of the connected branch (x) exists below ht
+    if (ht <= h_safe) {
+      if (direct(ht, Vt, x, fs)) return status::success;
+    } else {
+      detail::bridge_point x0;
+      detail::arc_shot f0;
+      if (direct(h_safe, Vt, x0, f0)) {
+        if (follow(x0, f0, ht, Vt, x, fs)) return status::success;
+        reached = true;
+      }
+    }
 #ifdef CAPILLARY_MENISCUS_DEBUG
-    std::fprintf(stderr, "solve: direct Newton failed at h %g V %g: via the rupture path\n", ht, Vt);
+    std::fprintf(stderr, "solve: direct Newton + follow failed at h %g V %g: via the rupture path\n", ht, Vt);
 #endif
     double hr = NAN;
     std::vector<curve_point> path;
-    const status rs = rupture(Vt, hr, msg, &path);
+    const detail::bridge_point last = x;
+    const status rs = rupture(Vt, hr, msg, &path, reached ? &last : nullptr);
     h_ = ht;
     if (rs == status::success && ht > hr) {
       msg = "gap beyond rupture (no bridge of this volume; rupture distance " + std::to_string(hr) + ")";
@@ -1490,7 +1571,7 @@ class young_laplace_solver {
     std::size_t k = 0;
     for (std::size_t i = 0; i < path.size(); ++i)
       if (path[i].fs.h <= ht) k = i;
-    if (follow(path[k], ht, Vt, x, fs)) {
+    if (follow(path[k].x, path[k].fs, ht, Vt, x, fs)) {
       msg.clear();
       return status::success;
     }
@@ -1498,31 +1579,72 @@ class young_laplace_solver {
     return status::no_convergence;
   }
 
-  /// Follow the stable branch at fixed volume from the curve point c to the gap ht (Newton in
-  /// (s, psi1, H) with the tangent predictor dx/dh, adaptive step in h).
-  bool follow(const curve_point& c, double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs) {
-    detail::bridge_point cur = c.x;
-    double h = c.fs.h;
-    double J[3][3];
-    std::copy(&c.fs.J[0][0], &c.fs.J[0][0] + 9, &J[0][0]);
+  /// Follow the stable branch at fixed volume Vt from the root x0 (shot f0, gap f0.h) to the
+  /// gap ht: predictor from the tangent dx/dh = J^-1 (0, 1, 0) (and the curvature from the
+  /// previous point once there is one), Newton corrector, adaptive step in h. A step is
+  /// accepted only if the first correction is small against the predicted move and the
+  /// corrector converges quickly (so it cannot jump to another branch or over a fold), and the
+  /// root is stable (det J > 0, profile outside solid 2). On success x, fs hold the root at
+  /// ht; on failure x, fs hold the last stable point reached.
+  bool follow(const detail::bridge_point& x0, const detail::arc_shot& f0, double ht, double Vt,
+              detail::bridge_point& x, detail::arc_shot& fs) {
+    detail::bridge_point cur = x0, prev{};
+    detail::arc_shot fcur = f0;
+    double h = f0.h, h_prev = NAN;
     double dh = ht - h;
+    x = cur;
+    fs = fcur;
     for (int k = 0; k < 100; ++k) {
+      if (h == ht) {
+        x = cur;
+        fs = fcur;
+        return true;
+      }
       const double hn = std::abs(ht - h) <= std::abs(dh) ? ht : h + dh;
       double d[3];  // tangent dx/dh at fixed q and V
-      if (!detail::solve3(J, {0.0, 1.0, 0.0}, d)) return false;
-      detail::bridge_point xn{cur.s + d[0] * (hn - h), cur.psi + d[1] * (hn - h), cur.H + d[2] * (hn - h)};
-      if (xn.psi > 0 && xn.psi < psi_max && xn.s > 0 && stable_root(hn, Vt, xn, fs, 15)) {
-        cur = xn;
-        h = hn;
-        std::copy(&fs.J[0][0], &fs.J[0][0] + 9, &J[0][0]);
-        if (hn == ht) {
-          x = cur;
-          return true;
+      if (!detail::solve3(fcur.J, {0.0, 1.0, 0.0}, d)) return false;
+      const double step = hn - h;
+      detail::bridge_point pred{cur.s + d[0] * step, cur.psi + d[1] * step, cur.H + d[2] * step};
+      if (std::isfinite(h_prev)) {  // quadratic term through the previous point (Hermite)
+        const double e = h_prev - h, w = (step / e) * (step / e);
+        pred.s += w * (prev.s - cur.s - d[0] * e);
+        pred.psi += w * (prev.psi - cur.psi - d[1] * e);
+        pred.H += w * (prev.H - cur.H - d[2] * e);
+      }
+      const double k0 = cur.s, k1 = cur.psi, k2 = pressure_scale(cur.psi, cur.H);
+      const double move = std::sqrt(std::pow((pred.s - cur.s) / k0, 2) + std::pow((pred.psi - cur.psi) / k1, 2) +
+                                    std::pow((pred.H - cur.H) / k2, 2));
+      bool ok = pred.psi > 0 && pred.psi < psi_max && pred.s > 0;
+      detail::arc_shot fn;
+      detail::bridge_point xn = pred;
+      if (ok) {  // first Newton correction within 20 % of the predicted move
+        h_ = hn;
+        fn = integrate_arc(pred.psi, pred.H, pred.s, nullptr);
+        double c[3];
+        ok = acceptable(fn) && detail::solve3(fn.J, {-fn.q, hn - fn.h, Vt - fn.volume}, c) &&
+             std::sqrt(std::pow(c[0] / k0, 2) + std::pow(c[1] / k1, 2) + std::pow(c[2] / k2, 2)) <= 0.2 * move + 1e-9;
+        if (ok) {
+          xn = {pred.s + c[0], pred.psi + c[1], pred.H + c[2]};
+          // intermediate points only carry the predictor: 1e-7 is enough there
+          ok = stable_root(hn, Vt, xn, fn, 5, hn == ht ? 1e-12 : 1e-7, 1);
         }
-        dh *= 2;
+      }
+#ifdef CAPILLARY_MENISCUS_DEBUG
+      std::fprintf(stderr, "follow: %g -> %g: %d\n", h, hn, int(ok));
+#endif
+      if (ok) {
+        prev = cur;
+        h_prev = h;
+        cur = xn;
+        fcur = fn;
+        h = hn;
+        x = cur;
+        fs = fcur;
+        dh = 2 * step;
       } else {
-        dh *= 0.25;
-        if (std::abs(dh) < 1e-10 * std::cbrt(Vt)) return false;
+        dh = 0.3 * step;
+        // near a fold the steps shrink without end: leave that to the rupture continuation
+        if (std::abs(dh) < 1e-4 * std::cbrt(Vt)) return false;
       }
     }
     return false;
