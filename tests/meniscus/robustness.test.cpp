@@ -88,7 +88,12 @@ TEST_CASE("meniscus: every grid bridge from contact to 0.99 h_r is solved, consi
           if (th == 0 && g.ratio == 1.0 && !g.wall) CHECK(s.force < f_prev);
           f_prev = s.force;
         }
-        // Just beyond the computed rupture distance there is no stable bridge.
+        // At the rupture distance itself the (marginally stable) bridge is returned; just
+        // beyond it there is no stable bridge.
+        p.gap = hr;
+        const m::solution at = solver.solve(p);
+        CHECK(at.state == m::status::success);
+        CHECK_THAT(at.force, test::within_rel(at.force_contact_line, 1e-8));
         p.gap = 1.001 * hr;
         CHECK(solver.solve(p).state == m::status::no_solution);
       }

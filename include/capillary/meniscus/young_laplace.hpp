@@ -24,14 +24,22 @@
 /// (2 pi sin psi1 sin(psi1 + theta1) - pi sin^2 psi1 H): two evaluations whose agreement
 /// measures the integration error.
 ///
-/// Method: for a given psi1 the pressure H is found by shooting (gsl_root Brent on the
-/// contact-angle mismatch at the second solid, profile by gsl_odeiv2 rk8pd with step
-/// control); an outer gsl_root Brent on psi1 matches the volume. Branch: at fixed gap the
-/// volume V(psi1) has a minimum; below it (small psi1, thin neck) lies the unstable branch.
-/// The solver returns the root on the increasing side (dV/dpsi1 > 0, larger neck), the branch
-/// continuously connected to the small-gap solution; when the minimum volume exceeds the
-/// requested one the gap is beyond rupture and the status is no_solution. The rupture
-/// distance solves V_min(h) = V (gsl_min for the minimum, gsl_root for h).
+/// Method (docs/meniscus.md): a bridge is a root of three conditions in three unknowns. From
+/// (psi1, H) the meridian is integrated (gsl_odeiv2 rk8pd with its variational equations) to
+/// the arc length s; there q = alpha - psi2(r) - theta2 must vanish (psi2 = asin(r / rho), 0
+/// for a plate), the solid 2 through that point has its bottom at h(s, psi1, H), and the
+/// volume is V(s, psi1, H). Newton on (s, psi1, H) for (q, h, V) = (0, gap, volume) uses the
+/// analytic 3x3 Jacobian J (one integration per iteration, no event location).
+///
+/// Branch: at fixed volume the roots form a curve in (s, psi1, H) along which h rises from
+/// contact to a maximum. det J > 0 on the stable branch, which is continuously connected to
+/// the small-gap bridge; the stable branch ends at the first zero of det J (the rupture
+/// distance): a fold (h maximal), or, for a mirror-symmetric bridge (equal spheres, equal
+/// angles, theta >~ 40 deg), the branch point where an asymmetric family bifurcates while h
+/// still grows. The solver returns the root on that branch: direct Newton up to the gap
+/// 0.25 V^(1/3), beyond it the branch is followed from there in h (tangent predictor), so a
+/// stable-looking root of another branch is never taken. The rupture distance comes from
+/// pseudo-arclength continuation of the fixed-volume curve to the zero of det J.
 #pragma once
 
 #include <capillary/meniscus/gsl.hpp>
@@ -148,22 +156,6 @@ struct shot {
   double dV_dH = NAN, dV_dpsi = NAN;      ///< volume sensitivities
 };
 
-/// One profile integrated from contact line 1 for given (psi1, H) with the second solid
-/// placed where the profile meets it at the right angle ("free" shot: the gap is an output).
-/// For a plate the contact is the first point with alpha = theta2 and h = z there; for a
-/// sphere of radius rho it is the first point with alpha = asin(r / rho) + theta2 and the
-/// sphere through that point has its bottom at h = z + sqrt(rho^2 - r^2) - rho. The map
-/// (psi1, H) -> (h, V) and its Jacobian (variational equations + event shift) need no
-/// shooting: one integration per evaluation.
-struct free_shot {
-  bool ok = false;
-  double h = NAN, volume = NAN, psi2 = 0, s = 0;
-  std::array<double, 4> y{};  ///< state at the contact with solid 2
-  double h_psi = NAN, h_H = NAN, V_psi = NAN, V_H = NAN;
-  /// Jacobian determinant d(h, V)/d(psi1, H); zero at the fold (rupture).
-  double det() const noexcept { return h_psi * V_H - h_H * V_psi; }
-};
-
 /// A profile integrated from contact line 1 (psi1, H) to a given arc length s, evaluated as a
 /// candidate bridge: the contact condition q = alpha - psi2(r) - theta2 at s, the gap h of
 /// the solid 2 through that point and the volume V; J = d(q, h, V)/d(s, psi1, H).
@@ -212,7 +204,9 @@ inline bool solve3(const double (&A)[3][3], std::array<double, 3> b, double* x) 
 }  // namespace detail
 
 /// The exact solver. Holds the GSL workspaces; reuse one object for many solves (not
-/// thread-safe; use one per thread). All methods are noexcept apart from allocation.
+/// thread-safe; use one per thread). Typical cost (docs/performance.md): a solve 5-45 profile
+/// integrations (0.05-1 ms), a warm-started solve along a sweep 2-6, a rupture distance 50-150
+/// (1-5 ms; up to ~600 at a symmetric branch point).
 class young_laplace_solver {
  public:
   explicit young_laplace_solver(options o = {})
@@ -220,12 +214,7 @@ class young_laplace_solver {
         step_(gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4)),
         step12_(gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 12)),
         evolve12_(gsl_odeiv2_evolve_alloc(12)),
-        root_event_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)),
-        root_pressure_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)),
-        root_angle_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)),
-        root_gap_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)),
-        root_gap_inner_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)),
-        minimizer_(gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent)) {
+        root_event_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)) {
     sys_ = gsl::make_system(rhs_, 4);
     sys12_ = gsl::make_system(sens_, 12);
   }
@@ -330,11 +319,6 @@ class young_laplace_solver {
     if (msg.empty()) {
       begin(p);
       s = rupture(p.volume, h, msg);
-      if (s != status::success) {  // continuation failed: the slow bisection on solvability
-        begin(p);
-        msg.clear();
-        s = rupture_bisection(p.volume, h, msg);
-      }
     }
     if (st) *st = s;
     if (message) *message = msg;
@@ -366,34 +350,6 @@ class young_laplace_solver {
     begin(p);
     rhs_.H = H;
     return integrate(psi1, false, nullptr);
-  }
-
-  /// Diagnostic: the free shot from (psi1, H) for the radii and angles of p (p.gap ignored):
-  /// the gap h and the volume V at which this profile is a bridge, with d(h, V)/d(psi1, H).
-  detail::free_shot shoot_free(const problem& p, double psi1, double H) {
-    begin(p);
-    return integrate_free(psi1, H);
-  }
-
-  /// The fixed-gap family: volume of the bridge with half-filling angle psi1 at the gap of p,
-  /// with dV/dpsi1 and the pressure (NaN if no pressure satisfies the contact condition).
-  /// `warm`: start the pressure search from the previous call's solution.
-  double family_volume(const problem& p, double psi1, double* dV = nullptr, double* H = nullptr,
-                       bool warm = false) {
-    const double Hw = H_warm_, lp = last_psi_, lH = last_H_, ld = last_dH_;
-    begin(p);
-    if (warm) {
-      H_warm_ = Hw;
-      last_psi_ = lp;
-      last_H_ = lH;
-      last_dH_ = ld;
-    } else {
-      H_warm_ = last_psi_ = NAN;
-    }
-    const double v = warm ? volume_predicted(psi1) : volume_at(psi1);
-    if (dV) *dV = std::isfinite(v) ? last_dV_ : NAN;
-    if (H) *H = std::isfinite(v) ? last_H_ : NAN;
-    return v;
   }
 
   /// Volume of a computed profile by Gauss-Legendre quadrature (gsl_integration_glfixed, 10
@@ -434,7 +390,7 @@ class young_laplace_solver {
     h_ = p.gap;
     integrations_ = 0;
     rho_ = p.wall ? INFINITY : p.radius_ratio;
-    s_max_free_ = 4 * (std::max(p.gap, 3 * std::cbrt(p.volume)) + 0.5);
+    fold_.valid = false;
   }
   double caps(double psi1, double psi2) const noexcept {
     // Spherical caps of height a = R (1 - cos psi) = 2 R sin^2(psi/2): pi a^2 (3R - a) / 3.
@@ -445,12 +401,6 @@ class young_laplace_solver {
       v += detail::pi * a2 * a2 * (3 * rho_ - a2) / 3;
     }
     return v;
-  }
-  /// Signed distance of (r, z) to solid 2 (> 0 outside).
-  double distance2(const double* y) const noexcept {
-    if (p_.wall) return h_ - y[1];
-    const double dz = y[1] - (h_ + rho_);
-    return std::sqrt(y[0] * y[0] + dz * dz) - rho_;
   }
 
   // ---- profile integration --------------------------------------------------------------
@@ -560,129 +510,6 @@ class young_laplace_solver {
     return out;
   }
 
-  /// Free shot from (psi1, H): integrate until the profile meets a solid 2 placed to fit the
-  /// contact angle (see detail::free_shot). `s_max` bounds the arc length.
-  detail::free_shot integrate_free(double psi1, double H, std::vector<profile_point>* nodes = nullptr) {
-    using detail::pi;
-    detail::free_shot out;
-    ++integrations_;
-    if (integrations_ > opt_.max_integrations) return out;
-    if (!(psi1 > 0 && psi1 < pi / 2) || !std::isfinite(H)) return out;
-    rhs_.H = H;
-    const double L = std::sin(psi1);
-    const double big = 1e30;
-    const double scale[12] = {L, L, 1.0, std::max(p_.volume, 1e-30), big, big, big, big, big, big, big, big};
-    gsl::handle<gsl_odeiv2_control> control(
-        gsl_odeiv2_control_scaled_new(opt_.ode_eps_abs, opt_.ode_eps_rel, 1.0, 0.0, scale, 12));
-    gsl_odeiv2_step_reset(step12_.get());
-    gsl_odeiv2_evolve_reset(evolve12_.get());
-    double y[12] = {L, -2 * std::sin(psi1 / 2) * std::sin(psi1 / 2), pi - psi1 - p_.theta1, 0.0,
-                    0, 0, 0, 0,
-                    std::cos(psi1), -std::sin(psi1), -1.0, 0.0};
-    double s = 0, ds = 0.05 * L;
-    const double s_max = s_max_free_ + 10 * L;
-    // event q = alpha - psi2(r) - theta2, psi2(r) = asin(r / rho) (0 for a plate)
-    const auto event = [&](const double* yy, double& q, double& dq) {
-      const double ca = std::cos(yy[2]), sa = std::sin(yy[2]);
-      const double r = yy[0] > 1e-300 ? yy[0] : 1e-300;
-      const double da = rhs_.H - sa / r;
-      if (p_.wall) {
-        q = yy[2] - p_.theta2;
-        dq = da;
-        return;
-      }
-      const double u = std::min(yy[0] / rho_, 1.0);
-      const double w = rho_ * std::sqrt(std::max(1 - u * u, 1e-300));
-      q = yy[2] - std::asin(u) - p_.theta2;
-      dq = da - ca / w;
-    };
-    double q, dq;
-    event(y, q, dq);
-    if (nodes) nodes->push_back({0.0, y[0], y[1], y[2]});
-    for (int n = 0; n < 4000; ++n) {
-      double y_prev[12];
-      std::copy(y, y + 12, y_prev);
-      const double s_prev = s, q_prev = q;
-      const int rc =
-          gsl_odeiv2_evolve_apply(evolve12_.get(), control.get(), step12_.get(), &sys12_, &s, s_max, &ds, y);
-      if (rc != GSL_SUCCESS) return out;
-      event(y, q, dq);
-      if (q <= 0 && q_prev > 0) {
-        const double full = s - s_prev;
-        double lo = 0, hi = full, d = full * q_prev / (q_prev - q);
-        double yy[12];
-        for (int it = 0; it < 30; ++it) {
-          std::copy(y_prev, y_prev + 12, yy);
-          step12_to(s_prev, d, yy);
-          double qq, dqq;
-          event(yy, qq, dqq);
-          if (qq > 0) lo = d; else hi = d;
-          double dn = d - qq / dqq;
-          if (!(dn > lo && dn < hi)) dn = 0.5 * (lo + hi);
-          const bool done = std::abs(dn - d) <= 1e-14 * full || std::abs(qq) < 1e-15;
-          d = dn;
-          if (done) break;
-        }
-        std::copy(y_prev, y_prev + 12, yy);
-        step12_to(s_prev, d, yy);
-        out.s = s_prev + d;
-        for (int i = 0; i < 4; ++i) out.y[i] = yy[i];
-        if (nodes) nodes->push_back({out.s, yy[0], yy[1], yy[2]});
-        finish_free(psi1, yy, out);
-        return out;
-      }
-      if (nodes) nodes->push_back({s, y[0], y[1], y[2]});
-      const double d1 = std::sqrt(y[0] * y[0] + (y[1] + 1) * (y[1] + 1)) - 1;
-      if (y[2] >= pi + 0.1 || y[0] < 1e-9 * L || (s > 0.05 * L && d1 < -1e-9 * L) || s >= s_max ||
-          (!p_.wall && y[0] >= rho_))
-        return out;
-    }
-    return out;
-  }
-
-  /// Gap, volume and their derivatives at the free contact (state yy, 12 components).
-  void finish_free(double psi1, const double* yy, detail::free_shot& out) const {
-    using detail::pi;
-    double f[4];
-    rhs_(0.0, yy, f);
-    const double r = yy[0];
-    double w = 0, gq_r = 0, gh_r = 0, gp_r = 0;  // d(asin(r/rho))/dr, dh/dr, dpsi2/dr
-    if (p_.wall) {
-      out.h = yy[1];
-      out.psi2 = 0;
-    } else {
-      const double u = r / rho_;
-      if (!(u < 1)) return;
-      w = rho_ * std::sqrt(1 - u * u);
-      out.psi2 = std::asin(u);
-      out.h = yy[1] + w - rho_;
-      gq_r = 1 / w;
-      gh_r = -r / w;
-      gp_r = 1 / w;
-    }
-    const double dqds = f[2] - gq_r * f[0];
-    if (!(dqds < 0)) return;  // not a transversal crossing
-    out.volume = yy[3] - caps(psi1, out.psi2);
-    const double a2 = 2 * rho_ * std::sin(out.psi2 / 2) * std::sin(out.psi2 / 2);
-    const double dcap2 = p_.wall ? 0.0 : pi * a2 * (2 * rho_ - a2) * rho_ * std::sin(out.psi2);
-    const double a1 = 2 * std::sin(psi1 / 2) * std::sin(psi1 / 2);
-    const double dcap1 = pi * a1 * (2 - a1) * std::sin(psi1);
-    double dh[2], dv[2];
-    for (int k = 0; k < 2; ++k) {
-      const double* v = yy + 4 + 4 * k;
-      const double dsdp = -(v[2] - gq_r * v[0]) / dqds;
-      double Y[4];
-      for (int i = 0; i < 4; ++i) Y[i] = v[i] + f[i] * dsdp;
-      dh[k] = Y[1] + gh_r * Y[0];
-      dv[k] = Y[3] - dcap2 * gp_r * Y[0] - (k == 1 ? dcap1 : 0.0);
-    }
-    out.h_H = dh[0];
-    out.h_psi = dh[1];
-    out.V_H = dv[0];
-    out.V_psi = dv[1];
-    out.ok = std::isfinite(out.h) && std::isfinite(out.volume) && std::isfinite(out.det());
-  }
-
   /// Residual, volume and their sensitivities at the contact event (state yy, 12 components).
   void finish_shot(double psi1, const double* yy, detail::shot& out) const {
     using detail::pi;
@@ -729,146 +556,6 @@ class young_laplace_solver {
     out.end = detail::shot_end::contact;
   }
 
-  // ---- inner problem: pressure for given psi1 --------------------------------------------
-  /// Toroidal estimate of H for contact angle psi1 at the current gap.
-  double pressure_guess(double psi1) const noexcept {
-    const double rc = std::sin(psi1), zc = -(1 - std::cos(psi1));
-    double psi2 = 0, z2 = h_;
-    if (!p_.wall) {
-      psi2 = std::asin(std::min(rc / rho_, 1.0));
-      z2 = h_ + rho_ * (1 - std::cos(psi2));
-    }
-    const double c = std::max(std::cos(p_.theta1 + psi1) + std::cos(p_.theta2 + psi2), 0.05);
-    const double rm = (z2 - zc) / c;
-    const double rn = std::max(rc - rm * (1 - std::sin(p_.theta1 + psi1)), 0.1 * rc);
-    return 1 / rn - 1 / rm;
-  }
-
-  struct pressure_fn {
-    young_laplace_solver* self;
-    double psi1;
-    detail::shot last;
-    double last_H = NAN;
-    bool failed = false;
-    double operator()(double H) {
-      self->rhs_.H = H;
-      last = self->integrate(psi1, false, nullptr);
-      last_H = H;
-      if (last.end == detail::shot_end::failure) {
-        failed = true;
-        return 1e3;  // finite: GSL must never see a NaN (its handler would abort)
-      }
-      return last.residual;
-    }
-  };
-
-  /// Solve the contact condition at solid 2 for H. On success sets H and the shot.
-  /// Newton with the analytic derivative (variational equations) from the warm start;
-  /// if it misses, a bracket search and gsl_root Brent.
-  bool solve_pressure(double psi1, double& H, detail::shot& sh) {
-    pressure_fn f{this, psi1, {}};
-    double a = std::isfinite(H) ? H : pressure_guess(psi1);
-    double fa = f(a);
-    if (f.failed) return false;
-    {
-      double x = a, fx = fa;
-      for (int it = 0; it < 12; ++it) {
-        if (f.last.end != detail::shot_end::contact || !(branch_ * f.last.dres_dH > 0)) break;
-        const double dx = -fx / f.last.dres_dH;
-        const double xn = x + dx;
-        if (!(std::abs(dx) <= 0.5 * std::max(std::abs(x), 1.0))) break;  // too far: not trusted
-        const double fn = f(xn);
-        if (f.failed) return false;
-        if (f.last.end == detail::shot_end::contact && branch_ * f.last.dres_dH > 0 &&
-            (std::abs(dx) <= opt_.pressure_eps_rel * std::max(std::abs(xn), 1.0) || std::abs(fn) < 1e-14)) {
-          H = xn;
-          sh = f.last;
-          return true;
-        }
-        if (std::abs(fn) > std::abs(fx)) break;  // diverging
-        x = xn;
-        fx = fn;
-      }
-      if (std::isfinite(fx) && std::abs(fx) < std::abs(fa)) {
-        a = x;
-        fa = fx;
-        if (!(f.last_H == x)) fa = f(a);
-      }
-    }
-    if (!std::isfinite(fa)) return false;
-    if (fa == 0) {
-      H = a;
-      sh = f.last;
-      return sh.end == detail::shot_end::contact;
-    }
-    // on branch A the residual increases with H, on B it decreases: step towards the root
-    // with a growing step.
-    const double dir = (fa < 0 ? 1.0 : -1.0) * branch_;
-    double step = 0.02 * std::max(std::abs(a), 1.0);
-    double b = a, fb = fa;
-    bool bracketed = false;
-    for (int k = 0; k < 80; ++k) {
-      a = b;
-      fa = fb;
-      b = a + dir * step;
-      fb = f(b);
-      if (f.failed) return false;
-      if ((fa < 0) != (fb < 0) || fb == 0) {
-        bracketed = true;
-        break;
-      }
-      step *= 2;
-    }
-    if (!bracketed) return false;
-    if (fb == 0) {
-      H = b;
-      sh = f.last;
-      return sh.end == detail::shot_end::contact;
-    }
-    const double lo = std::min(a, b), hi = std::max(a, b);
-    const gsl::root_result r = gsl::brent_root(root_pressure_.get(), f, lo, hi, 0.0, opt_.pressure_eps_rel,
-                                               1e-14, opt_.max_iterations);
-    if (r.gsl_status != GSL_SUCCESS || f.failed) return false;
-    if (f.last_H != r.x) f(r.x);
-    if (f.last.end != detail::shot_end::contact || !(branch_ * f.last.dres_dH > 0)) return false;
-    H = r.x;
-    sh = f.last;
-    return true;
-  }
-
-  // ---- outer problem: psi1 for the volume -----------------------------------------------
-  /// Volume (dimensionless) of the bridge with contact angle psi1 at the current gap; NaN if
-  /// no pressure satisfies the contact condition. Warm-starts H from the last call.
-  double volume_at(double psi1) {
-    detail::shot sh;
-    double H = H_warm_;
-    if (!solve_pressure(psi1, H, sh) || !plausible(sh)) {
-      if (branch_ < 0) return NAN;
-      H = NAN;  // retry from the toroidal estimate
-      if (!solve_pressure(psi1, H, sh) || !plausible(sh)) return NAN;
-    }
-    // Along the constraint res(psi1, H) = 0: dH/dpsi1 = -res_psi / res_H.
-    const double dHdpsi = -sh.dres_dpsi / sh.dres_dH;
-    last_dV_ = sh.dV_dpsi + sh.dV_dH * dHdpsi;
-    last_dH_ = dHdpsi;
-    H_warm_ = H;
-    last_psi_ = psi1;
-    last_H_ = H;
-    last_shot_ = sh;
-    return sh.volume;
-  }
-  /// Rejects the far-away solutions of the contact condition (a strongly bulging meniscus
-  /// that meets solid 2 far out, tens of times the requested volume): not the pendular bridge.
-  bool plausible(const detail::shot& sh) const noexcept {
-    return sh.volume > 0 && sh.volume < 30 * p_.volume;
-  }
-
-  /// Volume at psi1 with the warm start predicted to first order from the last solve.
-  double volume_predicted(double psi1) {
-    if (std::isfinite(last_psi_) && std::isfinite(last_dH_)) H_warm_ = last_H_ + last_dH_ * (psi1 - last_psi_);
-    return volume_at(psi1);
-  }
-
   /// Geometric first guess of psi1 for volume V at the current gap (liquid filling the gap
   /// between the two surfaces out to the contact radius, parabolic surfaces).
   double psi_guess(double V) const noexcept {
@@ -878,296 +565,6 @@ class young_laplace_solver {
     return std::asin(a);
   }
   static constexpr double psi_max = 1.52;  // contact line just above the equator of sphere 1
-
-  /// Find psi1 on the stable branch with V(psi1) = V at gap h.
-  status solve_psi(double h, double V, double& psi, std::string& msg) {
-    branch_ = 1;
-    h_ = h;
-    H_warm_ = NAN;
-    last_psi_ = NAN;
-    // Start biased high (near rupture the geometric guess falls short of branch A), at
-    // 1.3x the guess when 1.8x is not on branch A.
-    double x0 = std::min(1.8 * psi_guess(V), psi_max);
-    double v0 = volume_predicted(x0);
-    if (!std::isfinite(v0) || !(last_dV_ > 0)) {
-      last_psi_ = NAN;
-      H_warm_ = NAN;
-      x0 = std::min(1.3 * psi_guess(V), psi_max);
-      v0 = volume_predicted(x0);
-    }
-    // Damped Newton on psi1 with dV/dpsi1 along the constraint, from a guess biased to large
-    // psi1 (V is convex there, so Newton approaches from above), on branch A only; a step
-    // that leaves branch A is halved. Anything else falls back to bracketing below.
-    {
-      double x = x0;
-      double v = v0;
-      for (int it = 0; it < 60 && std::isfinite(v) && last_dV_ > 0; ++it) {
-        const double dx = -(v - V) / last_dV_;
-        if (std::abs(dx) <= opt_.angle_eps_rel * x || std::abs(v - V) <= 1e-14 * V) {
-          psi = x;  // the last evaluated point: its profile is the last shot
-          return status::success;
-        }
-        const double xs = x, Hs = last_H_, dHs = last_dH_, dVs = last_dV_, vs = v;
-        double step = dx;
-        if (x + step < 0.5 * x) step = -0.5 * x;
-        if (x + step > psi_max) step = 0.5 * (psi_max - x);
-        bool moved = false;
-        for (int k = 0; k < 30; ++k) {
-          last_psi_ = xs;
-          last_H_ = Hs;
-          last_dH_ = dHs;
-          v = volume_predicted(xs + step);
-          if (std::isfinite(v) && last_dV_ > 0) {
-            moved = true;
-            break;
-          }
-          step *= 0.5;
-        }
-        if (!moved) {  // stuck at the end of branch A: restore and fall back
-          last_psi_ = xs;
-          last_H_ = Hs;
-          last_dH_ = dHs;
-          last_dV_ = dVs;
-          v = vs;
-          break;
-        }
-        x = xs + step;
-      }
-    }
-    // Fallback: a stable-side point, then a bracket of the root on the increasing side of
-    // V(psi1) (above the fold), then gsl_root Brent.
-    double x = 0, v = 0;
-    if (!stable_point(V, x, v)) {
-      if (v > 0) {
-        msg = "no pendular bridge of this volume at this gap (beyond rupture, or volume too large)";
-        return status::no_solution;
-      }
-      return beyond_rupture_or_failed(h, V, msg);
-    }
-    double lo, hi;
-    if (v < V) {
-      lo = x;
-      hi = x;
-      for (;;) {
-        if (hi >= psi_max) {
-          msg = "volume too large for a pendular bridge (contact line reaches the equator)";
-          return status::no_solution;
-        }
-        lo = hi;
-        hi = std::min(1.1 * hi, psi_max);
-        const double vh = volume_predicted(hi);
-        if (!std::isfinite(vh)) {
-          msg = "volume too large for a pendular bridge";
-          return status::no_solution;
-        }
-        if (vh >= V) break;
-      }
-    } else {
-      double xp = x;
-      const int d = descend_a(x, xp, V);
-      if (d < 0) return beyond_rupture_or_failed(h, V, msg);
-      if (d == 1) {
-        lo = x;
-        hi = xp;
-        goto bracketed;
-      }
-      fold_info fi;
-      if (!fold(x, V, fi)) return beyond_rupture_or_failed(h, V, msg);
-      if (!fi.found_target) {
-        msg = "gap beyond rupture (no bridge of this volume)";
-        return status::no_solution;
-      }
-      psi = fi.psi;
-      return status::success;  // last_psi_/last_H_ hold the solution
-    }
-  bracketed:
-    struct vol_fn {
-      young_laplace_solver* self;
-      double V;
-      bool failed = false;
-      double operator()(double t) {
-        const double vv = self->volume_predicted(t);
-        if (std::isfinite(vv)) return vv - V;
-        failed = true;
-        return V;  // finite sentinel: GSL must not see a NaN
-      }
-    } f{this, V};
-    const gsl::root_result r =
-        gsl::brent_root(root_angle_.get(), f, lo, hi, 0.0, opt_.angle_eps_rel, 1e-14 * V, opt_.max_iterations);
-    if (r.gsl_status != GSL_SUCCESS || f.failed) {
-      msg = "root find on the half-filling angle did not converge";
-      return r.gsl_status != GSL_SUCCESS ? from_gsl(r.gsl_status) : status::no_convergence;
-    }
-    psi = r.x;
-    if (!(last_psi_ == psi)) volume_predicted(psi);
-    return status::success;
-  }
-
-  /// When the family cannot be followed to its fold at gap h: compare h with the rupture
-  /// distance (computed from gaps where the fold is found) to tell no_solution from failure.
-  status beyond_rupture_or_failed(double h, double V, std::string& msg) {
-    if (in_rupture_) {
-      msg = "could not follow the bridge family to its fold";
-      return status::no_convergence;
-    }
-    double hr = NAN;
-    std::string m2;
-    const status st = rupture(V, hr, m2);
-    h_ = h;
-    if (st == status::success && h > hr) {
-      msg = "gap beyond rupture (no bridge of this volume; rupture distance " + std::to_string(hr) + ")";
-      return status::no_solution;
-    }
-    msg = "could not follow the bridge family to its fold";
-    return status::no_convergence;
-  }
-
-  /// A point on the stable side (dV/dpsi1 > 0) near the geometric guess for volume V at the
-  /// current gap. Sets v = -1 when nothing was found, v = 1 when psi1 ran into psi_max.
-  bool stable_point(double V, double& x, double& v) {
-    for (double m : {1.8, 1.3}) {  // biased high: near rupture the guess falls short of branch A
-      x = std::min(m * psi_guess(V), psi_max);
-      v = volume_predicted(x);
-      if (std::isfinite(v) && last_dV_ > 0) return true;
-    }
-    x = psi_guess(V);
-    for (int k = 0; k < 40; ++k) {
-      v = volume_predicted(x);
-      if (std::isfinite(v) && last_dV_ > 0) return true;
-      if (x >= psi_max) {
-        v = 1;
-        return false;
-      }
-      x = std::min(1.1 * x, psi_max);
-    }
-    v = -1;
-    return false;
-  }
-
-  /// Family member at fixed pressure H: Newton on psi1 (warm start psi) for the contact
-  /// condition. Returns V (NaN on failure), updates psi and dV/dH along the family.
-  double volume_at_pressure(double H, double& psi, double& dVdH) {
-    rhs_.H = H;
-    double x = psi;
-    for (int it = 0; it < 12; ++it) {
-      detail::shot sh = integrate(x, false, nullptr);
-      if (sh.end != detail::shot_end::contact || !(sh.dres_dpsi != 0) || !plausible(sh)) return NAN;
-      const double dx = -sh.residual / sh.dres_dpsi;
-      if (std::abs(dx) <= 1e-12 * x || std::abs(sh.residual) < 1e-14) {
-        const double dpsidH = -sh.dres_dH / sh.dres_dpsi;
-        dVdH = sh.dV_dH + sh.dV_dpsi * dpsidH;
-        psi = x;
-        last_psi_ = x;
-        last_H_ = H;
-        H_warm_ = H;
-        last_dH_ = NAN;
-        return sh.volume;
-      }
-      if (!(std::abs(dx) < 0.3 * x)) return NAN;
-      x += dx;
-    }
-    return NAN;
-  }
-
-  /// Fold of the fixed-gap family reached from the branch-A point x by continuation in the
-  /// pressure. Parametrised by psi1, the family has a turning point (smallest psi1) where two
-  /// pressure roots merge, so psi1 is a poor parameter there; H is monotone along the family
-  /// from below the H-extremum of branch A through the turning point to the volume minimum.
-  /// Walking H upwards from A the volume decreases, through the turning point, down to its
-  /// minimum (the fold, dV/dH = 0); beyond it the bridge is unstable (smaller neck). If the
-  /// target volume V is met on the way, the solution (psi, H) is returned instead.
-  struct fold_info {
-    bool found_target = false;  ///< V was met: (psi, H) is the stable solution
-    double psi = 0, H = 0;      ///< the solution, or the fold
-    double v_fold = 0;          ///< minimum volume of the family (when !found_target)
-  };
-  /// Walk down branch A from x until below its H-extremum (dH/dpsi1 < 0) or until the
-  /// volume falls below V (then [x_out, x_prev] brackets the target on A: returns 1).
-  /// Returns 0 when below the extremum with V not yet reached, -1 on failure.
-  int descend_a(double& x, double& x_prev, double V) {
-    branch_ = 1;
-    double v = volume_predicted(x);
-    if (!std::isfinite(v)) return -1;
-    x_prev = x;
-    for (int k = 0; k < 200; ++k) {
-      if (std::isfinite(V) && v < V) return 1;
-      if (last_dH_ < 0) return 0;
-      x_prev = x;
-      x /= 1.05;
-      v = volume_predicted(x);
-      if (!std::isfinite(v)) return -1;
-    }
-    return -1;
-  }
-
-  bool fold(double x, double V, fold_info& fi) {
-    branch_ = 1;
-    double v = volume_predicted(x);
-    if (!std::isfinite(v)) return false;
-    double H = last_H_, psi = x, dVdH = 0;
-    v = volume_at_pressure(H, psi, dVdH);
-#ifdef CAPILLARY_MENISCUS_DEBUG
-    std::fprintf(stderr, "fold start: H=%g psi=%g V=%g dVdH=%g target %g\n", H, psi, v, dVdH, V);
-#endif
-    if (!std::isfinite(v)) return false;
-    if (std::isfinite(V) && v < V) return false;  // caller's point must be above the target
-    double step = 0.005 * std::max(std::abs(H), 1.0);
-    double Hp = H, vp = v, dp = dVdH, psip = psi;
-    for (int k = 0; k < 400; ++k) {
-      double Hn = Hp + step, psin = psip, dn = 0;
-      double vn = volume_at_pressure(Hn, psin, dn);
-      for (int j = 0; j < 8 && !std::isfinite(vn); ++j) {
-        step *= 0.5;
-        Hn = Hp + step;
-        psin = psip;
-        vn = volume_at_pressure(Hn, psin, dn);
-      }
-#ifdef CAPILLARY_MENISCUS_DEBUG
-      std::fprintf(stderr, "fold walk: H=%g psi=%g V=%g dVdH=%g\n", Hn, psin, vn, dn);
-#endif
-      if (!std::isfinite(vn)) return false;
-      const bool hit_target = std::isfinite(V) && vn <= V;
-      const bool hit_fold = dn >= 0;
-      if (hit_target || hit_fold) {
-        struct fam_fn {
-          young_laplace_solver* self;
-          double psi, V;
-          bool derivative;
-          bool failed = false;
-          double operator()(double h) {
-            double dd = 0, pp = psi;
-            const double vv = self->volume_at_pressure(h, pp, dd);
-            if (!std::isfinite(vv)) {
-              failed = true;
-              return 1.0;
-            }
-            psi = pp;
-            return derivative ? dd : vv - V;
-          }
-        } f{this, psip, hit_target ? V : 0.0, !hit_target};
-        const gsl::root_result r =
-            gsl::brent_root(root_gap_inner_.get(), f, Hp, Hn, 0.0, 1e-12, hit_target ? 1e-14 * V : 0.0,
-                            opt_.max_iterations);
-        if (r.gsl_status != GSL_SUCCESS || f.failed) return false;
-        double pp = f.psi, dd = 0;
-        const double vv = volume_at_pressure(r.x, pp, dd);
-        if (!std::isfinite(vv)) return false;
-        fi.found_target = hit_target;
-        fi.psi = pp;
-        fi.H = r.x;
-        fi.v_fold = vv;
-        return true;
-      }
-      Hp = Hn;
-      vp = vn;
-      dp = dn;
-      psip = psin;
-      step *= 1.3;
-    }
-    (void)vp;
-    (void)dp;
-    return false;
-  }
 
   // ---- bridges as roots of (q, h, V) in (s, psi1, H) ---------------------------------------
   /// Integrate from contact line 1 (psi1, H) to the arc length s_end and evaluate there the
@@ -1250,14 +647,6 @@ class young_laplace_solver {
   }
   /// Shot at x with its nodes in `trial_` (swapped into nodes_ when the point is accepted).
   detail::arc_shot shoot_arc(const detail::bridge_point& x) { return integrate_arc(x.psi, x.H, x.s, &trial_); }
-
-  /// Starting point on q = 0 from (psi1, H): the first contact of a free shot.
-  bool start_point(double psi, double H, detail::bridge_point& x) {
-    const detail::free_shot f = integrate_free(psi, H);
-    if (!f.ok) return false;
-    x = {f.s, psi, H};
-    return true;
-  }
 
   /// Damped Newton on (s, psi1, H) for q = 0, h = ht, V = Vt (analytic 3x3 Jacobian, one
   /// integration per iteration). On success x is the root and fs its shot (profile in nodes_).
@@ -1503,6 +892,7 @@ class young_laplace_solver {
     // grows, so sigma is refined to 1e-9 of the step.
     double sa = 0, ga = lo.d, sb = s_hi, gb = hi.d;
     double h_a = lo.fs.h;
+    curve_point last_stable = lo;
     int side = 0;
     for (int k = 0; k < 100 && sb - sa > 1e-9 * s_hi; ++k) {
       const double sm = (sa * gb - sb * ga) / (gb - ga);
@@ -1517,6 +907,7 @@ class young_laplace_solver {
         sa = sm;
         ga = c.d;
         h_a = c.fs.h;
+        last_stable = c;
         if (side == -1) gb *= 0.5;
         side = -1;
       } else {
@@ -1527,9 +918,61 @@ class young_laplace_solver {
       }
       if (std::abs(c.d) < 1e-15) break;
     }
+    if (path && last_stable.fs.h > pts.back().fs.h) path->push_back(last_stable);  // the rupture point
+    fold_ = {true, lo, sc, sa, h_a};
     h_out = h_a;
     return status::success;
   }
+
+  /// The last piece of the stable branch found by rupture(): from the continuation point lo
+  /// along its tangent, sigma in [0, sigma_r] (scaled space sc) up to the rupture point h_r.
+  struct fold_segment {
+    bool valid = false;
+    curve_point lo;
+    curve_scale sc{{1, 1, 1}};
+    double sigma_r = 0, h_r = NAN;
+  };
+
+  /// The stable root at ht in [lo.h, h_r] on the fold segment, where h(sigma) is monotone but
+  /// dx/dh blows up (fold): secant/bisection on sigma for h(sigma) = ht, each point brought
+  /// back to the curve by the corrector, then polished (and its profile kept) by Newton.
+  bool solve_on_fold_segment(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs) {
+    const fold_segment& F = fold_;
+    if (!F.valid || !(ht >= F.lo.fs.h && ht <= F.h_r)) return false;
+    double sa = 0, fa = F.lo.fs.h - ht, sb = F.sigma_r, fb = F.h_r - ht;
+    curve_point best = F.lo;
+    double best_err = std::abs(fa);
+    for (int k = 0; k < 100 && best_err > 1e-14 * ht + 1e-300; ++k) {
+      double sm = (fb - fa) != 0 ? sa - fa * (sb - sa) / (fb - fa) : 0.5 * (sa + sb);
+      if (!(sm > sa && sm < sb) || k % 3 == 2) sm = 0.5 * (sa + sb);  // keep the bracket shrinking
+      const detail::bridge_point pred{F.lo.x.s + sm * F.lo.t[0] * F.sc.k[0], F.lo.x.psi + sm * F.lo.t[1] * F.sc.k[1],
+                                      F.lo.x.H + sm * F.lo.t[2] * F.sc.k[2]};
+      curve_point c;
+      if (!curve_eval(Vt, F.sc, pred, F.lo.t, c)) return false;
+      const double fm = c.fs.h - ht;
+      if (std::abs(fm) < best_err) {
+        best_err = std::abs(fm);
+        best = c;
+      }
+      if (fm < 0) {
+        sa = sm;
+        fa = fm;
+      } else {
+        sb = sm;
+        fb = fm;
+      }
+      if (sb - sa <= 1e-15 * F.sigma_r) break;
+    }
+    x = best.x;
+    h_ = ht;
+    fs = shoot_arc(x);  // the profile of the root (no Newton step: J is nearly singular here)
+    if (!acceptable(fs) || std::abs(fs.h - ht) > 1e-10 * ht || std::abs(fs.volume - Vt) > 1e-10 * Vt ||
+        std::abs(fs.q) > 1e-10 || !(fs.det() > 0 || best_err <= 1e-12 * ht))
+      return false;
+    nodes_.swap(trial_);
+    return outside_solid2(ht);
+  }
+
 
   /// The stable bridge at gap ht, on the branch connected to contact. Up to the gap
   /// h_safe = 0.25 V^(1/3) the direct Newton from the toroidal guess is used alone (one stable
@@ -1559,6 +1002,14 @@ class young_laplace_solver {
     const detail::bridge_point last = x;
     const status rs = rupture(Vt, hr, msg, &path, reached ? &last : nullptr);
     h_ = ht;
+    // The rupture distance is reproducible to ~1e-10 relative (it depends on the path of the
+    // continuation): a gap within 1e-9 of it is solved at the rupture point.
+    if (rs == status::success && ht > hr && ht <= hr * (1 + 1e-9)) {
+      if (solve_on_fold_segment(hr, Vt, x, fs)) {
+        msg.clear();
+        return status::success;
+      }
+    }
     if (rs == status::success && ht > hr) {
       msg = "gap beyond rupture (no bridge of this volume; rupture distance " + std::to_string(hr) + ")";
       return status::no_solution;
@@ -1571,7 +1022,7 @@ class young_laplace_solver {
     std::size_t k = 0;
     for (std::size_t i = 0; i < path.size(); ++i)
       if (path[i].fs.h <= ht) k = i;
-    if (follow(path[k].x, path[k].fs, ht, Vt, x, fs)) {
+    if (follow(path[k].x, path[k].fs, ht, Vt, x, fs) || solve_on_fold_segment(ht, Vt, x, fs)) {
       msg.clear();
       return status::success;
     }
@@ -1588,6 +1039,10 @@ class young_laplace_solver {
   /// ht; on failure x, fs hold the last stable point reached.
   bool follow(const detail::bridge_point& x0, const detail::arc_shot& f0, double ht, double Vt,
               detail::bridge_point& x, detail::arc_shot& fs) {
+    if (f0.h == ht) {  // already there (e.g. the rupture point): full accuracy and the nodes
+      x = x0;
+      return stable_root(ht, Vt, x, fs);
+    }
     detail::bridge_point cur = x0, prev{};
     detail::arc_shot fcur = f0;
     double h = f0.h, h_prev = NAN;
@@ -1664,92 +1119,7 @@ class young_laplace_solver {
     if (!opt_.keep_profile) out.profile.clear();
   }
 
-  /// Fallback (slow: seconds) when the continuation fails. Rupture distance: the largest gap
-  /// with a stable bridge of volume V, bracketed from the
-  /// Lian et al. estimate and bisected (to 1e-7 relative) on the outcome of direct solves:
-  /// success below rupture, no_solution (the fold volume of the fixed-gap family exceeds V)
-  /// above.
-  status rupture_bisection(double V, double& h_out, std::string& msg) {
-    struct guard {
-      bool& flag;
-      explicit guard(bool& f) : flag(f) { flag = true; }
-      ~guard() { flag = false; }
-    } g(in_rupture_);
-    std::string m2;
-    const auto exists = [&](double h) {
-      double psi = 0;
-      const int spent = integrations_;
-      integrations_ = 0;  // the budget applies to each solve
-      const bool ok = solve_psi(h, V, psi, m2) == status::success;
-      integrations_ += spent;
-#ifdef CAPILLARY_MENISCUS_DEBUG
-      std::fprintf(stderr, "rupture: exists(%g) = %d psi=%g H=%g %s\n", h, ok, psi, last_H_, m2.c_str());
-#endif
-      return ok;
-    };
-    // Lian et al. (1993) estimate as a starting point.
-    double h = (1 + 0.5 * 0.5 * (p_.theta1 + p_.theta2)) * std::cbrt(V);
-    double lo = 0, hi = 0;
-    if (exists(h)) {
-      lo = h;
-      for (int k = 0; k < 60 && hi == 0; ++k) {
-        h *= 1.2;
-        if (exists(h)) lo = h; else hi = h;
-      }
-    } else {
-      hi = h;
-      for (int k = 0; k < 60 && lo == 0; ++k) {
-        h /= 1.2;
-        if (exists(h)) lo = h; else hi = h;
-      }
-    }
-    if (!(lo > 0 && hi > lo)) {
-      if (!exists(0.0)) {
-        msg = "no bridge of this volume even at contact";
-        return status::no_solution;
-      }
-      if (hi == 0) {
-        msg = "could not bracket the rupture distance";
-        return status::no_convergence;
-      }
-    }
-    for (int k = 0; k < 60 && hi - lo > 1e-7 * hi; ++k) {
-      const double m = 0.5 * (lo + hi);
-      if (exists(m)) lo = m; else hi = m;
-    }
-    h_out = lo;
-    return status::success;
-  }
-
   // ---- output ------------------------------------------------------------------------------
-  void finish(double psi, solution& out) {
-    // Final profile at the converged (psi1, H).
-    double H = H_warm_;
-    detail::shot sh;
-    if (!(last_psi_ == psi)) {
-      if (!solve_pressure(psi, H, sh)) {
-        out.state = status::no_convergence;
-        out.message = "final pressure solve failed";
-        return;
-      }
-    } else {
-      H = last_H_;
-    }
-    rhs_.H = H;
-    std::vector<profile_point> nodes;
-    sh = integrate(psi, true, &nodes);
-    if (sh.end != detail::shot_end::contact) {
-      out.state = status::no_convergence;
-      out.message = "final profile integration failed";
-      return;
-    }
-    out.profile = std::move(nodes);
-    fill(psi, H, sh, out);
-    if (opt_.cross_check) out.volume_quadrature = quadrature_volume(p_, out);
-    if (opt_.profile_samples > 1) resample(out);
-    if (!opt_.keep_profile) out.profile.clear();
-  }
-
   /// Fill the outputs from the converged profile (nodes in out.profile).
   void fill(double psi, double H, const detail::shot& sh, solution& out) {
     using detail::pi;
@@ -1819,20 +1189,15 @@ class young_laplace_solver {
   options opt_;
   problem p_{};
   double h_ = 0, rho_ = 1;
-  bool in_rupture_ = false;
   std::vector<profile_point> nodes_, trial_;  // profile of the accepted / trial shot
-  double s_max_free_ = 10;  // arc-length bound of a free shot (set per problem)
-  double branch_ = 1;  // +1: pressure root with dres/dH > 0 (branch A), -1: branch B
-  double H_warm_ = NAN, last_psi_ = NAN, last_H_ = NAN, last_dV_ = NAN, last_dH_ = NAN;
-  detail::shot last_shot_{};
+  fold_segment fold_;                          // of the last rupture() call
   int integrations_ = 0;
   detail::young_laplace_rhs rhs_{};
   detail::young_laplace_sensitivity_rhs sens_{&rhs_};
   gsl_odeiv2_system sys_{}, sys12_{};
   gsl::handle<gsl_odeiv2_step> step_, step12_;
   gsl::handle<gsl_odeiv2_evolve> evolve12_;
-  gsl::handle<gsl_root_fsolver> root_event_, root_pressure_, root_angle_, root_gap_, root_gap_inner_;
-  gsl::handle<gsl_min_fminimizer> minimizer_;
+  gsl::handle<gsl_root_fsolver> root_event_;
 };
 
 }  // namespace capillary::meniscus
