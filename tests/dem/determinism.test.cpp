@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Determinism of capillary::dem::system: bitwise identical results for 1 and 2 OpenMP
+// Determinism of capillary::dem::system: bitwise identical results for 1, 2 and 3 OpenMP
 // threads, and for an interrupted run resumed from serialize()/deserialize(); the float
 // instantiation compiles and runs; particle removal keeps the history of the others.
 #include <capillary/dem/system.hpp>
@@ -53,7 +53,7 @@ bool same_state(const capillary::dem::system<S>& a, const capillary::dem::system
 }
 }  // namespace
 
-TEST_CASE("results are bitwise identical for 1 and 2 threads", "[dem][determinism]") {
+TEST_CASE("results are bitwise identical for 1, 2 and 3 threads", "[dem][determinism]") {
 #if defined(_OPENMP)
   const int saved = omp_get_max_threads();
   for (const double w : {0.0, 0.01}) {
@@ -61,13 +61,19 @@ TEST_CASE("results are bitwise identical for 1 and 2 threads", "[dem][determinis
     omp_set_num_threads(1);
     auto a = heap<double>(w);
     a.run(1500);
-    omp_set_num_threads(2);
-    auto b = heap<double>(w);
-    b.run(1500);
     CHECK(a.contacts() > 15);
     CHECK(a.rebuilds() > 1);
     if (w > 0) CHECK(a.bridges() > 100);
-    CHECK(same_state(a, b));
+    // 3 threads (wet only, to keep the test short on a 2-core machine): a middle chunk both
+    // waits for a later one and serves an earlier one
+    for (const int threads : {2, 3}) {
+      if (threads == 3 && w == 0) continue;
+      CAPTURE(threads);
+      omp_set_num_threads(threads);
+      auto b = heap<double>(w);
+      b.run(1500);
+      CHECK(same_state(a, b));
+    }
   }
   omp_set_num_threads(saved);
 #else
@@ -92,6 +98,11 @@ TEST_CASE("a resumed run equals the uninterrupted one, bitwise", "[dem][determin
   std::stringstream cut(s.substr(0, s.size() / 2));
   capillary::dem::system<double> d;
   CHECK_THROWS(d.deserialize(cut));
+  // a blob of format 1 ("1CAPDEM1", before the 64-byte pair record) is refused by name
+  const std::uint64_t v1 = 0x314d454450414331ull;
+  std::stringstream old;
+  old.write(reinterpret_cast<const char*>(&v1), sizeof v1);
+  CHECK_THROWS_WITH(d.deserialize(old), Catch::Matchers::Contains("format 1"));
 }
 
 TEST_CASE("the float instantiation runs", "[dem][float]") {

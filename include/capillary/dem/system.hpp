@@ -39,16 +39,19 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <istream>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -211,35 +214,62 @@ class system {
   // ---- running ---------------------------------------------------------------------------
 
   /// One velocity-Verlet step. Throws capillary::invalid_argument for an unstable dt.
+  /// One parallel region: drift, one barrier for the largest displacement, then the force
+  /// pass (without a rebuild; a rebuild leaves the region, rebuilds and runs the forces).
   void step() {
     prepare();
     const std::ptrdiff_t n = std::ptrdiff_t(size());
     const S dt = S(run_.dt), hdt = S(0.5) * dt;
-    S maxd2 = 0;
-    S* xs = x_[0].data(); S* ys = x_[1].data(); S* zs = x_[2].data();
-    S* vxs = v_[0].data(); S* vys = v_[1].data(); S* vzs = v_[2].data();
-    S* wxs = w_[0].data(); S* wys = w_[1].data(); S* wzs = w_[2].data();
-    const S* fxs = f_[0].data(); const S* fys = f_[1].data(); const S* fzs = f_[2].data();
-    const S* txs = t_[0].data(); const S* tys = t_[1].data(); const S* tzs = t_[2].data();
-    const S* im = inv_m_.data(); const S* iI = inv_I_.data();
-    const S* x0 = x0_[0].data(); const S* y0 = x0_[1].data(); const S* z0 = x0_[2].data();
-    CAPILLARY_DEM_PRAGMA(omp parallel for schedule(static) reduction(max : maxd2) if (n >= parallel_min))
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const S a = hdt * im[i], b = hdt * iI[i];
-      vxs[i] += a * fxs[i]; vys[i] += a * fys[i]; vzs[i] += a * fzs[i];
-      wxs[i] += b * txs[i]; wys[i] += b * tys[i]; wzs[i] += b * tzs[i];
-      xs[i] += dt * vxs[i]; ys[i] += dt * vys[i]; zs[i] += dt * vzs[i];
-      const S dx = xs[i] - x0[i], dy = ys[i] - y0[i], dz = zs[i] - z0[i];
-      const S d2 = dx * dx + dy * dy + dz * dz;
-      maxd2 = d2 > maxd2 ? d2 : maxd2;
-    }
     for (auto& w : walls_) {
       w.px += dt * w.vx; w.py += dt * w.vy; w.pz += dt * w.vz;
       w.z_bottom += dt * w.vz; w.z_top += dt * w.vz;
     }
     const S half_skin = S(0.5) * S(run_.skin);
-    if (maxd2 > half_skin * half_skin) build_list();
-    compute_forces(true);
+    const S limit = half_skin * half_skin;
+    begin_force_pass();
+    bool rebuild = false;
+    const int want = n >= parallel_min ? max_threads() : 1;
+    (void)want;
+    CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
+    {
+#if defined(_OPENMP)
+      const std::ptrdiff_t nt = omp_get_num_threads(), t = omp_get_thread_num();
+#else
+      const std::ptrdiff_t nt = 1, t = 0;
+#endif
+      const std::ptrdiff_t lo = n * t / nt, hi = n * (t + 1) / nt;
+      S* xs = x_[0].data(); S* ys = x_[1].data(); S* zs = x_[2].data();
+      S* vxs = v_[0].data(); S* vys = v_[1].data(); S* vzs = v_[2].data();
+      S* wxs = w_[0].data(); S* wys = w_[1].data(); S* wzs = w_[2].data();
+      const S* fxs = f_[0].data(); const S* fys = f_[1].data(); const S* fzs = f_[2].data();
+      const S* txs = t_[0].data(); const S* tys = t_[1].data(); const S* tzs = t_[2].data();
+      const S* im = inv_m_.data(); const S* iI = inv_I_.data();
+      const S* x0 = x0_[0].data(); const S* y0 = x0_[1].data(); const S* z0 = x0_[2].data();
+      S maxd2 = 0;
+      for (std::ptrdiff_t i = lo; i < hi; ++i) {
+        const S a = hdt * im[i], b = hdt * iI[i];
+        vxs[i] += a * fxs[i]; vys[i] += a * fys[i]; vzs[i] += a * fzs[i];
+        wxs[i] += b * txs[i]; wys[i] += b * tys[i]; wzs[i] += b * tzs[i];
+        xs[i] += dt * vxs[i]; ys[i] += dt * vys[i]; zs[i] += dt * vzs[i];
+        const S dx = xs[i] - x0[i], dy = ys[i] - y0[i], dz = zs[i] - z0[i];
+        const S d2 = dx * dx + dy * dy + dz * dz;
+        maxd2 = d2 > maxd2 ? d2 : maxd2;
+      }
+      sync_.maxd2(std::size_t(t)) = maxd2;
+      CAPILLARY_DEM_PRAGMA(omp barrier)
+      for (std::ptrdiff_t k = 0; k < nt; ++k) maxd2 = sync_.maxd2(std::size_t(k)) > maxd2 ? sync_.maxd2(std::size_t(k)) : maxd2;
+      if (maxd2 > limit) {
+        if (t == 0) rebuild = true;
+      } else {
+        force_pass(true, t, nt);
+      }
+    }
+    if (rebuild) {
+      build_list();
+      compute_forces(true);
+    } else {
+      end_force_pass();
+    }
     ++steps_;
     time_ += run_.dt;
   }
@@ -426,12 +456,38 @@ class system {
   static constexpr std::uint64_t magic = 0x314d454450414332ull;
   static constexpr std::uint64_t magic_v1 = 0x314d454450414331ull;
 
-  /// Result of a pair whose particles lie in different thread chunks (phase A -> phase B).
+  /// Result of a pair whose particles lie in different thread chunks, for i's owner (j's
+  /// owner evaluates it and uses f2, t2 at once).
   struct pair_out {
     v3<S> f2{S(0), S(0), S(0)};  ///< force on j
     v3<S> t1{S(0), S(0), S(0)};  ///< torque on i
-    v3<S> t2{S(0), S(0), S(0)};  ///< torque on j
     std::uint32_t bridged = 0;
+  };
+
+  /// One cache line per thread: the pass number it has published its cross-chunk pairs for,
+  /// and its part of the drift's largest displacement.
+  struct alignas(64) sync_slot {
+    std::atomic<std::uint64_t> pass{0};
+    S maxd2 = S(0);
+  };
+  /// The threads' slots. Scratch: a copy of the system starts with fresh slots.
+  class sync_slots {
+   public:
+    sync_slots() = default;
+    sync_slots(const sync_slots&) {}
+    sync_slots& operator=(const sync_slots&) { return *this; }
+    void ensure(std::size_t n) {
+      if (n > n_) { p_.reset(new sync_slot[n]); n_ = n; }
+    }
+    void signal(std::size_t t, std::uint64_t pass) noexcept { p_[t].pass.store(pass, std::memory_order_release); }
+    void wait(std::size_t t, std::uint64_t pass) const noexcept {
+      for (unsigned spins = 0; p_[t].pass.load(std::memory_order_acquire) != pass; ++spins)
+        if (spins > 1000) std::this_thread::yield();  // the other thread may be preempted
+    }
+    S& maxd2(std::size_t t) noexcept { return p_[t].maxd2; }
+   private:
+    std::unique_ptr<sync_slot[]> p_;
+    std::size_t n_ = 0;
   };
 
   bool wet() const noexcept { return liquid_.w > 0; }
@@ -602,15 +658,22 @@ class system {
     ++rebuilds_;
   }
 
-  /// For each j, the pairs (i, j) in increasing pair order (a counting sort; deterministic).
+  /// For each j, the pairs (i, j) in increasing pair order and their i (a counting sort;
+  /// deterministic).
   void build_incoming() {
     const std::size_t n = size();
     in_begin_.assign(n + 1, 0);
     for (const index j : nl_j_) ++in_begin_[j + 1];
     for (std::size_t i = 0; i < n; ++i) in_begin_[i + 1] += in_begin_[i];
     in_pair_.resize(nl_j_.size());
+    in_i_.resize(nl_j_.size());
     std::vector<index> fill(in_begin_.begin(), in_begin_.end() - 1);
-    for (index p = 0; p < index(nl_j_.size()); ++p) in_pair_[fill[nl_j_[p]]++] = p;
+    for (std::size_t i = 0; i < n; ++i)
+      for (index p = nl_begin_[i]; p < nl_begin_[i + 1]; ++p) {
+        const index q = fill[nl_j_[p]]++;
+        in_pair_[q] = p;
+        in_i_[q] = index(i);
+      }
   }
 
   // ---- forces ------------------------------------------------------------------------
@@ -715,24 +778,60 @@ class system {
     pc_valid_ = true;
   }
 
-  /// Forces, torques and bridge counts; then (when `kick`) the second half kick.
+  /// Forces, torques and bridge counts; then (when `kick`) the second half kick. Opens its
+  /// own parallel region (step() runs force_pass() inside the drift's region instead).
+  void compute_forces(bool kick) {
+    const std::ptrdiff_t n = std::ptrdiff_t(size());
+    begin_force_pass();
+    const int want = n >= parallel_min ? max_threads() : 1;
+    (void)want;
+    CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
+    {
+#if defined(_OPENMP)
+      const std::ptrdiff_t nt = omp_get_num_threads(), t = omp_get_thread_num();
+#else
+      const std::ptrdiff_t nt = 1, t = 0;
+#endif
+      force_pass(kick, t, nt);
+    }
+    end_force_pass();
+  }
+
+  /// Serial set-up of a force pass (derived per-pair constants, wall history pointers, the
+  /// pass number the threads signal with).
+  void begin_force_pass() {
+    if (!pc_valid_) build_pair_coeffs();
+    whs_.resize(walls_.size());
+    for (std::size_t k = 0; k < walls_.size(); ++k) whs_[k] = wall_hist_[k].data();
+    sync_.ensure(std::size_t(max_threads()));
+    ++pass_;
+  }
+  void end_force_pass() {
+    nb_prev_.swap(nb_next_);
+    forces_valid_ = true;
+  }
+
+  /// The force pass of thread t of nt (all threads of the team call it; nt = 1: serial).
   ///
   /// Canonical order of every particle's sum: reactions of its pairs (i', j) in increasing
   /// pair order, then its own pairs (j, k) in increasing order, then the walls in order,
-  /// then gravity. The particles are split into one contiguous chunk per thread. Phase A
-  /// evaluates the pairs whose second particle lies in a later chunk into a buffer. Phase B
-  /// walks each chunk in order: a particle's sum starts with its buffered reactions from
-  /// earlier chunks, receives the reactions of its chunk's earlier particles as they are
-  /// evaluated (scatter), then its own pairs; after that it is complete, so walls, gravity
-  /// and the kick follow at once. The order above holds for any chunking, hence any thread
-  /// count gives the same bits, and one thread is a plain serial scatter loop.
-  void compute_forces(bool kick) {
+  /// then gravity. The particles are split into one contiguous chunk per thread. Each thread
+  /// first evaluates the pairs (i, j) whose j is in its chunk and whose i lies in an earlier
+  /// chunk (they are the first terms of j's sum), stores them for i's owner and signals
+  /// (release). It then walks its chunk in order: a particle's sum receives the reactions
+  /// of its chunk's earlier particles as they are evaluated (scatter), then its own pairs;
+  /// after that it is complete, so walls, gravity and the kick follow at once. Before the
+  /// first particle with a pair reaching into a later chunk, a thread waits (acquire) for
+  /// the later threads' signals: only those particles' velocities are read by other threads,
+  /// and they are kicked after the wait. No barrier is needed; the order above holds for any
+  /// chunking, hence any thread count gives the same bits, and one thread is a plain serial
+  /// scatter loop.
+  void force_pass(bool kick, std::ptrdiff_t t, std::ptrdiff_t nt) noexcept {
     const std::ptrdiff_t n = std::ptrdiff_t(size());
     const contact_coeffs<S> cc = coeffs_;
     const bool liquid_on = wet();
     const index* begin = nl_begin_.data(); const index* js = nl_j_.data();
-    const index* ib = in_begin_.data(); const index* ip = in_pair_.data();
-    if (!pc_valid_) build_pair_coeffs();
+    const index* ib = in_begin_.data(); const index* ip = in_pair_.data(); const index* ii = in_i_.data();
     pair_state<S>* hs = hist_.data();
     const contact_pair_coeffs<S>* pcs = pc_.data();
     pair_out* out = out_.data();
@@ -748,90 +847,75 @@ class system {
     const std::size_t nw = walls_.size();
     const wall<S>* ws = walls_.data();
     const bool wall_liquid = liquid_on && liquid_.wall_bridges;
-    whs_.resize(nw);
-    for (std::size_t k = 0; k < nw; ++k) whs_[k] = wall_hist_[k].data();
     pair_state<S>* const* whs = whs_.data();
-    const int want = n >= parallel_min ? max_threads() : 1;
-    (void)want;
-
-    CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
-    {
-#if defined(_OPENMP)
-      const std::ptrdiff_t nt = omp_get_num_threads(), t = omp_get_thread_num();
-#else
-      const std::ptrdiff_t nt = 1, t = 0;
-#endif
-      const index lo = index(n * t / nt), hi = index(n * (t + 1) / nt);
-      // phase A: pairs reaching into later chunks
-      if (nt > 1) {
-        for (index i = lo; i < hi; ++i)
-          for (index p = begin[i + 1]; p > begin[i] && js[p - 1] >= hi; --p) {
-            const pair_result r = pair_force(cc, liquid_on, i, js[p - 1], hs[p - 1], pcs[p - 1]);
-            out[p - 1] = pair_out{r.f2, r.t1, r.t2, r.bridged};
+    const index lo = index(n * t / nt), hi = index(n * (t + 1) / nt);
+    const index p_lo = begin[lo];
+    // the pairs from earlier chunks (evaluated here, kept for their first particle's owner),
+    // which start each sum of this chunk
+    for (index j = lo; j < hi; ++j) {
+      v3<S> F{S(0), S(0), S(0)}, T{S(0), S(0), S(0)};
+      std::uint32_t nb = 0;
+      for (index q = ib[j]; q < ib[j + 1] && ip[q] < p_lo; ++q) {
+        const index p = ip[q];
+        const pair_result r = pair_force(cc, liquid_on, ii[q], j, hs[p], pcs[p]);
+        out[p] = pair_out{r.f2, r.t1, r.bridged};
+        if (!(r.bridged | hs[p].touching)) continue;
+        F += r.f2;
+        T += r.t2;
+        nb += r.bridged;
+      }
+      fx[j] = F.x; fy[j] = F.y; fz[j] = F.z;
+      tx[j] = T.x; ty[j] = T.y; tz[j] = T.z;
+      nbn[j] = nb;
+    }
+    if (nt > 1) sync_.signal(std::size_t(t), pass_);
+    bool waited = nt == 1 || t == nt - 1;
+    for (index i = lo; i < hi; ++i) {
+      if (!waited && begin[i + 1] > begin[i] && js[begin[i + 1] - 1] >= hi) {
+        for (std::ptrdiff_t k = t + 1; k < nt; ++k) sync_.wait(std::size_t(k), pass_);
+        waited = true;
+      }
+      v3<S> F{fx[i], fy[i], fz[i]}, T{tx[i], ty[i], tz[i]};
+      std::uint32_t nb = nbn[i];
+      for (index p = begin[i]; p < begin[i + 1]; ++p) {
+        const index j = js[p];
+        if (j < hi) {
+          const pair_result r = pair_force(cc, liquid_on, i, j, hs[p], pcs[p]);
+          if (r.bridged | hs[p].touching) {
+            F -= r.f2;
+            T += r.t1;
+            fx[j] += r.f2.x; fy[j] += r.f2.y; fz[j] += r.f2.z;
+            tx[j] += r.t2.x; ty[j] += r.t2.y; tz[j] += r.t2.z;
+            nb += r.bridged;
+            nbn[j] += r.bridged;
           }
-        CAPILLARY_DEM_PRAGMA(omp barrier)
-      }
-      // phase B: start each sum with the reactions from earlier chunks
-      const index p_lo = begin[lo];
-      for (index j = lo; j < hi; ++j) {
-        v3<S> F{S(0), S(0), S(0)}, T{S(0), S(0), S(0)};
-        std::uint32_t nb = 0;
-        for (index q = ib[j]; q < ib[j + 1] && ip[q] < p_lo; ++q) {
-          const pair_out& o = out[ip[q]];
-          if (!(o.bridged | hs[ip[q]].touching)) continue;
-          F += o.f2;
-          T += o.t2;
-          nb += o.bridged;
-        }
-        fx[j] = F.x; fy[j] = F.y; fz[j] = F.z;
-        tx[j] = T.x; ty[j] = T.y; tz[j] = T.z;
-        nbn[j] = nb;
-      }
-      for (index i = lo; i < hi; ++i) {
-        v3<S> F{fx[i], fy[i], fz[i]}, T{tx[i], ty[i], tz[i]};
-        std::uint32_t nb = nbn[i];
-        for (index p = begin[i]; p < begin[i + 1]; ++p) {
-          const index j = js[p];
-          if (j < hi) {
-            const pair_result r = pair_force(cc, liquid_on, i, j, hs[p], pcs[p]);
-            if (r.bridged | hs[p].touching) {
-              F -= r.f2;
-              T += r.t1;
-              fx[j] += r.f2.x; fy[j] += r.f2.y; fz[j] += r.f2.z;
-              tx[j] += r.t2.x; ty[j] += r.t2.y; tz[j] += r.t2.z;
-              nb += r.bridged;
-              nbn[j] += r.bridged;
-            }
-          } else {
-            const pair_out& o = out[p];
-            if (o.bridged | hs[p].touching) {
-              F -= o.f2;
-              T += o.t1;
-              nb += o.bridged;
-            }
+        } else {
+          const pair_out& o = out[p];
+          if (o.bridged | hs[p].touching) {
+            F -= o.f2;
+            T += o.t1;
+            nb += o.bridged;
           }
         }
-        for (std::size_t k = 0; k < nw; ++k) nb += wall_force(cc, ws[k], whs[k][i], i, wall_liquid, F, T);
-        const S mi = ms[i];
-        F.x += mi * g[0]; F.y += mi * g[1]; F.z += mi * g[2];
-        if (alpha > S(0)) {  // PFC local damping: F -= alpha |F| sign(v), per component
-          F.x -= alpha * std::abs(F.x) * sgn(vx[i]); F.y -= alpha * std::abs(F.y) * sgn(vy[i]);
-          F.z -= alpha * std::abs(F.z) * sgn(vz[i]);
-          T.x -= alpha * std::abs(T.x) * sgn(wx[i]); T.y -= alpha * std::abs(T.y) * sgn(wy[i]);
-          T.z -= alpha * std::abs(T.z) * sgn(wz[i]);
-        }
-        fx[i] = F.x; fy[i] = F.y; fz[i] = F.z;
-        tx[i] = T.x; ty[i] = T.y; tz[i] = T.z;
-        nbn[i] = nb;
-        if (kick) {
-          const S a = hdt * im[i], b = hdt * iI[i];
-          vx[i] += a * F.x; vy[i] += a * F.y; vz[i] += a * F.z;
-          wx[i] += b * T.x; wy[i] += b * T.y; wz[i] += b * T.z;
-        }
+      }
+      for (std::size_t k = 0; k < nw; ++k) nb += wall_force(cc, ws[k], whs[k][i], i, wall_liquid, F, T);
+      const S mi = ms[i];
+      F.x += mi * g[0]; F.y += mi * g[1]; F.z += mi * g[2];
+      if (alpha > S(0)) {  // PFC local damping: F -= alpha |F| sign(v), per component
+        F.x -= alpha * std::abs(F.x) * sgn(vx[i]); F.y -= alpha * std::abs(F.y) * sgn(vy[i]);
+        F.z -= alpha * std::abs(F.z) * sgn(vz[i]);
+        T.x -= alpha * std::abs(T.x) * sgn(wx[i]); T.y -= alpha * std::abs(T.y) * sgn(wy[i]);
+        T.z -= alpha * std::abs(T.z) * sgn(wz[i]);
+      }
+      fx[i] = F.x; fy[i] = F.y; fz[i] = F.z;
+      tx[i] = T.x; ty[i] = T.y; tz[i] = T.z;
+      nbn[i] = nb;
+      if (kick) {
+        const S a = hdt * im[i], b = hdt * iI[i];
+        vx[i] += a * F.x; vy[i] += a * F.y; vz[i] += a * F.z;
+        wx[i] += b * T.x; wy[i] += b * T.y; wz[i] += b * T.z;
       }
     }
-    nb_prev_.swap(nb_next_);
-    forces_valid_ = true;
   }
 
   static S sgn(S v) noexcept { return v > S(0) ? S(1) : (v < S(0) ? S(-1) : S(0)); }
@@ -943,12 +1027,14 @@ class system {
   std::vector<index> nl_begin_{0}, nl_j_;
   std::vector<pair_state<S>> hist_;
   std::vector<contact_pair_coeffs<S>> pc_;  ///< per list pair, derived (not serialised)
-  std::vector<index> in_begin_{0}, in_pair_;
+  std::vector<index> in_begin_{0}, in_pair_, in_i_;
   std::vector<pair_out> out_;
   // scratch of build_list()
   std::vector<index> cell_of_, cell_start_, cell_items_, new_j_;
   std::vector<pair_state<S>> new_hist_;
   std::vector<pair_state<S>*> whs_;
+  sync_slots sync_;
+  std::uint64_t pass_ = 0;  ///< force passes so far (the threads' signal value)
 
   std::uint64_t steps_ = 0, rebuilds_ = 0;
   double time_ = 0;
