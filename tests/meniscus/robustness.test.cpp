@@ -181,3 +181,29 @@ TEST_CASE("meniscus: warm-started solve equals the cold solve", "[meniscus][swee
     CHECK(solver.solve(p, prev).state == m::status::no_solution);
   }
 }
+
+TEST_CASE("meniscus: the symmetric branch point is the limit of the folds of near-symmetric bridges",
+          "[meniscus][rupture]") {
+  // Equal spheres, equal angles of 50 deg: the stable symmetric branch ends where an
+  // asymmetric family bifurcates (det J changes sign while h still grows), located by the
+  // sign change alone. With radius ratio 1 + delta the symmetry is broken and the branch ends
+  // at an ordinary fold (h maximal). An independent consequence of the branch point being the
+  // end of stability: these folds approach it monotonically from below as delta -> 0
+  // (imperfect subcritical pitchfork). At delta = 1e-5 the two agree to 1e-4 relative.
+  m::young_laplace_solver solver;
+  m::problem p = make(geometries[0], 1e-3, 50);
+  m::status st;
+  const double h_sym = solver.rupture_distance(p, &st);
+  REQUIRE(st == m::status::success);
+  double prev = 0;
+  for (double delta : {1e-2, 1e-3, 1e-4, 1e-5}) {
+    p.radius_ratio = 1 + delta;
+    const double h = solver.rupture_distance(p, &st);
+    CAPTURE(delta, h, h_sym);
+    REQUIRE(st == m::status::success);
+    CHECK(h > prev);
+    CHECK(h < h_sym);
+    prev = h;
+  }
+  CHECK_THAT(prev, test::within_rel(h_sym, 1e-4));
+}

@@ -859,6 +859,10 @@ class young_laplace_solver {
         // h along the step must follow the trapezoidal rule of g (no fold pair jumped over)
         const double dh_trap = 0.5 * (lo.g + nx.g) * ds;
         eok = eok && std::abs(nx.fs.h - lo.fs.h - dh_trap) <= 0.05 * std::abs(lo.g * ds) + 1e-12 * h_lian;
+        // the normalised det must change little per step: near-symmetric bridges turn sharply
+        // near the would-be branch point and a large step jumps to the other branch. At a true
+        // branch point det flips over any step, so steps below 1e-4 are exempt.
+        eok = eok && (std::abs(nx.d - lo.d) <= 0.2 || ds < 1e-4);
       }
 #ifdef CAPILLARY_MENISCUS_DEBUG
       std::fprintf(stderr, "rupture: ds %g from s %g psi %g H %g h %g g %g: ok %d -> h %g g %g\n", ds, lo.x.s, lo.x.psi,
