@@ -811,18 +811,11 @@ class young_laplace_solver {
   /// integration per iteration) from a stable bridge at h = 0.25 V^(1/3) (or at contact). g = dh/dsigma (analytic) is positive on the stable branch; its sign change
   /// brackets the fold, which is then located by Illinois regula falsi on g. The stable
   /// points visited (increasing h) are returned in `path`.
-  status rupture(double V, double& h_out, std::string& msg, std::vector<curve_point>* path = nullptr,
-                 const detail::bridge_point* start = nullptr) {
+  status rupture(double V, double& h_out, std::string& msg, std::vector<curve_point>* path = nullptr) {
     detail::arc_shot fs;
     detail::bridge_point x;
     const double h_lian = (1 + 0.25 * (p_.theta1 + p_.theta2)) * std::cbrt(V);
-    bool ok = false;
-    if (start) {  // a stable root of the connected branch: polish it to full accuracy
-      x = *start;
-      const double h0 = integrate_arc(x.psi, x.H, x.s, nullptr).h;
-      ok = std::isfinite(h0) && stable_root(h0, V, x, fs);
-    }
-    if (!ok) ok = direct(0.25 * std::cbrt(V), V, x, fs);
+    bool ok = direct(0.25 * std::cbrt(V), V, x, fs);
     if (!ok) ok = direct(0.0, V, x, fs);
     if (!ok) {
       msg = "no stable bridge of this volume found at contact or at h = 0.25 V^(1/3)";
@@ -850,7 +843,8 @@ class young_laplace_solver {
       const detail::bridge_point pred{lo.x.s + ds * lo.t[0] * sc.k[0], lo.x.psi + ds * lo.t[1] * sc.k[1],
                                       lo.x.H + ds * lo.t[2] * sc.k[2]};
       curve_point nx;
-      bool eok = curve_eval(V, sc, pred, lo.t, nx);
+      const bool converged = curve_eval(V, sc, pred, lo.t, nx);
+      bool eok = converged;
       if (eok) {  // the corrector must stay near the predictor and the tangent turn little
         const double c0 = (nx.x.s - pred.s) / sc.k[0], c1 = (nx.x.psi - pred.psi) / sc.k[1],
                      c2 = (nx.x.H - pred.H) / sc.k[2];
@@ -863,6 +857,11 @@ class young_laplace_solver {
         // near the would-be branch point and a large step jumps to the other branch. At a true
         // branch point det flips over any step, so steps below 1e-4 are exempt.
         eok = eok && (std::abs(nx.d - lo.d) <= 0.2 || ds < 1e-4);
+        // g < 0 with det > 0: a fold and a branch point (two sign changes of det) inside the
+        // step; shorten it to find the first
+        if (nx.g <= 0 && nx.d > 0) eok = false;
+        // a true branch point: det flips over any step, however short
+        if (!eok && ds < 1e-6 && nx.d <= 0) eok = true;
       }
 #ifdef CAPILLARY_MENISCUS_DEBUG
       std::fprintf(stderr, "rupture: ds %g from s %g psi %g H %g h %g g %g: ok %d -> h %g g %g\n", ds, lo.x.s, lo.x.psi,
@@ -873,7 +872,7 @@ class young_laplace_solver {
         if (ds < 1e-9) break;
         continue;
       }
-      if (nx.d <= 0 || nx.g <= 0) {  // past the fold (g < 0) or a branch point (det < 0, g > 0)
+      if (nx.d <= 0) {  // past the fold (g < 0 too) or a branch point (g > 0)
         hi = nx;
         s_hi = ds;
         bracketed = true;
@@ -987,24 +986,20 @@ class young_laplace_solver {
   /// point below ht, from which the branch is followed again.
   status solve_bridge(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, std::string& msg) {
     const double h_safe = 0.25 * std::cbrt(Vt);
-    bool reached = false;  // a stable root of the connected branch (x) exists below ht
     if (ht <= h_safe) {
       if (direct(ht, Vt, x, fs)) return status::success;
     } else {
       detail::bridge_point x0;
       detail::arc_shot f0;
-      if (direct(h_safe, Vt, x0, f0)) {
-        if (follow(x0, f0, ht, Vt, x, fs)) return status::success;
-        reached = true;
-      }
+      if (direct(h_safe, Vt, x0, f0) && follow(x0, f0, ht, Vt, x, fs)) return status::success;
     }
 #ifdef CAPILLARY_MENISCUS_DEBUG
     std::fprintf(stderr, "solve: direct Newton + follow failed at h %g V %g: via the rupture path\n", ht, Vt);
 #endif
     double hr = NAN;
     std::vector<curve_point> path;
-    const detail::bridge_point last = x;
-    const status rs = rupture(Vt, hr, msg, &path, reached ? &last : nullptr);
+    // (from the same start as rupture_distance(), so that both give the same h_r)
+    const status rs = rupture(Vt, hr, msg, &path);
     h_ = ht;
     // The rupture distance is reproducible to ~1e-10 relative (it depends on the path of the
     // continuation): a gap within 1e-9 of it is solved at the rupture point.
