@@ -12,6 +12,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <random>
+#include <string>
 #include <vector>
 
 namespace m = capillary::meniscus;
@@ -206,4 +208,41 @@ TEST_CASE("meniscus: the symmetric branch point is the limit of the folds of nea
     prev = h;
   }
   CHECK_THAT(prev, test::within_rel(h_sym, 1e-4));
+}
+
+TEST_CASE("meniscus: random bridges in the table range (unequal angles, r2/r1 in [0.8, 1.25], plate)",
+          "[meniscus][rupture]") {
+  // 40 inputs drawn with a fixed seed (std::mt19937, 0 = seed): log-uniform V/R^3 in
+  // [1e-4, 0.1], theta1 and theta2 independent in [0, 50] deg, geometry equal spheres /
+  // r2/r1 in [1, 1.25] or its inverse / plate. Same requirements as the grid test: success
+  // from contact to h_r, the three force evaluations and the volume to 1e-8, no_solution at
+  // 1.001 h_r.
+  std::mt19937 rng(0);
+  const auto u = [&rng] { return double(rng() - rng.min()) / double(rng.max() - rng.min()); };
+  m::young_laplace_solver solver;
+  for (int k = 0; k < 40; ++k) {
+    m::problem p;
+    p.volume = std::pow(10.0, -4 + 3 * u());
+    p.theta1 = 50 * deg * u();
+    p.theta2 = 50 * deg * u();
+    const double g = u();
+    p.wall = g < 0.25;
+    p.radius_ratio = g < 0.5 ? 1.0 : (g < 0.75 ? 1 + 0.25 * u() : 1 / (1 + 0.25 * u()));
+    m::status st;
+    std::string msg;
+    const double hr = solver.rupture_distance(p, &st, &msg);
+    CAPTURE(k, p.volume, p.theta1 / deg, p.theta2 / deg, p.radius_ratio, p.wall, hr, msg);
+    REQUIRE(st == m::status::success);
+    for (double f : {0.0, 0.3, 0.7, 0.95, 0.999, 1.0}) {
+      p.gap = f * hr;
+      const m::solution s = solver.solve(p);
+      CAPTURE(f, s.message);
+      REQUIRE(s.state == m::status::success);
+      CHECK_THAT(s.volume, test::within_rel(p.volume, 1e-8));
+      CHECK_THAT(s.force, test::within_rel(s.force_contact_line, 1e-8));
+      CHECK_THAT(s.force_contact_line2, test::within_rel(s.force_contact_line, 1e-8));
+    }
+    p.gap = 1.001 * hr;
+    CHECK(solver.solve(p).state == m::status::no_solution);
+  }
 }
