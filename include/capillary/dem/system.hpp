@@ -667,6 +667,8 @@ class system {
     for (std::size_t i = 0; i < n; ++i) in_begin_[i + 1] += in_begin_[i];
     in_pair_.resize(nl_j_.size());
     in_i_.resize(nl_j_.size());
+    most_pairs_ = 0;
+    for (std::size_t i = 0; i < n; ++i) most_pairs_ = std::max(most_pairs_, index(nl_begin_[i + 1] - nl_begin_[i]));
     std::vector<index> fill(in_begin_.begin(), in_begin_.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
       for (index p = nl_begin_[i]; p < nl_begin_[i + 1]; ++p) {
@@ -804,6 +806,9 @@ class system {
     whs_.resize(walls_.size());
     for (std::size_t k = 0; k < walls_.size(); ++k) whs_[k] = wall_hist_[k].data();
     sync_.ensure(std::size_t(max_threads()));
+    scratch_.resize(std::size_t(max_threads()));
+    for (auto& sc : scratch_)
+      if (sc.size() < most_pairs_) sc.resize(most_pairs_);
     ++pass_;
   }
   void end_force_pass() {
@@ -848,6 +853,9 @@ class system {
     const wall<S>* ws = walls_.data();
     const bool wall_liquid = liquid_on && liquid_.wall_bridges;
     pair_state<S>* const* whs = whs_.data();
+    const S* xs = x_[0].data(); const S* ys = x_[1].data(); const S* zs = x_[2].data();
+    const S* rs = r_.data();
+    index* cand = scratch_[std::size_t(t)].data();
     const index lo = index(n * t / nt), hi = index(n * (t + 1) / nt);
     const index p_lo = begin[lo];
     // the pairs from earlier chunks (evaluated here, kept for their first particle's owner),
@@ -875,9 +883,31 @@ class system {
         for (std::ptrdiff_t k = t + 1; k < nt; ++k) sync_.wait(std::size_t(k), pass_);
         waited = true;
       }
+      // prefilter without a data-dependent branch: the pairs that are apart and unbridged
+      // (about half of them) contribute nothing and are dropped here, so the evaluation loop
+      // below does not mispredict on them; a pair that has just separated is cleared here,
+      // as pair_force() would. Pairs reaching into a later chunk are kept (their result is in
+      // out[]).
+      index nc = 0;
+      {
+        const S xi = xs[i], yi = ys[i], zi = zs[i], ri = rs[i];
+        for (index p = begin[i]; p < begin[i + 1]; ++p) {
+          const index j = js[p];
+          const S dx = xs[j] - xi, dy = ys[j] - yi, dz = zs[j] - zi;
+          const S d2 = dx * dx + dy * dy + dz * dz;
+          const S rsum = ri + rs[j];
+          // keep = not apart (also for NaN, as pair_force()), bridged, or in a later chunk;
+          // integer arithmetic, so that the compiler emits no branch
+          const unsigned keep = unsigned(!(d2 > rsum * rsum)) | unsigned(hs[p].bridged) | unsigned(j >= hi);
+          cand[nc] = p;
+          nc += keep;
+          if (hs[p].touching & (keep ^ 1u)) { hs[p].c = contact_history<S>{}; hs[p].touching = 0; hs[p].slip = 0; }
+        }
+      }
       v3<S> F{fx[i], fy[i], fz[i]}, T{tx[i], ty[i], tz[i]};
       std::uint32_t nb = nbn[i];
-      for (index p = begin[i]; p < begin[i + 1]; ++p) {
+      for (index c = 0; c < nc; ++c) {
+        const index p = cand[c];
         const index j = js[p];
         if (j < hi) {
           const pair_result r = pair_force(cc, liquid_on, i, j, hs[p], pcs[p]);
@@ -1034,6 +1064,8 @@ class system {
   std::vector<pair_state<S>> new_hist_;
   std::vector<pair_state<S>*> whs_;
   sync_slots sync_;
+  std::vector<std::vector<index>> scratch_;  ///< per thread: the pairs kept by the prefilter
+  index most_pairs_ = 0;                     ///< most list pairs of one particle
   std::uint64_t pass_ = 0;  ///< force passes so far (the threads' signal value)
 
   std::uint64_t steps_ = 0, rebuilds_ = 0;
