@@ -737,12 +737,13 @@ class young_laplace_solver {
 
   /// Direct solve: Newton from the toroidal guess at the geometric filling angle (and at
   /// 1.3 and 0.8 times it when that fails or lands on the unstable branch).
-  bool direct(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs) {
+  /// `tol`: residual at which Newton stops (1e-7 for a start point that only seeds follow()).
+  bool direct(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, double tol = 1e-12) {
     h_ = ht;
     const double psi_g = psi_guess(Vt);
     for (double m : {1.0, 1.3, 0.8}) {
       x = toroidal_guess(std::min(m * psi_g, psi_max));
-      if (stable_root(ht, Vt, x, fs)) return true;
+      if (stable_root(ht, Vt, x, fs, 40, tol)) return true;
     }
     return false;
   }
@@ -991,7 +992,7 @@ class young_laplace_solver {
     } else {
       detail::bridge_point x0;
       detail::arc_shot f0;
-      if (direct(h_safe, Vt, x0, f0) && follow(x0, f0, ht, Vt, x, fs)) return status::success;
+      if (direct(h_safe, Vt, x0, f0, 1e-7) && follow(x0, f0, ht, Vt, x, fs)) return status::success;
     }
 #ifdef CAPILLARY_MENISCUS_DEBUG
     std::fprintf(stderr, "solve: direct Newton + follow failed at h %g V %g: via the rupture path\n", ht, Vt);
