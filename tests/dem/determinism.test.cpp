@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Determinism of capillary::dem::system: bitwise identical results for 1, 2 and 3 OpenMP
-// threads, and for an interrupted run resumed from serialize()/deserialize(); the float
+// threads, and for an interrupted run resumed from serialize()/deserialize() (also from a
+// blob of the previous format); the float
 // instantiation compiles and runs; particle removal keeps the history of the others.
 #include <capillary/dem/system.hpp>
 
+#include "dem/blob_v1.hpp"
 #include "dem/support.hpp"
 
 #include <catch2/catch.hpp>
@@ -98,11 +100,39 @@ TEST_CASE("a resumed run equals the uninterrupted one, bitwise", "[dem][determin
   std::stringstream cut(s.substr(0, s.size() / 2));
   capillary::dem::system<double> d;
   CHECK_THROWS(d.deserialize(cut));
-  // a blob of format 1 ("1CAPDEM1", before the 64-byte pair record) is refused by name
-  const std::uint64_t v1 = 0x314d454450414331ull;
-  std::stringstream old;
-  old.write(reinterpret_cast<const char*>(&v1), sizeof v1);
-  CHECK_THROWS_WITH(d.deserialize(old), Catch::Matchers::Contains("format 1"));
+}
+
+TEST_CASE("a blob of format 1 is read and continues the same run, bitwise", "[dem][determinism][checkpoint]") {
+  // blob_v1.hpp: written by the code of commit 39b130a (72-byte pair record, tag "1CAPDEM1")
+  // after 300 steps of the system below (gen_blob_v1.cpp). The current code computes the
+  // same bits (its changes since then are reorderings and cached constants), so the same
+  // 300 steps here must give the blob's state exactly, and both must continue identically.
+  liquid_params l;
+  l.w = 0.01;
+  capillary::dem::system<double> a(contact_params{}, l, run_params{});
+  a.add_wall(wall<double>::floor(0.0));
+  a.add_wall(wall<double>::cylinder(0.0, 0.0, 4e-3, 0.0, 0.1));
+  a.walls()[1].vz = 0.02;
+  demtest::lattice_in_cylinder(a, 40, 1.0e-3, 1.25e-3, 4e-3, 0.05, 7, 2500.0, 1.96);
+  a.run(300);
+  std::stringstream blob(std::string(reinterpret_cast<const char*>(dem_blob_v1), sizeof dem_blob_v1));
+  capillary::dem::system<double> c;
+  c.deserialize(blob);
+  // the converted history: the generator printed 5 contacts and 13 bridges for this state
+  CHECK(c.contacts() == 5);
+  CHECK(c.bridges() == 13);
+  CHECK(c.steps() == 300);
+#if defined(__x86_64__) && !defined(__FMA__)
+  // bitwise only where the blob's arithmetic is reproduced: x86-64 without FMA contraction,
+  // as the generator was built (other targets contract a * b + c differently)
+  CHECK(same_state(a, c));
+  a.run(200);
+  c.run(200);
+  CHECK(same_state(a, c));
+#else
+  (void)a;
+  WARN("FMA or non-x86-64 build: format-1 blob read, bitwise continuation not compared");
+#endif
 }
 
 TEST_CASE("the float instantiation runs", "[dem][float]") {

@@ -419,10 +419,8 @@ class system {
   /// Restores a state written by serialize() (replaces everything, parameters included).
   void deserialize(std::istream& is) {
     const std::uint64_t m0 = get<std::uint64_t>(is);
-    if (m0 == magic_v1)
-      throw std::runtime_error("capillary::dem: state blob of format 1 (before the 64-byte pair record); "
-                               "this build reads format 2 only");
-    if (m0 != magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
+    const bool v1 = m0 == magic_v1;  // format 1: the same blob with the 72-byte pair record
+    if (!v1 && m0 != magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
     if (get<std::uint32_t>(is) != sizeof(S)) throw std::runtime_error("capillary::dem: state blob has another scalar type");
     contact_ = get<contact_params>(is); liquid_ = get<liquid_params>(is); run_ = get<run_params>(is);
     law_ = get<Law>(is); rupture_ = get<Rupture>(is);
@@ -434,9 +432,9 @@ class system {
     get_vec(is, nb_prev_);
     get_vec(is, walls_);
     wall_hist_.assign(walls_.size(), {});
-    for (auto& wh : wall_hist_) get_vec(is, wh);
-    get_vec(is, nl_begin_); get_vec(is, nl_j_); get_vec(is, hist_);
-    if (get<std::uint64_t>(is) != magic || !is) throw std::runtime_error("capillary::dem: truncated DEM state blob");
+    for (auto& wh : wall_hist_) get_hist(is, wh, v1);
+    get_vec(is, nl_begin_); get_vec(is, nl_j_); get_hist(is, hist_, v1);
+    if (get<std::uint64_t>(is) != m0 || !is) throw std::runtime_error("capillary::dem: truncated DEM state blob");
     const std::size_t n = size();
     liq_.assign(n, S(0)); nb_next_.assign(n, 0); nb_own_.assign(n, 0);
     out_.assign(nl_j_.size(), {});
@@ -452,9 +450,30 @@ class system {
   /// than it saves; the result does not depend on it).
   static constexpr std::ptrdiff_t parallel_min = 256;
   /// Format tag of the state blob, "2CAPDEM1" (format 2: 64-byte pair_state). Format 1
-  /// ("1CAPDEM1", pair_state with a capillary::bridge member) is recognised and refused.
+  /// ("1CAPDEM1", pair_state with a capillary::bridge member, pair_state_v1) is still read.
   static constexpr std::uint64_t magic = 0x314d454450414332ull;
   static constexpr std::uint64_t magic_v1 = 0x314d454450414331ull;
+  /// The pair record of format 1 (written verbatim before 2026-12-13).
+  struct pair_state_v1 {
+    contact_history<S> c;
+    bridge<raw<S>> b;
+    unsigned char touching = 0;
+    unsigned char slip = 0;
+  };
+  /// Reads a pair-record array of format 2, or of format 1 (converted).
+  static void get_hist(std::istream& is, std::vector<pair_state<S>>& h, bool v1) {
+    if (!v1) { get_vec(is, h); return; }
+    std::vector<pair_state_v1> old;
+    get_vec(is, old);
+    h.resize(old.size());
+    for (std::size_t k = 0; k < old.size(); ++k) {
+      h[k] = pair_state<S>{};
+      h[k].c = old[k].c;
+      h[k].set_bridge(old[k].b);
+      h[k].touching = old[k].touching;
+      h[k].slip = old[k].slip;
+    }
+  }
 
   /// Result of a pair whose particles lie in different thread chunks, for i's owner (j's
   /// owner evaluates it and uses f2, t2 at once).
