@@ -58,7 +58,7 @@ void bm_solve_near_rupture(benchmark::State& st, bool wall, double V, double the
   st.counters["integrations"] = integrations;
 }
 
-/// solve_sweep over 50 gaps from contact to 0.99 h_r; time and integrations per gap.
+/// solve_sweep over 50 gaps from contact to 0.99 h_r: time per sweep, integrations per gap.
 void bm_sweep(benchmark::State& st, bool wall, double V, double theta) {
   m::options o;
   o.keep_profile = false;
@@ -77,9 +77,7 @@ void bm_sweep(benchmark::State& st, bool wall, double V, double theta) {
     }
     benchmark::DoNotOptimize(s.back().force);
   }
-  st.counters["integrations"] = integrations / double(gaps.size());
-  st.counters["per_gap"] = benchmark::Counter(double(gaps.size()), benchmark::Counter::kIsIterationInvariantRate |
-                                                                        benchmark::Counter::kInvert);
+  st.counters["integrations"] = integrations / double(gaps.size());  // per gap; time is per sweep
 }
 
 void bm_rupture(benchmark::State& st, bool wall, double ratio, double V, double theta) {

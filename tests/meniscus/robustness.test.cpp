@@ -246,3 +246,40 @@ TEST_CASE("meniscus: random bridges in the table range (unequal angles, r2/r1 in
     CHECK(solver.solve(p).state == m::status::no_solution);
   }
 }
+
+TEST_CASE("meniscus: agrees with the former shooting solver where that one converged", "[meniscus]") {
+  // Reference values from the shooting solver of commit 39b130a (an independent algorithm:
+  // inner root on the pressure with event location at solid 2, outer Newton/Brent on psi1;
+  // it has since been replaced), printed with 12 digits at gaps where it succeeded. The
+  // arc-length Newton must reproduce F, H and psi1 to 1e-9 relative (both converge to
+  // 1e-11..1e-12; they agree to ~1e-11).
+  struct ref {
+    double ratio;
+    bool wall;
+    double V, theta1_deg, theta2_deg, gap, force, pressure, psi1;
+  };
+  const ref refs[] = {
+      {1, false, 1e-3, 20, 20, 0.1028774844, 0.250482309345, -0.669386529759, 0.0881419064364},
+      {1, true, 1e-2, 40, 40, 0.2500723407, 0.426467638174, 3.00863789068, 0.124627487133},
+      {1, false, 1e-4, 0, 0, 0.03, 0.271393962546, -37.645777597, 0.0466965215094},
+      {1.25, false, 1e-2, 30, 15, 0.1, 1.54082904985, -7.24974179617, 0.18637012193},
+      {1, true, 0.1, 10, 10, 0.2, 3.56970209891, -4.04728873051, 0.421387056322},
+      {0.8, false, 1e-3, 45, 5, 0.05, 0.703011366211, -16.0351771529, 0.0799239309724},
+  };
+  m::young_laplace_solver solver;
+  for (const ref& r : refs) {
+    m::problem p;
+    p.radius_ratio = r.ratio;
+    p.wall = r.wall;
+    p.volume = r.V;
+    p.theta1 = r.theta1_deg * deg;
+    p.theta2 = r.theta2_deg * deg;
+    p.gap = r.gap;
+    const m::solution s = solver.solve(p);
+    CAPTURE(r.ratio, r.wall, r.V, r.theta1_deg, r.theta2_deg, r.gap, s.message);
+    REQUIRE(s.state == m::status::success);
+    CHECK_THAT(s.force, test::within_rel(r.force, 1e-9));
+    CHECK_THAT(s.pressure, test::within_rel(r.pressure, 1e-9));
+    CHECK_THAT(s.psi1, test::within_rel(r.psi1, 1e-9));
+  }
+}

@@ -204,9 +204,10 @@ inline bool solve3(const double (&A)[3][3], std::array<double, 3> b, double* x) 
 }  // namespace detail
 
 /// The exact solver. Holds the GSL workspaces; reuse one object for many solves (not
-/// thread-safe; use one per thread). Typical cost (docs/performance.md): a solve 5-45 profile
-/// integrations (0.05-1 ms), a warm-started solve along a sweep 2-6, a rupture distance 50-150
-/// (1-5 ms; up to ~600 at a symmetric branch point).
+/// thread-safe; use one per thread). Typical cost (docs/performance.md; one profile
+/// integration ~12 us): a solve 5-8 integrations up to h = 0.25 V^(1/3), 20-45 beyond (the
+/// branch is followed), a warm-started solve in a sweep ~5, a rupture distance 100-200 (2-5 ms;
+/// up to ~600 at a symmetric branch point), a gap beyond rupture 100-550.
 class young_laplace_solver {
  public:
   explicit young_laplace_solver(options o = {})
