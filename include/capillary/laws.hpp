@@ -9,6 +9,7 @@
 
 #include <capillary/type_list.hpp>
 
+#include <capillary/laws/exact_table.hpp>
 #include <capillary/laws/lambert.hpp>
 #include <capillary/laws/lian_rupture.hpp>
 #include <capillary/laws/mikami.hpp>
@@ -25,9 +26,11 @@ namespace capillary {
 
 /// Every capillary force law.
 using all_laws = type_list<laws::toroidal, laws::willett_numeric, laws::willett_analytic,
-                           laws::rabinovich, laws::lambert, laws::weigert, laws::soulie, laws::mikami>;
+                           laws::rabinovich, laws::lambert, laws::weigert, laws::soulie, laws::mikami,
+                           laws::exact_table>;
 
 /// Every rupture criterion.
-using all_rupture_criteria = type_list<laws::lian_rupture, laws::willett_rupture, laws::mikami_rupture>;
+using all_rupture_criteria =
+    type_list<laws::lian_rupture, laws::willett_rupture, laws::mikami_rupture, laws::exact_rupture>;
 
 }  // namespace capillary
