@@ -86,7 +86,7 @@ struct profile_point {
 struct solution {
   status state = status::invalid_input;
   std::string message;
-  double gap = NAN;                 ///< h / r1
+  double gap = NAN;                 ///< h / r1 solved (the request; h_r if that is within 1e-8 of h_r)
   double pressure = NAN;            ///< H = dp r1 / gamma (negative: suction)
   double psi1 = NAN, psi2 = NAN;    ///< half-filling angles [rad] (psi2 = 0 on a plate)
   double contact_radius1 = NAN;     ///< radius of the contact line on sphere 1 (= sin psi1)
@@ -585,8 +585,8 @@ class young_laplace_solver {
     const double L = std::sin(psi1);
     const double big = 1e30;
     const double scale[12] = {L, L, 1.0, std::max(p_.volume, 1e-30), big, big, big, big, big, big, big, big};
-    gsl::handle<gsl_odeiv2_control> control(
-        gsl_odeiv2_control_scaled_new(opt_.ode_eps_abs, opt_.ode_eps_rel, 1.0, 0.0, scale, 12));
+    gsl::handle<gsl_odeiv2_control> control(gsl_odeiv2_control_scaled_new(
+        opt_.ode_eps_abs * loosen_, opt_.ode_eps_rel * loosen_, 1.0, 0.0, scale, 12));
     gsl_odeiv2_step_reset(step12_.get());
     gsl_odeiv2_evolve_reset(evolve12_.get());
     double y[12] = {L, -2 * std::sin(psi1 / 2) * std::sin(psi1 / 2), pi - psi1 - p_.theta1, 0.0,
@@ -640,6 +640,16 @@ class young_laplace_solver {
     return out;
   }
 
+  /// Sets loosen_ for a scope and restores it.
+  struct loosen_scope {
+    young_laplace_solver& self;
+    double saved;
+    loosen_scope(young_laplace_solver& s, double f) : self(s), saved(s.loosen_) { s.loosen_ = f; }
+    ~loosen_scope() { self.loosen_ = saved; }
+    loosen_scope(const loosen_scope&) = delete;
+    loosen_scope& operator=(const loosen_scope&) = delete;
+  };
+
   /// Natural scale of H for a bridge with contact radius sin psi1 (used to limit steps).
   static double pressure_scale(double psi, double H) noexcept { return std::abs(H) + 1 / std::sin(psi); }
 
@@ -655,6 +665,10 @@ class young_laplace_solver {
   bool newton3(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs, int max_it = 40,
                double tol = 1e-12, int max_halvings = 10) {
     const double hs = std::cbrt(Vt);
+    // Far from the root the profile needs no full accuracy: ODE tolerances x 1000 until the
+    // residual is below 1e-3 (or for the whole solve when tol >= 1e-7), then the set ones.
+    const bool loose_all = tol >= 1e-7;
+    const loosen_scope ls(*this, 1e3);
     fs = shoot_arc(x);
     if (!acceptable(fs)) return false;
     nodes_.swap(trial_);
@@ -663,8 +677,12 @@ class young_laplace_solver {
       return std::sqrt(a * a + b * b + c * c);
     };
     double r = norm(fs);
+    double noise = 1e-6;  // residual noise of a loose shot (the comparison margin)
     for (int it = 0; it < max_it; ++it) {
-      if (r <= tol) return true;
+      if (r <= tol && (loosen_ == 1 || loose_all)) return true;
+      // switch to the set tolerances: the next step is computed from the loose shot and
+      // accepted against its residual with the noise margin; later ones without margin
+      if (!loose_all && loosen_ != 1 && r <= 1e-3) loosen_ = 1;
       double d[3];
       if (!detail::solve3(fs.J, {-fs.q, ht - fs.h, Vt - fs.volume}, d)) return false;
       double lam = 1;
@@ -680,19 +698,35 @@ class young_laplace_solver {
         detail::arc_shot fn = shoot_arc(xn);
         if (!acceptable(fn)) continue;
         const double rn = norm(fn);
-        if (rn < r || rn <= tol) {
+        if (rn < r + noise || rn <= tol) {
           x = xn;
           fs = fn;
           r = rn;
           nodes_.swap(trial_);
           moved = true;
+          if (loosen_ == 1) noise = 0;
           break;
         }
       }
-      if (!moved) return r <= std::max(tol, 1e-10);  // at the noise level of the integration: keep x
-      if (r <= 1e-10 && std::abs(lam * d[1]) <= 1e-13 * x.psi && std::abs(lam * d[2]) <= 1e-13 * Hs) return true;
+      if (!moved) return (loosen_ == 1 || loose_all) && r <= std::max(tol, 1e-10);  // noise level: keep x
+      if ((loosen_ == 1 || loose_all) && r <= 1e-10 && std::abs(lam * d[1]) <= 1e-13 * x.psi &&
+          std::abs(lam * d[2]) <= 1e-13 * Hs)
+        return true;
     }
     return false;
+  }
+
+  /// A point already converged elsewhere (e.g. on the continuation curve): one shot at the
+  /// set tolerances, accepted if its residual is below 1e-10 and it is a stable bridge.
+  bool accept_point(const detail::bridge_point& x, double ht, double Vt, detail::arc_shot& fs) {
+    h_ = ht;
+    fs = shoot_arc(x);
+    if (!acceptable(fs) || !(fs.det() > 0)) return false;
+    const double a = fs.q, b = (fs.h - ht) / std::cbrt(Vt), c = (fs.volume - Vt) / Vt;
+    if (!(std::sqrt(a * a + b * b + c * c) <= 1e-10)) return false;
+    nodes_.swap(trial_);
+    h_ = fs.h;
+    return outside_solid2(fs.h);
   }
 
   /// Whether the converged profile (nodes_) stays outside solid 2 up to its contact line (a
@@ -924,7 +958,7 @@ class young_laplace_solver {
       if (std::abs(c.d) < 1e-15) break;
     }
     if (path && last_stable.fs.h > pts.back().fs.h) path->push_back(last_stable);  // the rupture point
-    fold_ = {true, lo, sc, sa, h_a};
+    fold_ = {true, lo, sc, sa, h_a, last_stable.x};
     h_out = h_a;
     return status::success;
   }
@@ -936,6 +970,7 @@ class young_laplace_solver {
     curve_point lo;
     curve_scale sc{{1, 1, 1}};
     double sigma_r = 0, h_r = NAN;
+    detail::bridge_point x_r;  ///< the rupture point itself (last point with det J > 0)
   };
 
   /// The stable root at ht in [lo.h, h_r] on the fold segment, where h(sigma) is monotone but
@@ -944,18 +979,26 @@ class young_laplace_solver {
   bool solve_on_fold_segment(double ht, double Vt, detail::bridge_point& x, detail::arc_shot& fs) {
     const fold_segment& F = fold_;
     if (!F.valid || !(ht >= F.lo.fs.h && ht <= F.h_r)) return false;
+    if (ht == F.h_r) {  // the rupture point found by the continuation
+      x = F.x_r;
+      return accept_point(x, ht, Vt, fs);
+    }
     double sa = 0, fa = F.lo.fs.h - ht, sb = F.sigma_r, fb = F.h_r - ht;
     curve_point best = F.lo;
     double best_err = std::abs(fa);
+    bool bisect = false;
     for (int k = 0; k < 100 && best_err > 1e-14 * ht + 1e-300; ++k) {
       double sm = (fb - fa) != 0 ? sa - fa * (sb - sa) / (fb - fa) : 0.5 * (sa + sb);
-      if (!(sm > sa && sm < sb) || k % 3 == 2) sm = 0.5 * (sa + sb);  // keep the bracket shrinking
+      if (!(sm > sa && sm < sb) || k % 3 == 2 || bisect) sm = 0.5 * (sa + sb);  // keep the bracket shrinking
+      bisect = false;
       const detail::bridge_point pred{F.lo.x.s + sm * F.lo.t[0] * F.sc.k[0], F.lo.x.psi + sm * F.lo.t[1] * F.sc.k[1],
                                       F.lo.x.H + sm * F.lo.t[2] * F.sc.k[2]};
       curve_point c;
-      if (!curve_eval(Vt, F.sc, pred, F.lo.t, c)) return false;
-      const double fm = c.fs.h - ht;
-      if (std::abs(fm) < best_err) {
+      const bool ok = curve_eval(Vt, F.sc, pred, F.lo.t, c);
+      // a point that is not on the stable side (next to a symmetric branch point the
+      // corrector may land on the asymmetric branch) counts as beyond the target
+      const double fm = ok && c.d > 0 ? c.fs.h - ht : INFINITY;
+      if (std::isfinite(fm) && std::abs(fm) < best_err) {
         best_err = std::abs(fm);
         best = c;
       }
@@ -964,18 +1007,26 @@ class young_laplace_solver {
         fa = fm;
       } else {
         sb = sm;
-        fb = fm;
+        fb = std::isfinite(fm) ? fm : fb;
+        bisect = !std::isfinite(fm);
       }
       if (sb - sa <= 1e-15 * F.sigma_r) break;
     }
     x = best.x;
     h_ = ht;
     fs = shoot_arc(x);  // the profile of the root (no Newton step: J is nearly singular here)
-    if (!acceptable(fs) || std::abs(fs.h - ht) > 1e-10 * ht || std::abs(fs.volume - Vt) > 1e-10 * Vt ||
-        std::abs(fs.q) > 1e-10 || !(fs.det() > 0 || best_err <= 1e-12 * ht))
+#ifdef CAPILLARY_MENISCUS_DEBUG
+    std::fprintf(stderr, "fold segment: ht %.15g lo.h %.15g h_r %.15g best_err %g: h %.15g det %g q %g dV %g\n", ht,
+                 F.lo.fs.h, F.h_r, best_err, fs.h, fs.det(), fs.q, fs.volume / Vt - 1);
+#endif
+    // (1e-9 on h: next to a symmetric branch point the corrector noise is ~1e-10 in h; h grows
+    // through it, so the force is off by the same order. solution.gap reports the h solved.)
+    if (!acceptable(fs) || std::abs(fs.h - ht) > 1e-9 * ht || std::abs(fs.volume - Vt) > 1e-10 * Vt ||
+        std::abs(fs.q) > 1e-10 || !(fs.det() > 0))
       return false;
     nodes_.swap(trial_);
-    return outside_solid2(ht);
+    h_ = fs.h;
+    return outside_solid2(fs.h);
   }
 
 
@@ -1003,13 +1054,11 @@ class young_laplace_solver {
     // (from the same start as rupture_distance(), so that both give the same h_r)
     const status rs = rupture(Vt, hr, msg, &path);
     h_ = ht;
-    // The rupture distance is reproducible to ~1e-10 relative (it depends on the path of the
-    // continuation): a gap within 1e-9 of it is solved at the rupture point.
-    if (rs == status::success && ht > hr && ht <= hr * (1 + 1e-9)) {
-      if (solve_on_fold_segment(hr, Vt, x, fs)) {
-        msg.clear();
-        return status::success;
-      }
+    // h_r is located to ~1e-10 relative: a gap up to 1e-9 beyond it is solved at the rupture
+    // point (the limit of the stable branch; solution.gap then reports h_r).
+    if (rs == status::success && ht > hr && ht <= hr * (1 + 1e-9) && solve_on_fold_segment(hr, Vt, x, fs)) {
+      msg.clear();
+      return status::success;
     }
     if (rs == status::success && ht > hr) {
       msg = "gap beyond rupture (no bridge of this volume; rupture distance " + std::to_string(hr) + ")";
@@ -1027,6 +1076,14 @@ class young_laplace_solver {
       msg.clear();
       return status::success;
     }
+    // Right below a symmetric branch point the corrector may land on either branch, and the
+    // stable root cannot always be isolated (the corrector's noise in h is ~1e-9 there):
+    // within 1e-8 of h_r (where the force differs from its value at h_r by ~1e-8 relative, h
+    // growing through the branch point) take the rupture point (solution.gap reports h_r).
+    if (rs == status::success && hr - ht <= 1e-8 * hr && solve_on_fold_segment(hr, Vt, x, fs)) {
+      msg.clear();
+      return status::success;
+    }
     msg = "could not follow the stable branch to this gap";
     return status::no_convergence;
   }
@@ -1040,9 +1097,9 @@ class young_laplace_solver {
   /// ht; on failure x, fs hold the last stable point reached.
   bool follow(const detail::bridge_point& x0, const detail::arc_shot& f0, double ht, double Vt,
               detail::bridge_point& x, detail::arc_shot& fs) {
-    if (f0.h == ht) {  // already there (e.g. the rupture point): full accuracy and the nodes
+    if (f0.h == ht) {  // already there (e.g. the rupture point): the profile at full accuracy
       x = x0;
-      return stable_root(ht, Vt, x, fs);
+      return accept_point(x, ht, Vt, fs) || stable_root(ht, Vt, x, fs);
     }
     detail::bridge_point cur = x0, prev{};
     detail::arc_shot fcur = f0;
@@ -1075,7 +1132,10 @@ class young_laplace_solver {
       detail::bridge_point xn = pred;
       if (ok) {  // first Newton correction within 20 % of the predicted move
         h_ = hn;
-        fn = integrate_arc(pred.psi, pred.H, pred.s, nullptr);
+        {
+          const loosen_scope ls(*this, hn == ht ? 1.0 : 1e3);  // as the corrector below
+          fn = integrate_arc(pred.psi, pred.H, pred.s, nullptr);
+        }
         double c[3];
         ok = acceptable(fn) && detail::solve3(fn.J, {-fn.q, hn - fn.h, Vt - fn.volume}, c) &&
              std::sqrt(std::pow(c[0] / k0, 2) + std::pow(c[1] / k1, 2) + std::pow(c[2] / k2, 2)) <= 0.2 * move + 1e-9;
@@ -1191,6 +1251,7 @@ class young_laplace_solver {
   problem p_{};
   double h_ = 0, rho_ = 1;
   std::vector<profile_point> nodes_, trial_;  // profile of the accepted / trial shot
+  double loosen_ = 1;                          // factor on the ODE tolerances (newton3)
   fold_segment fold_;                          // of the last rupture() call
   int integrations_ = 0;
   detail::young_laplace_rhs rhs_{};
