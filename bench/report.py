@@ -23,6 +23,7 @@ POLICIES = ["double", "float", "units", "batch"]
 ANCHORS = ["handwritten", "c_vectorised"]
 GOAL_UNITS = 1.10  # units/double time ratio, at most
 GOAL_BATCH = 1.5  # batch/c_vectorised time ratio, at most
+GOAL_EXACT = 10.0  # exact_table / toroidal time ratio (same policy), at most
 
 
 def load(path):
@@ -159,6 +160,12 @@ def summary(results):
             lines.append(
                 f"- `{v}`: toroidal batch/c_vectorised = {b:.2f} — goal ≤ 1.5 "
                 + ("holds" if b <= GOAL_BATCH else "missed"))
+        e = {p: time_ratio(runs, "exact_table", p, "toroidal", p) for p in POLICIES}
+        if e["double"] is not None:
+            lines.append(
+                f"- `{v}`: exact_table/toroidal (time per pair, same policy) = {e['double']:.1f} (double) — goal ≤ 10 "
+                + ("holds" if e["double"] <= GOAL_EXACT else "missed")
+                + "; " + ", ".join(f"{e[p]:.1f} ({p})" for p in POLICIES[1:] if e[p] is not None))
     return "\n".join(lines)
 
 

@@ -174,25 +174,31 @@ CAPILLARY_FN point locate(double r1, double r2, bool wall, double V, double thet
 
 /// Tensor interpolation (Lagrange in x and tau, linear in sigma) of `count` consecutive
 /// values (count <= 4) starting at offset `off` within a node of a [g][x][theta](*stride)
-/// table. The values of one node are contiguous, so the inner loop is a short vector update.
+/// table. The sums are written as short trees (independent partial sums): the kernel is
+/// bound by the latency of this chain, and without -ffast-math the compiler keeps the order.
+/// For a plate g0 = g1 and lambda = 0.
 template <int count>
 CAPILLARY_FN void interp(const double* table, int stride, const point& p, int off, double* out) noexcept {
-  double acc[count] = {};
-  const int slices = p.lambda == 0 ? 1 : 2;
-  for (int s = 0; s < slices; ++s) {
-    const int g = s == 0 ? p.g0 : p.g1;
-    const double ws = s == 0 ? 1 - p.lambda : p.lambda;
-    for (int a = 0; a < 4; ++a) {
-      const double wa = ws * p.sx.w[a];
-      const double* row = table + ((std::size_t(g) * data::n_vstar + std::size_t(p.sx.j + a)) * data::n_theta +
-                                   std::size_t(p.st.j)) * stride + off;
-      for (int c = 0; c < 4; ++c) {
-        const double w = wa * p.st.w[c];
-        for (int m = 0; m < count; ++m) acc[m] += w * row[std::size_t(c) * stride + m];
-      }
+  const std::size_t xs = std::size_t(data::n_theta) * std::size_t(stride);
+  const std::size_t s = std::size_t(stride);
+  const auto at = [&](int g) {
+    return table + ((std::size_t(g) * data::n_vstar + std::size_t(p.sx.j)) * data::n_theta + std::size_t(p.st.j)) * s +
+           std::size_t(off);
+  };
+  const double* b0 = at(p.g0);
+  const double* b1 = at(p.g1);
+  const double w0 = 1 - p.lambda, w1 = p.lambda;
+  double row[4][count];
+  for (int a = 0; a < 4; ++a)
+    for (int m = 0; m < count; ++m) {
+      const double* r0 = b0 + std::size_t(a) * xs + std::size_t(m);
+      const double* r1 = b1 + std::size_t(a) * xs + std::size_t(m);
+      const double c0 = p.st.w[0] * (w0 * r0[0] + w1 * r1[0]) + p.st.w[1] * (w0 * r0[s] + w1 * r1[s]);
+      const double c1 = p.st.w[2] * (w0 * r0[2 * s] + w1 * r1[2 * s]) + p.st.w[3] * (w0 * r0[3 * s] + w1 * r1[3 * s]);
+      row[a][m] = c0 + c1;
     }
-  }
-  for (int m = 0; m < count; ++m) out[m] = acc[m];
+  for (int m = 0; m < count; ++m)
+    out[m] = (p.sx.w[0] * row[0][m] + p.sx.w[1] * row[1][m]) + (p.sx.w[2] * row[2][m] + p.sx.w[3] * row[3][m]);
 }
 
 /// W(h_r) = asinh(h_r / b) at the point.
