@@ -272,7 +272,8 @@ class young_laplace_solver {
     begin(p);
     detail::bridge_point x0{previous.arc_length, previous.psi1, previous.pressure}, x;
     detail::arc_shot f0, fs;
-    if (stable_root(previous.gap, p.volume, x0, f0, 8) && follow(x0, f0, p.gap, p.volume, x, fs)) {
+    if ((accept_point(x0, previous.gap, p.volume, f0) || stable_root(previous.gap, p.volume, x0, f0, 8)) &&
+        follow(x0, f0, p.gap, p.volume, x, fs)) {
       out.state = status::success;
       finish_arc(x, fs, out);
       out.integrations = integrations_;
