@@ -68,10 +68,10 @@ struct problem {
 struct options {
   double ode_eps_rel = 1e-11;     ///< gsl_odeiv2 control, relative
   double ode_eps_abs = 1e-12;     ///< gsl_odeiv2 control, absolute, scaled per component
-  double pressure_eps_rel = 1e-12;  ///< inner root (H) bracket tolerance
-  double angle_eps_rel = 1e-11;   ///< outer root (psi1) bracket tolerance
-  int max_iterations = 200;       ///< per root / minimisation
-  int max_integrations = 20000;   ///< profile integrations per call (bounds the cost near rupture)
+  double pressure_eps_rel = 1e-12;  ///< unused (former shooting method; kept for source compatibility)
+  double angle_eps_rel = 1e-11;   ///< unused (former shooting method; kept for source compatibility)
+  int max_iterations = 200;       ///< unused (former shooting method; kept for source compatibility)
+  int max_integrations = 20000;   ///< profile integrations per call (a budget: no_convergence when spent)
   int profile_samples = 0;        ///< 0: the integrator's nodes; n > 1: n points uniform in s
   bool cross_check = false;       ///< also compute the volume by gsl_integration quadrature
   bool keep_profile = true;       ///< store the meridian profile in the result
