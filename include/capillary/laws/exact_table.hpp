@@ -33,8 +33,11 @@
 ///     >= 0, monotone in the gap, but not the exact bridge). `exact_table::in_range()` tells,
 ///     `exact_table::check()` throws capillary::invalid_argument naming the parameter.
 ///   - V <= 0: 0. A NaN gap or angle gives NaN.
-/// Accuracy:  max force error against direct meniscus solves at off-node points, and of the rupture
-///            distance: docs/laws/exact_table.md (tested in tests/exact_table/).
+/// Accuracy:  against direct meniscus solves at points between the nodes (docs/laws/exact_table.md,
+///            tests/exact_table/): force within 0.2 % (measured max 0.16 %) for h <= 0.99 h_r,
+///            theta <= 50 deg, over the whole V* and ratio range and the plate (0.5-0.6 % at
+///            0.999 h_r; ~0.3 % near contact for 50-60 deg and V* > 0.05); rupture distance
+///            within 0.06 %.
 /// Sign:      returns the attractive force magnitude (>= 0).
 /// Policies:  evaluated in double for every policy (float inputs are widened); a batch is
 ///            evaluated lane by lane.
