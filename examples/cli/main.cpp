@@ -8,14 +8,44 @@
 #include <capillary/version.hpp>
 
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#if defined(__linux__)
+#  include <unistd.h>
+#endif
+
+namespace {
+
+/// The DEM commands run their OpenMP threads with OMP_WAIT_POLICY=passive unless the caller
+/// chose a policy. With GCC's default (spin, then sleep) a thread waiting at the force pass's
+/// hand-over spins on a core that the other thread, or another process on a shared machine,
+/// needs: measured on the 2-core VM, a loaded machine ran the paper preset at 5e5
+/// particle-steps/s with 2 spinning threads and 2.4e6 with passive ones (docs/performance.md).
+/// libgomp reads the variable when it is loaded, before main, so the process replaces itself
+/// once with the variable set; if that fails it continues with the default policy.
+void prefer_passive_openmp_wait(int argc, char** argv) {
+#if defined(__linux__)
+  if (argc < 2 || std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  if (std::strcmp(argv[1], "repose") != 0 && std::strcmp(argv[1], "bench-dem") != 0) return;
+  if (::setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
+#else
+  (void)argc;
+  (void)argv;
+#endif
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   namespace cli = capillary_cli;
+  prefer_passive_openmp_wait(argc, argv);
   CLI::App app{"capillary " CAPILLARY_VERSION_STRING
                ": liquid-bridge (capillary) force laws and the Bond-number / repose-angle predictor.\n"
                "Values take a unit or are plain SI numbers; output is one JSON object in SI units.",

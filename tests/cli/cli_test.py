@@ -511,6 +511,35 @@ def json_precision_and_pretty():
     check(rc == 0 and pretty.count("\n") > 5 and json.loads(pretty) == json.loads(out), pretty)
 
 
+def _spincounts(args, env_extra):
+    """GOMP_SPINCOUNT values libgomp displays (OMP_DISPLAY_ENV=verbose) for one run: one
+    display per loaded process image, so a re-executed process shows two."""
+    import os
+    env = dict(os.environ, OMP_DISPLAY_ENV="verbose", **env_extra)
+    if "OMP_WAIT_POLICY" not in env_extra:
+        env.pop("OMP_WAIT_POLICY", None)
+    p = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=60, env=env)
+    check(p.returncode == 0, f"{args}: exit {p.returncode}: {p.stderr[-300:]}")
+    return re.findall(r"GOMP_SPINCOUNT = '(\d+)'", p.stdout + p.stderr)
+
+
+@case
+def dem_commands_wait_passively():
+    # repose and bench-dem run OpenMP with OMP_WAIT_POLICY=passive unless the caller set a
+    # policy (examples/cli/main.cpp). libgomp shows passive as GOMP_SPINCOUNT = 0 (its
+    # default is 300000, active 3e10). Other OpenMP runtimes print no such line: skipped.
+    plain = _spincounts(["predict", "--help"], {})
+    if not plain:
+        print("skip: the OpenMP runtime does not display GOMP_SPINCOUNT")
+        return
+    check(len(plain) == 1 and plain[0] != "0", f"predict: not re-executed, default policy: {plain}")
+    for cmd in (["bench-dem", "--help"], ["repose", "--help"]):
+        s = _spincounts(cmd, {})
+        check(len(s) == 2 and s[-1] == "0", f"{cmd[0]}: re-executed once with a passive policy: {s}")
+        s = _spincounts(cmd, {"OMP_WAIT_POLICY": "active"})
+        check(len(s) == 1 and s[0] != "0", f"{cmd[0]}: the caller's OMP_WAIT_POLICY=active is kept: {s}")
+
+
 def main(argv):
     global BIN
     if len(argv) == 2 and argv[1] == "--list":
