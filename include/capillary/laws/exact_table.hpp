@@ -118,22 +118,19 @@ CAPILLARY_FN double hermite_monotone(const double* g, int j, double t) noexcept 
   if (i > data::n_gap - 2) i = data::n_gap - 2;
   const int c = i - j;  // cell [g[c], g[c+1]], c in {0, 1, 2}
   const double s = t - i;
-  // Derivatives of the Lagrange cubic through g[0..3] at the local nodes c and c + 1.
-  const auto slope = [g](int k) {
-    switch (k) {
-      case 0: return (-11 * g[0] + 18 * g[1] - 9 * g[2] + 2 * g[3]) / 6;
-      case 1: return (-2 * g[0] - 3 * g[1] + 6 * g[2] - g[3]) / 6;
-      case 2: return (g[0] - 6 * g[1] + 3 * g[2] + 2 * g[3]) / 6;
-      default: return (-2 * g[0] + 9 * g[1] - 18 * g[2] + 11 * g[3]) / 6;
-    }
-  };
+  // Derivatives of the Lagrange cubic through g[0..3] at the local nodes c and c + 1, from its
+  // Newton form P(u) = g0 + d1 u + d2 u(u-1)/2 + d3 u(u-1)(u-2)/6 (u = local node index):
+  // P'(u) = d1 + d2 (u - 1/2) + d3 (u^2 - 2u + 2/3) / 2. Branch-free in c (a switch on c is
+  // mispredicted for random gaps).
+  const double d1 = g[1] - g[0], d2 = (g[2] - g[1]) - d1, d3 = (g[3] - g[2]) - (g[2] - g[1]) - d2;
+  const auto slope = [d1, d2, d3](double u) { return d1 + d2 * (u - 0.5) + d3 * ((u * u - 2 * u) * 0.5 + 1.0 / 3); };
   const double y0 = g[c], y1 = g[c + 1], delta = y1 - y0;
-  double d0 = slope(c), d1 = slope(c + 1);
+  double d0 = slope(double(c)), d1s = slope(double(c + 1));
   const double lim = 3 * std::abs(delta);
   d0 = d0 * delta > 0 ? (std::abs(d0) > lim ? std::copysign(lim, delta) : d0) : 0.0;
-  d1 = d1 * delta > 0 ? (std::abs(d1) > lim ? std::copysign(lim, delta) : d1) : 0.0;
+  d1s = d1s * delta > 0 ? (std::abs(d1s) > lim ? std::copysign(lim, delta) : d1s) : 0.0;
   const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * d0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * d1;
+  return (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * d0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * d1s;
 }
 
 /// Dimensionless inputs of one evaluation (SI doubles in, clamped to the table).
@@ -177,31 +174,33 @@ CAPILLARY_FN point locate(double r1, double r2, bool wall, double V, double thet
 
 /// Tensor interpolation (Lagrange in x and tau, linear in sigma) of `count` consecutive
 /// values (count <= 4) starting at offset `off` within a node of a [g][x][theta](*stride)
-/// table. The sums are written as short trees (independent partial sums): the kernel is
-/// bound by the latency of this chain, and without -ffast-math the compiler keeps the order.
-/// For a plate g0 = g1 and lambda = 0.
+/// table: each geometry slice is interpolated in (x, tau) and the two are blended at the end
+/// (half the operations of blending every node). The sums are written as short trees
+/// (independent partial sums): without -ffast-math the compiler keeps the order.
+/// For a plate g0 = g1 and lambda = 0, and the second slice is skipped.
 template <int count>
 CAPILLARY_FN void interp(const double* table, int stride, const point& p, int off, double* out) noexcept {
   const std::size_t xs = std::size_t(data::n_theta) * std::size_t(stride);
   const std::size_t s = std::size_t(stride);
-  const auto at = [&](int g) {
-    return table + ((std::size_t(g) * data::n_vstar + std::size_t(p.sx.j)) * data::n_theta + std::size_t(p.st.j)) * s +
-           std::size_t(off);
+  const auto slice = [&](int g, double* res) {
+    const double* b = table +
+                      ((std::size_t(g) * data::n_vstar + std::size_t(p.sx.j)) * data::n_theta + std::size_t(p.st.j)) * s +
+                      std::size_t(off);
+    double row[4][count];
+    for (int a = 0; a < 4; ++a)
+      for (int m = 0; m < count; ++m) {
+        const double* r = b + std::size_t(a) * xs + std::size_t(m);
+        row[a][m] = (p.st.w[0] * r[0] + p.st.w[1] * r[s]) + (p.st.w[2] * r[2 * s] + p.st.w[3] * r[3 * s]);
+      }
+    for (int m = 0; m < count; ++m)
+      res[m] = (p.sx.w[0] * row[0][m] + p.sx.w[1] * row[1][m]) + (p.sx.w[2] * row[2][m] + p.sx.w[3] * row[3][m]);
   };
-  const double* b0 = at(p.g0);
-  const double* b1 = at(p.g1);
-  const double w0 = 1 - p.lambda, w1 = p.lambda;
-  double row[4][count];
-  for (int a = 0; a < 4; ++a)
-    for (int m = 0; m < count; ++m) {
-      const double* r0 = b0 + std::size_t(a) * xs + std::size_t(m);
-      const double* r1 = b1 + std::size_t(a) * xs + std::size_t(m);
-      const double c0 = p.st.w[0] * (w0 * r0[0] + w1 * r1[0]) + p.st.w[1] * (w0 * r0[s] + w1 * r1[s]);
-      const double c1 = p.st.w[2] * (w0 * r0[2 * s] + w1 * r1[2 * s]) + p.st.w[3] * (w0 * r0[3 * s] + w1 * r1[3 * s]);
-      row[a][m] = c0 + c1;
-    }
-  for (int m = 0; m < count; ++m)
-    out[m] = (p.sx.w[0] * row[0][m] + p.sx.w[1] * row[1][m]) + (p.sx.w[2] * row[2][m] + p.sx.w[3] * row[3][m]);
+  slice(p.g0, out);
+  if (p.g1 != p.g0) {
+    double o1[count];
+    slice(p.g1, o1);
+    for (int m = 0; m < count; ++m) out[m] += p.lambda * (o1[m] - out[m]);
+  }
 }
 
 /// W(h_r) = asinh(h_r / b) at the point.
