@@ -617,10 +617,11 @@ def main():
     w("")
     rms_ = np.array([fnum(r["ms"]) for r in rup])
     rup_ok = np.array([r["status"] == "success" for r in rup])
+    th0 = np.array([fnum(r["theta_deg"]) == 0 for r in rup], dtype=bool)
+    med = lambda a: np.median(a) if a.size else np.nan  # noqa: E731
     w(f"{len(rup)} rupture searches ({int((~rup_ok).sum())} failed), {g.ok.size} direct solves "
-      f"({int((~g.ok).sum())} not `success`). Rupture search: median {np.median(rms_) / 1e3:.1f} s, max "
-      f"{np.max(rms_) / 1e3:.0f} s; θ = 0 median {np.median(rms_[[fnum(r['theta_deg']) == 0 for r in rup]]) / 1e3:.1f} s, "
-      f"θ > 0 median {np.median(rms_[[fnum(r['theta_deg']) > 0 for r in rup]] if any(fnum(r['theta_deg']) > 0 for r in rup) else [np.nan]) / 1e3:.1f} s "
+      f"({int((~g.ok).sum())} not `success`). Rupture search: median {med(rms_):.1f} ms, max "
+      f"{np.max(rms_):.1f} ms; θ = 0 median {med(rms_[th0]):.1f} ms, θ > 0 median {med(rms_[~th0]):.1f} ms "
       "(wall time per call, on a machine shared with other jobs).")
     for d, run in zip(dirs, runs):
         if run:
@@ -632,8 +633,8 @@ def main():
     ok_ms = g.ms[g.ok]
     if ok_ms.size:
         w(f"Direct solves that succeeded: median {np.median(ok_ms):.2f} ms, 90th percentile "
-          f"{np.percentile(ok_ms, 90):.1f} ms; solves near rupture (f ≥ 0.9) median "
-          f"{np.median(g.ms[g.ok & (g.frac >= 0.9)]):.1f} ms.")
+          f"{np.percentile(ok_ms, 90):.2f} ms; solves near rupture (f ≥ 0.9) median "
+          f"{np.median(g.ms[g.ok & (g.frac >= 0.9)]):.2f} ms.")
         w("")
     cl = np.abs(g.force_exact_contact_line / g.force_exact - 1)[g.ok]
     if cl.size:
