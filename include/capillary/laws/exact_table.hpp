@@ -87,8 +87,10 @@ static_assert(sizeof(data::log_force) / sizeof(double) ==
               std::size_t(n_geometries) * data::n_vstar * data::n_theta * data::n_gap);
 
 /// Clamp to [lo, hi]; NaN goes to lo (so that no NaN ever becomes an index).
+/// Written as max then min (maxsd/minsd, no branch: the clamps are hit at random in a workload).
 CAPILLARY_FN double clamp(double x, double lo, double hi) noexcept {
-  return !(x >= lo) ? lo : (x > hi ? hi : x);
+  const double y = lo < x ? x : lo;  // NaN -> lo
+  return hi < y ? hi : y;
 }
 
 /// 4-point Lagrange stencil on a uniform axis of n nodes: first node j and weights.
