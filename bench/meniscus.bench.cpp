@@ -24,11 +24,8 @@ m::problem make(bool wall, double V, double theta_deg, double gap_frac) {
   return p;
 }
 
-void bm_solve(benchmark::State& st, bool wall, double V, double theta, double gap_frac) {
-  m::options o;
-  o.keep_profile = false;
-  m::young_laplace_solver solver(o);
-  const m::problem p = make(wall, V, theta, gap_frac);
+/// The timed loop shared by the direct-solve cases: one solve of p per iteration.
+void time_solves(benchmark::State& st, m::young_laplace_solver& solver, const m::problem& p) {
   int integrations = 0;
   for (auto _ : st) {
     const m::solution s = solver.solve(p);
@@ -37,6 +34,14 @@ void bm_solve(benchmark::State& st, bool wall, double V, double theta, double ga
     if (s.state != m::status::success) st.SkipWithError("solve failed");
   }
   st.counters["integrations"] = integrations;
+}
+
+void bm_solve(benchmark::State& st, bool wall, double V, double theta, double gap_frac) {
+  m::options o;
+  o.keep_profile = false;
+  m::young_laplace_solver solver(o);
+  const m::problem p = make(wall, V, theta, gap_frac);
+  time_solves(st, solver, p);
 }
 
 #ifndef CAPILLARY_MENISCUS_BENCH_LEGACY
@@ -48,14 +53,7 @@ void bm_solve_near_rupture(benchmark::State& st, bool wall, double V, double the
   m::problem p = make(wall, V, theta, 0);
   const double hr = solver.rupture_distance(p);
   p.gap = frac * hr;
-  int integrations = 0;
-  for (auto _ : st) {
-    const m::solution s = solver.solve(p);
-    benchmark::DoNotOptimize(s.force);
-    integrations = s.integrations;
-    if (s.state != m::status::success) st.SkipWithError("solve failed");
-  }
-  st.counters["integrations"] = integrations;
+  time_solves(st, solver, p);
 }
 
 /// solve_sweep over 50 gaps from contact to 0.99 h_r: time per sweep, integrations per gap.
