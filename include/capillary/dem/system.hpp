@@ -73,6 +73,18 @@ inline int max_threads() noexcept {
 #endif
 }
 
+/// Inside a parallel region: this thread's number t and the team size nt (0 and 1 without OpenMP).
+struct thread_slot {
+  std::ptrdiff_t t, nt;
+  static thread_slot current() noexcept {
+#if defined(_OPENMP)
+    return {omp_get_thread_num(), omp_get_num_threads()};
+#else
+    return {0, 1};
+#endif
+  }
+};
+
 /// State of one pair (or one particle-wall couple): contact history and liquid bridge.
 /// The bridge (a capillary::bridge: volume and presence) is stored unpacked so that the
 /// record is 64 bytes for double (one cache line: the force loop streams one per list pair).
@@ -232,11 +244,7 @@ class system {
     (void)want;
     CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
     {
-#if defined(_OPENMP)
-      const std::ptrdiff_t nt = omp_get_num_threads(), t = omp_get_thread_num();
-#else
-      const std::ptrdiff_t nt = 1, t = 0;
-#endif
+      const auto [t, nt] = thread_slot::current();
       const std::ptrdiff_t lo = n * t / nt, hi = n * (t + 1) / nt;
       S* xs = x_[0].data(); S* ys = x_[1].data(); S* zs = x_[2].data();
       S* vxs = v_[0].data(); S* vys = v_[1].data(); S* vzs = v_[2].data();
@@ -808,11 +816,7 @@ class system {
     (void)want;
     CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
     {
-#if defined(_OPENMP)
-      const std::ptrdiff_t nt = omp_get_num_threads(), t = omp_get_thread_num();
-#else
-      const std::ptrdiff_t nt = 1, t = 0;
-#endif
+      const auto [t, nt] = thread_slot::current();
       force_pass(kick, t, nt);
     }
     end_force_pass();
