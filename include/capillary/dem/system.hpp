@@ -21,6 +21,7 @@
 /// so nothing depends on the order in which pairs are visited.
 #pragma once
 
+#include <capillary/bound_law.hpp>
 #include <capillary/bridge.hpp>
 #include <capillary/constants.hpp>
 #include <capillary/errors.hpp>
@@ -136,7 +137,7 @@ class system {
     w_[0].push_back(w[0]); w_[1].push_back(w[1]); w_[2].push_back(w[2]);
     for (int k = 0; k < 3; ++k) { f_[k].push_back(S(0)); t_[k].push_back(S(0)); x0_[k].push_back(x[k]); }
     r_.push_back(r); rho_.push_back(rho); m_.push_back(m); inv_m_.push_back(S(1) / m); inv_I_.push_back(S(1) / I);
-    liq_.push_back(S(0)); nb_prev_.push_back(0); nb_next_.push_back(0); nb_own_.push_back(0);
+    liq_.push_back(S(0)); share_.push_back(S(0)); nb_prev_.push_back(0); nb_next_.push_back(0); nb_own_.push_back(0);
     // pair list: the new particle has no pairs until the next rebuild
     nl_begin_.push_back(nl_begin_.back());
     in_begin_.push_back(in_begin_.back());
@@ -174,7 +175,7 @@ class system {
       a.resize(k);
     };
     for (int d = 0; d < 3; ++d) { compact(x_[d]); compact(v_[d]); compact(w_[d]); compact(f_[d]); compact(t_[d]); compact(x0_[d]); }
-    compact(r_); compact(rho_); compact(m_); compact(inv_m_); compact(inv_I_); compact(liq_);
+    compact(r_); compact(rho_); compact(m_); compact(inv_m_); compact(inv_I_); compact(liq_); compact(share_);
     compact(nb_prev_); compact(nb_next_); compact(nb_own_);
     for (auto& wh : wall_hist_) compact(wh);
     // pair list: drop pairs with a removed member, renumber (order is preserved)
@@ -203,7 +204,7 @@ class system {
   /// Replaces the run parameters (dt is checked at the next step).
   void set_run(const run_params& r) { run_ = r; validate_params(); prepared_ = false; list_dirty_ = true; }
   /// Replaces the force law / rupture criterion.
-  void set_law(const Law& l) { law_ = l; }
+  void set_law(const Law& l) { law_ = l; prepared_ = false; }
   void set_rupture(const Rupture& r) { rupture_ = r; prepared_ = false; list_dirty_ = true; }
 
   const contact_params& contact() const noexcept { return contact_; }
@@ -263,6 +264,7 @@ class system {
         const S d2 = dx * dx + dy * dy + dz * dz;
         maxd2 = d2 > maxd2 ? d2 : maxd2;
       }
+      update_shares(lo, hi);
       sync_.maxd2(std::size_t(t)) = maxd2;
       CAPILLARY_DEM_PRAGMA(omp barrier)
       for (std::ptrdiff_t k = 0; k < nt; ++k) maxd2 = sync_.maxd2(std::size_t(k)) > maxd2 ? sync_.maxd2(std::size_t(k)) : maxd2;
@@ -295,6 +297,7 @@ class system {
       coeffs_ = make_coeffs();
       pc_valid_ = false;
       fluid_ = fluid<policy>{S(liquid_.surface_tension), S(liquid_.contact_angle)};
+      kernel_ = bind(law_, fluid_);
       for (std::size_t i = 0; i < size(); ++i)
         liq_[i] = wet() ? liquid_per_particle<policy>(r_[i], S(liquid_.w), solid_density(i), S(liquid_.rho_w)) : S(0);
       for (auto& wh : wall_hist_) wh.resize(size());
@@ -444,7 +447,7 @@ class system {
     get_vec(is, nl_begin_); get_vec(is, nl_j_); get_hist(is, hist_, v1);
     if (get<std::uint64_t>(is) != m0 || !is) throw std::runtime_error("capillary::dem: truncated DEM state blob");
     const std::size_t n = size();
-    liq_.assign(n, S(0)); nb_next_.assign(n, 0); nb_own_.assign(n, 0);
+    liq_.assign(n, S(0)); share_.assign(n, S(0)); nb_next_.assign(n, 0); nb_own_.assign(n, 0);
     out_.assign(nl_j_.size(), {});
     build_incoming();
     validate_params();
@@ -707,20 +710,23 @@ class system {
 
   // ---- forces ------------------------------------------------------------------------
 
-  /// Bridge volume of pair (i, j) from the previous step's bridge counts (Eq. 5; a new
-  /// bridge counts itself: N >= 1).
-  S pair_volume(index i, index j) const noexcept {
-    const S ni = S(std::max<std::uint32_t>(nb_prev_[i], 1u)), nj = S(std::max<std::uint32_t>(nb_prev_[j], 1u));
+  /// share_[i] for particles lo..hi-1: what each bridge of particle i receives from it,
+  /// the term V_i/N_i of Eq. 5 with the previous step's bridge count (a new bridge counts
+  /// itself: N >= 1; the printed convention's V_i is itself divided by N_i, SPEC 3). Once
+  /// per particle and step instead of twice per bridge.
+  void update_shares(std::ptrdiff_t lo, std::ptrdiff_t hi) noexcept {
+    if (!wet()) return;
     const bool printed = liquid_.convention == liquid_convention::printed;
-    const S vi = printed ? liq_[i] / ni : liq_[i];
-    const S vj = printed ? liq_[j] / nj : liq_[j];
-    return bridge_volume<policy>(vi, ni, vj, nj);
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {
+      const S ni = S(std::max<std::uint32_t>(nb_prev_[std::size_t(i)], 1u));
+      const S vi = printed ? liq_[std::size_t(i)] / ni : liq_[std::size_t(i)];
+      share_[std::size_t(i)] = vi / ni;  // Eq. 5
+    }
   }
-  S wall_volume(index i) const noexcept {
-    const S ni = S(std::max<std::uint32_t>(nb_prev_[i], 1u));
-    const S vi = liquid_.convention == liquid_convention::printed ? liq_[i] / ni : liq_[i];
-    return wall_bridge_volume<policy>(vi, ni);
-  }
+  /// Bridge volume of pair (i, j), Eq. 5: V = V_i/N_i + V_j/N_j.
+  S pair_volume(index i, index j) const noexcept { return share_[i] + share_[j]; }
+  /// Particle-wall bridge volume: V = V_i/N_i (the wall carries no liquid).
+  S wall_volume(index i) const noexcept { return share_[i]; }
 
   /// Result of one pair: force on j (f2), torques on i and j, bridge flag.
   struct pair_result {
@@ -773,7 +779,7 @@ class system {
       b.update(gap, gap > S(0) ? rupture_.template distance<policy>(g, fluid_, b.volume()) : S(0));
       h.set_bridge(b);
       if (b.exists()) {
-        const S fc = law_.template force<policy>(g, fluid_, b.volume());
+        const S fc = kernel_.force(g, b.volume());
         res.f2 -= fc * nrm;  // attractive: pulls j towards i
         res.bridged = 1;
       }
@@ -817,6 +823,8 @@ class system {
     CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
     {
       const auto [t, nt] = thread_slot::current();
+      update_shares(n * t / nt, n * (t + 1) / nt);
+      CAPILLARY_DEM_PRAGMA(omp barrier)
       force_pass(kick, t, nt);
     }
     end_force_pass();
@@ -1028,7 +1036,7 @@ class system {
     b.update(gap, gap > S(0) ? rupture_.template distance<policy>(g, fluid_, b.volume()) : S(0));
     h.set_bridge(b);
     if (!b.exists()) return 0;
-    const S fc = law_.template force<policy>(g, fluid_, b.volume());
+    const S fc = kernel_.force(g, b.volume());
     F += fc * nrm;  // attractive: towards the wall
     return 1;
   }
@@ -1069,9 +1077,11 @@ class system {
   Rupture rupture_;
   contact_coeffs<S> coeffs_{};
   fluid<policy> fluid_{};
+  bound_law<Law, policy> kernel_{};  ///< law_ bound to fluid_ (prepare(); derived, not serialised)
 
   std::vector<S> x_[3], v_[3], w_[3], f_[3], t_[3], x0_[3];
   std::vector<S> r_, rho_, m_, inv_m_, inv_I_, liq_;
+  std::vector<S> share_;  ///< V_i / N_i of Eq. 5 for this step (update_shares(); derived, not serialised)
   std::vector<std::uint32_t> nb_prev_, nb_next_, nb_own_;
 
   std::vector<wall<S>> walls_;

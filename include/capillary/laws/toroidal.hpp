@@ -44,6 +44,21 @@ struct toroidal {
   template <class U>
   CAPILLARY_FN typename U::force force(const pair_geometry<U>& g, const fluid<U>& f,
                                        const typename U::volume& V) const noexcept {
+    return force_given(g, fluid_factor(f), V);
+  }
+
+  /// The fluid's factor of Eq. 3, gamma cos(theta). It is the same for every bridge of a run,
+  /// so a DEM evaluates it once (capillary::bound_law) and calls force_given().
+  template <class U>
+  CAPILLARY_FN typename U::surface_tension fluid_factor(const fluid<U>& f) const noexcept {
+    return f.surface_tension * math::cos(f.contact_angle);
+  }
+
+  /// force() with the fluid factor gamma cos(theta) given (fluid_factor()).
+  template <class U>
+  CAPILLARY_FN typename U::force force_given(const pair_geometry<U>& g,
+                                             const typename U::surface_tension& gamma_cos_theta,
+                                             const typename U::volume& V) const noexcept {
     using E = typename U::element;
     using L = typename U::length;
     using N = typename U::number;
@@ -59,7 +74,8 @@ struct toroidal {
     const L root = math::sqrt(root_arg);
     // h <= 0 only when lambda = 0: the limit h -> 0 is s = 0 for every V (F = F0).
     const N s = math::select(h > math::broadcast<L>(E(0)), N(h / root), math::broadcast<N>(E(0)));
-    const typename U::force F = E(2) * pi * R * f.surface_tension * math::cos(f.contact_angle) * (E(1) - s);
+    // Eq. 3: F0 = 2 pi R gamma cos(theta)
+    const typename U::force F = E(2) * pi * R * gamma_cos_theta * (E(1) - s);
     // No liquid, no bridge: V = 0 gives 0 also at h = 0 with lambda = 0.
     return math::select(V > math::broadcast<typename U::volume>(E(0)), F, math::broadcast<typename U::force>(E(0)));
   }

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief A force law bound to one fluid, for callers that evaluate many bridges of the
+///        same liquid (a DEM step): whatever the law can compute from the fluid alone is
+///        computed once, at binding.
+///
+/// A law opts in by declaring
+///     template <class U> U::surface_tension fluid_factor(const fluid<U>&) const;
+///     template <class U> U::force force_given(const pair_geometry<U>&, const U::surface_tension&,
+///                                             const U::volume&) const;
+/// with force(g, f, V) == force_given(g, fluid_factor(f), V) (laws/toroidal.hpp: gamma cos theta,
+/// which saves a cosine per bridge). Any other law is called as law.force(g, f, V).
+///
+///     const auto k = capillary::bind(capillary::laws::toroidal{}, fluid);
+///     const auto F = k.force(g, V);   // == toroidal{}.force(g, fluid, V)
+#pragma once
+
+#include <capillary/config.hpp>
+#include <capillary/fluid.hpp>
+#include <capillary/geometry.hpp>
+#include <capillary/units.hpp>
+
+#include <type_traits>
+#include <utility>
+
+namespace capillary {
+
+namespace detail {
+template <class Law, class U, class = void>
+struct has_fluid_factor : std::false_type {};
+template <class Law, class U>
+struct has_fluid_factor<Law, U, std::void_t<decltype(std::declval<const Law&>().force_given(
+                                    std::declval<const pair_geometry<U>&>(),
+                                    std::declval<const Law&>().fluid_factor(std::declval<const fluid<U>&>()),
+                                    std::declval<const typename U::volume&>()))>> : std::true_type {};
+}  // namespace detail
+
+/// Whether Law declares fluid_factor() / force_given() for policy U.
+template <class Law, class U>
+inline constexpr bool has_fluid_factor_v = detail::has_fluid_factor<Law, U>::value;
+
+/// Law bound to a fluid in policy U (trivially copyable if Law is).
+template <class Law, class U>
+class bound_law {
+ public:
+  bound_law() = default;
+  CAPILLARY_FN bound_law(const Law& law, const fluid<U>& f) noexcept : law_(law), fluid_(f) {
+    if constexpr (has_fluid_factor_v<Law, U>) factor_ = law_.fluid_factor(f);
+  }
+  /// law().force(g, fluid(), V), with the fluid's part evaluated at binding.
+  CAPILLARY_FN typename U::force force(const pair_geometry<U>& g, const typename U::volume& V) const noexcept {
+    if constexpr (has_fluid_factor_v<Law, U>) {
+      return law_.force_given(g, factor_, V);
+    } else {
+      return law_.force(g, fluid_, V);
+    }
+  }
+  CAPILLARY_FN const Law& law() const noexcept { return law_; }
+  CAPILLARY_FN const fluid<U>& fluid_properties() const noexcept { return fluid_; }
+
+ private:
+  Law law_{};
+  fluid<U> fluid_{};
+  typename U::surface_tension factor_{};  ///< fluid_factor(fluid_), if the law has one
+};
+
+/// Binds law to fluid f.
+template <class Law, class U>
+CAPILLARY_FN bound_law<Law, U> bind(const Law& law, const fluid<U>& f) noexcept {
+  return bound_law<Law, U>(law, f);
+}
+
+}  // namespace capillary
