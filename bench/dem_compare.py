@@ -10,7 +10,8 @@ cancel). Timings are never asserted anywhere: this only prints.
   bench/dem_compare.py --config dry=BIN:--w,0 --config wet=BIN:--w,0.01 [--rounds 8]
                        [--steps 1500] [--warmup 300] [--threads 1] [--lammps] [--json OUT]
 
-A configuration is NAME=BINARY[:EXTRA,ARGS] (extra bench-dem arguments, comma-separated);
+A configuration is NAME=BINARY[:EXTRA,ARGS] (extra bench-dem arguments, comma-separated; a
+--threads there overrides the common one);
 --lammps adds the anchor `lammps` (shared/bench/lammps/run.sh 1 with STEPS/WARM set alike)
 as the first configuration.
 """
@@ -36,8 +37,8 @@ def parse_config(text):
 
 
 def run_capillary(binary, extra, args):
-    cmd = [binary, "bench-dem", "--bed", args.bed, "--threads", str(args.threads),
-           "--steps", str(args.steps), "--warmup", str(args.warmup)] + extra
+    cmd = [binary, "bench-dem", "--bed", args.bed, "--steps", str(args.steps), "--warmup", str(args.warmup)]
+    cmd += extra if "--threads" in extra else ["--threads", str(args.threads)] + extra
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     d = json.loads(out)
     return d["particle_steps_per_s"], d
