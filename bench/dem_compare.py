@@ -8,7 +8,7 @@ per-round ratios (both measured within minutes of each other, so slow drifts of 
 cancel). Timings are never asserted anywhere: this only prints.
 
   bench/dem_compare.py --config dry=BIN:--w,0 --config wet=BIN:--w,0.01 [--rounds 8]
-                       [--steps 1500] [--warmup 300] [--threads 1] [--lammps] [--json OUT]
+                       [--steps 1500] [--warmup 300] [--threads 1] [--lammps] [--json OUT] [--markdown]
 
 A configuration is NAME=BINARY[:EXTRA,ARGS] (extra bench-dem arguments, comma-separated; a
 --threads there overrides the common one);
@@ -63,6 +63,7 @@ def main():
     ap.add_argument("--lammps", action="store_true", help="add LAMMPS run.sh 1 as the anchor")
     ap.add_argument("--seed", type=int, default=1, help="seed of the per-round order")
     ap.add_argument("--json", help="write all runs and the summary here")
+    ap.add_argument("--markdown", action="store_true", help="also print the summary as a Markdown table")
     args = ap.parse_args()
 
     configs = ([("lammps", None, [])] if args.lammps else []) + args.config
@@ -94,6 +95,13 @@ def main():
                         "median_ratio_to_anchor": statistics.median(ratios), "ratios": ratios})
         print(f"{n:>12} {med:12.4e} {min(rates[n]):10.3e} {max(rates[n]):10.3e}  "
               f"{statistics.median(ratios):.3f} (range {min(ratios):.3f}-{max(ratios):.3f})")
+    if args.markdown:
+        print(f"\n| configuration | median particle-steps/s | min - max | median ratio to {anchor} (per round) |")
+        print("| --- | ---: | --- | --- |")
+        for row in summary:
+            rs = row["ratios"]
+            print(f"| {row['config']} | {row['median_rate']:.3e} | {row['min_rate']:.2e} - {row['max_rate']:.2e} | "
+                  f"{row['median_ratio_to_anchor']:.3f} ({min(rs):.3f} - {max(rs):.3f}) |")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"args": vars(args) | {"config": [list(c) for c in args.config]},
