@@ -51,7 +51,7 @@ def main():
     ap.add_argument("summary")
     ap.add_argument("out")
     ap.add_argument("--capillary")
-    ap.add_argument("--title", default="Hollow-cylinder test, small preset (D = 30 mm, 3,146 beads)")
+    ap.add_argument("--title", default="Hollow-cylinder test, small preset (D = 30 mm, H = 45 mm, ~3,150 beads)")
     a = ap.parse_args()
     cli = find_cli(a.capillary)
 
@@ -62,7 +62,7 @@ def main():
     markers = {s: m for s, m in zip(seeds, "osD^vP*X")}
     w_max = max(5.0, max(float(r["w_percent"]) for r in rows))
 
-    fig, ax = plt.subplots(figsize=(7.0, 4.4), dpi=110)
+    fig, ax = plt.subplots(figsize=(9.0, 4.4), dpi=110)
 
     # Eq. 13 curves from the CLI
     ws = [0.005, 0.01, 0.02, 0.03] + [0.05 * k for k in range(1, int(w_max / 0.05) + 3)]
@@ -72,7 +72,7 @@ def main():
         beyond = [(w, al) for w, al, ok in pts if not ok]
         if inside:
             ax.plot(*zip(*inside), "-", color=colour, lw=1.6,
-                    label=f"Eq. 13, Bo {conv} (capillary predict)")
+                    label=f"Eq. 13, Bo {conv}\n(capillary predict)")
         if beyond:
             if inside:
                 beyond = [inside[-1]] + beyond
@@ -86,13 +86,13 @@ def main():
         w = [float(r["w_percent"]) + off for r in rs]
         ax.errorbar(w, [num(r["alpha_deg"]) for r in rs], yerr=[num(r["alpha_std_deg"]) or 0 for r in rs],
                     fmt=markers[s], color="tab:blue", ms=6, capsize=3, lw=1.0,
-                    label=f"DEM metric A (sectors, ± std), seed {s}")
+                    label=f"DEM A (sectors, ± std), seed {s}")
         for key, colour, name in (("alpha_silhouette_deg", "tab:orange", "B (silhouette)"),
                                   ("alpha_height_deg", "tab:red", "C (height/base)")):
             pts = [(wi, num(r[key])) for wi, r in zip(w, rs) if num(r[key]) is not None]
             if pts:
                 ax.plot(*zip(*pts), markers[s], mfc="none", mec=colour, alpha=0.55, ms=5,
-                        label=f"DEM metric {name}" if i == 0 else None)
+                        label=f"DEM {name}" if i == 0 else None)
 
     ax.axvspan(-0.1, 0.05, color="0.9", zorder=0)
     ax.text(0.08, 0.03, "w = 0: outside Eq. 13\n(a fit to wet runs)", transform=ax.get_xaxis_transform(),
@@ -104,7 +104,7 @@ def main():
     ax.grid(alpha=0.3)
     ax.text(0.99, 0.01, "Eq. 13 dotted: Eq. 11 bridge volume beyond the toroidal range",
             transform=ax.transAxes, ha="right", va="bottom", fontsize=7, color="0.35")
-    ax.legend(fontsize=7, loc="upper left", ncol=1, framealpha=0.9)
+    ax.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     fig.tight_layout()
     fig.savefig(a.out)
     print(f"{a.out}: {len(rows)} runs, seeds {seeds}")
