@@ -88,9 +88,10 @@ struct thread_slot {
 
 /// State of one pair (or one particle-wall couple): contact history and liquid bridge.
 /// The bridge (a capillary::bridge: volume and presence) is stored unpacked so that the
-/// record is 64 bytes for double (one cache line: the force loop streams one per list pair).
+/// record is 64 bytes for double, aligned to a cache line (the force loop streams one per
+/// list pair; the prefilter's read of the flags then brings in the history as well).
 template <class S>
-struct pair_state {
+struct alignas(8 * sizeof(S)) pair_state {
   contact_history<S> c;          ///< shear spring and rolling moment (zero when apart)
   S volume = S(0);               ///< liquid bridge volume [m^3] (kept after a rupture, as bridge<>)
   unsigned char bridged = 0;     ///< a liquid bridge exists
@@ -101,6 +102,8 @@ struct pair_state {
   bridge<raw<S>> b() const noexcept { return bridge<raw<S>>(volume, bridged != 0); }
   void set_bridge(const bridge<raw<S>>& x) noexcept { volume = x.volume(); bridged = x.exists() ? 1 : 0; }
 };
+static_assert(sizeof(pair_state<double>) == 64 && sizeof(pair_state<float>) == 32,
+              "pair_state is one aligned record (the state blob's format 2 writes it verbatim)");
 
 /// The DEM system. `S`: float type; `Law`: a capillary force law of the library;
 /// `Rupture`: a rupture criterion.
