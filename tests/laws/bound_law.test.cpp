@@ -32,20 +32,13 @@ TEMPLATE_LIST_TEST_CASE("bound_law: equals law.force in every policy", "[laws][b
   const TestType law{};
   constexpr bool factored = capillary::has_fluid_factor_v<TestType, raw<double>>;
   using S = capillary::si<double>;
-  using B = raw<capillary::batch<8>>;
-  B::length r1, r2, h;
-  B::volume V;
-  B::surface_tension gamma;
-  B::angle theta;
-  for (int k = 0; k < 8; ++k) {
-    const zoo::point& p = zoo::points[k];
-    r1[k] = p.r1; r2[k] = p.r2; h[k] = p.h; V[k] = p.V; gamma[k] = p.gamma; theta[k] = p.theta;
-  }
+  using B = zoo::batch_points::B;
+  const zoo::batch_points in;
   for (bool wall : {false, true}) {
-    const pair_geometry<B> gb{r1, r2, h, wall};
-    const fluid<B> fb{gamma, theta};
-    const B::force Fb = law.force(gb, fb, V);
-    const B::force Fb_bound = bind(law, fb).force(gb, V);
+    const pair_geometry<B> gb{in.r1, in.r2, in.h, wall};
+    const fluid<B> fb{in.gamma, in.theta};
+    const B::force Fb = law.force(gb, fb, in.V);
+    const B::force Fb_bound = bind(law, fb).force(gb, in.V);
     for (int k = 0; k < 8; ++k) {
       const zoo::point& p = zoo::points[k];
       CAPTURE(TestType::name, k, wall, p.theta);

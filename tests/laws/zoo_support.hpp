@@ -49,6 +49,21 @@ inline const point points[8] = {
     {0.8e-3, 1e-3, 0.0, 2e-11, 0.06, 0.0, true},
 };
 
+/// `points` as one raw<batch<8>> input: lane k holds points[k].
+struct batch_points {
+  using B = capillary::raw<capillary::batch<8>>;
+  B::length r1, r2, h;
+  B::volume V;
+  B::surface_tension gamma;
+  B::angle theta;
+  batch_points() {
+    for (int k = 0; k < 8; ++k) {
+      const point& p = points[k];
+      r1[k] = p.r1; r2[k] = p.r2; h[k] = p.h; V[k] = p.V; gamma[k] = p.gamma; theta[k] = p.theta;
+    }
+  }
+};
+
 /// raw<float>, si<double> and raw<batch<8>> against raw<double> on `points`.
 /// float_tol: relative tolerance of the float evaluation, stated by the caller (a few hundred
 /// float epsilons: the laws chain log/pow/exp or differences of curvatures).
@@ -58,17 +73,10 @@ void check_policies(const Law& law, double float_tol) {
   using capillary::pair_geometry;
   using capillary::raw;
   using S = capillary::si<double>;
-  using B = raw<capillary::batch<8>>;
-  B::length r1, r2, h;
-  B::volume V;
-  B::surface_tension gamma;
-  B::angle theta;
-  for (int k = 0; k < 8; ++k) {
-    const point& p = points[k];
-    r1[k] = p.r1; r2[k] = p.r2; h[k] = p.h; V[k] = p.V; gamma[k] = p.gamma; theta[k] = p.theta;
-  }
+  using B = batch_points::B;
+  const batch_points in;
   for (bool wall : {false, true}) {
-    const B::force Fb = law.force(pair_geometry<B>{r1, r2, h, wall}, fluid<B>{gamma, theta}, V);
+    const B::force Fb = law.force(pair_geometry<B>{in.r1, in.r2, in.h, wall}, fluid<B>{in.gamma, in.theta}, in.V);
     for (int k = 0; k < 8; ++k) {
       const point& p = points[k];
       const double Fd = law.force(pair_geometry<raw<double>>{p.r1, p.r2, p.h, wall},
