@@ -84,15 +84,35 @@ struct contact_pair_coeffs {
   S mur_rbar;  ///< mu_r Rbar (rolling limit per unit Fn_l)
 };
 
+/// What contact_pair_coeffs is derived from, as stored per list pair (24 bytes for double
+/// instead of 48: the force pass streams one per pair; expanding it costs five products).
+template <class S>
+struct contact_pair_base {
+  S kn;    ///< normal stiffness
+  S sq;    ///< sqrt(m_c kn)
+  S rbar;  ///< rolling radius
+};
+
+/// The base for stiffness kn, contact mass mc and rolling radius rbar.
+template <class S>
+CAPILLARY_DEM_INLINE contact_pair_base<S> make_pair_base(S kn, S mc, S rbar) noexcept {
+  return {kn, std::sqrt(mc * kn), rbar};
+}
+
+/// The body-pair constants from their base.
+template <class S>
+CAPILLARY_DEM_INLINE contact_pair_coeffs<S> expand_pair_coeffs(const contact_coeffs<S>& c, const contact_pair_base<S>& b) noexcept {
+  const S ks = b.kn * c.inv_kratio;
+  // dashpots by critical-damping ratio: c_n = 2 beta_n sqrt(m_c kn), c_s = 2 beta_s sqrt(m_c ks)
+  // rolling resistance: kr = ks Rbar^2 (times rr_kr_factor)
+  const S kr = c.kr_factor * ks * b.rbar * b.rbar;
+  return {b.kn, ks * c.dt, c.two_beta_n * b.sq, c.two_beta_s * c.sqrt_inv_kratio * b.sq, kr * c.dt, c.mu_r * b.rbar};
+}
+
 /// The body-pair constants for stiffness kn, contact mass mc and rolling radius rbar.
 template <class S>
 CAPILLARY_DEM_INLINE contact_pair_coeffs<S> make_pair_coeffs(const contact_coeffs<S>& c, S kn, S mc, S rbar) noexcept {
-  const S ks = kn * c.inv_kratio;
-  // dashpots by critical-damping ratio: c_n = 2 beta_n sqrt(m_c kn), c_s = 2 beta_s sqrt(m_c ks)
-  const S sq = std::sqrt(mc * kn);
-  // rolling resistance: kr = ks Rbar^2 (times rr_kr_factor)
-  const S kr = c.kr_factor * ks * rbar * rbar;
-  return {kn, ks * c.dt, c.two_beta_n * sq, c.two_beta_s * c.sqrt_inv_kratio * sq, kr * c.dt, c.mu_r * rbar};
+  return expand_pair_coeffs(c, make_pair_base(kn, mc, rbar));
 }
 
 /// One touching contact with the precomputed body-pair constants pc. Updates h.fs and h.mr.

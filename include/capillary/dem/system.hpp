@@ -145,6 +145,7 @@ class system {
     nl_begin_.push_back(nl_begin_.back());
     in_begin_.push_back(in_begin_.back());
     for (auto& wh : wall_hist_) wh.emplace_back();
+    wall_live_valid_ = false;
     list_dirty_ = true;
     forces_valid_ = false;
     prepared_ = false;
@@ -155,6 +156,7 @@ class system {
   std::size_t add_wall(const wall<S>& w) {
     walls_.push_back(w);
     wall_hist_.emplace_back(size());
+    wall_live_valid_ = false;
     prepared_ = false;
     return walls_.size() - 1;
   }
@@ -181,6 +183,7 @@ class system {
     compact(r_); compact(rho_); compact(m_); compact(inv_m_); compact(inv_I_); compact(liq_); compact(share_);
     compact(nb_prev_); compact(nb_next_); compact(nb_own_);
     for (auto& wh : wall_hist_) compact(wh);
+    wall_live_valid_ = false;
     // pair list: drop pairs with a removed member, renumber (order is preserved)
     std::vector<index> nb(1, 0), nj;
     std::vector<pair_state<S>> nh;
@@ -304,6 +307,7 @@ class system {
       for (std::size_t i = 0; i < size(); ++i)
         liq_[i] = wet() ? liquid_per_particle<policy>(r_[i], S(liquid_.w), solid_density(i), S(liquid_.rho_w)) : S(0);
       for (auto& wh : wall_hist_) wh.resize(size());
+      wall_live_valid_ = false;
       prepared_ = true;
     }
     if (list_dirty_) build_list();
@@ -447,6 +451,7 @@ class system {
     get_vec(is, walls_);
     wall_hist_.assign(walls_.size(), {});
     for (auto& wh : wall_hist_) get_hist(is, wh, v1);
+    wall_live_valid_ = false;
     get_vec(is, nl_begin_); get_vec(is, nl_j_); get_hist(is, hist_, v1);
     if (get<std::uint64_t>(is) != m0 || !is) throw std::runtime_error("capillary::dem: truncated DEM state blob");
     const std::size_t n = size();
@@ -731,6 +736,12 @@ class system {
   /// Particle-wall bridge volume: V = V_i/N_i (the wall carries no liquid).
   S wall_volume(index i) const noexcept { return share_[i]; }
 
+  /// Centre separation x_j - x_i of a pair and its square.
+  struct separation {
+    v3<S> d;
+    S d2;
+  };
+
   /// Result of one pair: force on j (f2), torques on i and j, bridge flag.
   struct pair_result {
     v3<S> f2, t1, t2;
@@ -741,10 +752,16 @@ class system {
   /// Depends only on the state at the start of the force evaluation, so it gives the same
   /// bits wherever and by whichever thread it is evaluated.
   CAPILLARY_DEM_INLINE pair_result pair_force(const contact_coeffs<S>& cc, bool liquid_on, index i, index j,
-                                              pair_state<S>& h, const contact_pair_coeffs<S>& pc) noexcept {
+                                              pair_state<S>& h, const contact_pair_base<S>& pc) noexcept {
     const S* xs = x_[0].data(); const S* ys = x_[1].data(); const S* zs = x_[2].data();
     const v3<S> d{xs[j] - xs[i], ys[j] - ys[i], zs[j] - zs[i]};
-    const S d2 = norm2(d);
+    return pair_force(cc, liquid_on, i, j, h, pc, d, norm2(d));
+  }
+  /// The same with the centre separation d = x_j - x_i and d2 = |d|^2 already computed (the
+  /// prefilter has them, in the same expression).
+  CAPILLARY_DEM_INLINE pair_result pair_force(const contact_coeffs<S>& cc, bool liquid_on, index i, index j,
+                                              pair_state<S>& h, const contact_pair_base<S>& pc, const v3<S>& d,
+                                              S d2) noexcept {
     const S ri = r_[i], rj = r_[j], rsum = ri + rj;
     const v3<S> zero{S(0), S(0), S(0)};
     if (d2 > rsum * rsum && !h.bridged) {  // apart, no bridge: the common case
@@ -762,7 +779,7 @@ class system {
       const v3<S> vj{v_[0][j], v_[1][j], v_[2][j]}, wj{w_[0][j], w_[1][j], w_[2][j]};
       // vc = (v_j + w_j x (x_c - x_j)) - (v_i + w_i x (x_c - x_i)), x_c - x_i = a1 n, x_c - x_j = -a2 n
       const v3<S> vc = (vj - vi) - cross(a1 * wi + a2 * wj, nrm);
-      const contact_result<S> c = rrlinear(cc, pc, nrm, delta, vc, wj - wi, h.c);
+      const contact_result<S> c = rrlinear(cc, expand_pair_coeffs(cc, pc), nrm, delta, vc, wj - wi, h.c);
       res.f2 = c.f2;
       res.t1 = -(a1 * c.nxs) - h.c.mr;
       res.t2 = h.c.mr - a2 * c.nxs;
@@ -794,14 +811,14 @@ class system {
 
   /// The body-pair contact constants of list pair (i, j) (deformability kn = pi E* min(r)^2
   /// / (r_i + r_j), DEM_NOTES 1.2; m_c = m_i m_j / (m_i + m_j); Rbar = r_i r_j / (r_i + r_j)).
-  contact_pair_coeffs<S> pair_coeffs(const contact_coeffs<S>& cc, index i, index j) const noexcept {
+  contact_pair_base<S> pair_coeffs(const contact_coeffs<S>& cc, index i, index j) const noexcept {
     const S ri = r_[i], rj = r_[j], rsum = ri + rj;
     const S rmin = ri < rj ? ri : rj;
     const S inv_rsum = S(1) / rsum;
     const S kn = cc.emod_pi * rmin * rmin * inv_rsum;
     const S mc = S(1) / (inv_m_[i] + inv_m_[j]);  // m_i m_j / (m_i + m_j)
     const S rbar = ri * rj * inv_rsum;
-    return make_pair_coeffs(cc, kn, mc, rbar);
+    return make_pair_base(kn, mc, rbar);
   }
 
   /// Fills pc_ for the current list and coefficients (after a rebuild or a parameter change).
@@ -839,9 +856,23 @@ class system {
     if (!pc_valid_) build_pair_coeffs();
     whs_.resize(walls_.size());
     for (std::size_t k = 0; k < walls_.size(); ++k) whs_[k] = wall_hist_[k].data();
+    if (!wall_live_valid_) {
+      wall_live_.assign(walls_.size(), {});
+      for (std::size_t k = 0; k < walls_.size(); ++k) {
+        wall_live_[k].resize(wall_hist_[k].size());
+        for (std::size_t i = 0; i < wall_hist_[k].size(); ++i)
+          wall_live_[k][i] = (unsigned char)(wall_hist_[k][i].touching | wall_hist_[k][i].bridged);
+      }
+      wall_live_valid_ = true;
+    }
+    wls_.resize(walls_.size());
+    for (std::size_t k = 0; k < walls_.size(); ++k) wls_[k] = wall_live_[k].data();
     sync_.ensure(std::size_t(max_threads()));
     scratch_.resize(std::size_t(max_threads()));
     for (auto& sc : scratch_)
+      if (sc.size() < most_pairs_) sc.resize(most_pairs_);
+    scratch_d_.resize(std::size_t(max_threads()));
+    for (auto& sc : scratch_d_)
       if (sc.size() < most_pairs_) sc.resize(most_pairs_);
     ++pass_;
   }
@@ -872,7 +903,7 @@ class system {
     const index* begin = nl_begin_.data(); const index* js = nl_j_.data();
     const index* ib = in_begin_.data(); const index* ip = in_pair_.data(); const index* ii = in_i_.data();
     pair_state<S>* hs = hist_.data();
-    const contact_pair_coeffs<S>* pcs = pc_.data();
+    const contact_pair_base<S>* pcs = pc_.data();
     pair_out* out = out_.data();
     S* fx = f_[0].data(); S* fy = f_[1].data(); S* fz = f_[2].data();
     S* tx = t_[0].data(); S* ty = t_[1].data(); S* tz = t_[2].data();
@@ -887,9 +918,11 @@ class system {
     const wall<S>* ws = walls_.data();
     const bool wall_liquid = liquid_on && liquid_.wall_bridges;
     pair_state<S>* const* whs = whs_.data();
+    unsigned char* const* wls = wls_.data();
     const S* xs = x_[0].data(); const S* ys = x_[1].data(); const S* zs = x_[2].data();
     const S* rs = r_.data();
     index* cand = scratch_[std::size_t(t)].data();
+    separation* cand_d = scratch_d_[std::size_t(t)].data();
     const index lo = index(n * t / nt), hi = index(n * (t + 1) / nt);
     const index p_lo = begin[lo];
     // the pairs from earlier chunks (evaluated here, kept for their first particle's owner),
@@ -934,6 +967,7 @@ class system {
           // integer arithmetic, so that the compiler emits no branch
           const unsigned keep = unsigned(!(d2 > rsum * rsum)) | unsigned(hs[p].bridged) | unsigned(j >= hi);
           cand[nc] = p;
+          cand_d[nc] = separation{{dx, dy, dz}, d2};
           nc += keep;
           if (hs[p].touching & (keep ^ 1u)) { hs[p].c = contact_history<S>{}; hs[p].touching = 0; hs[p].slip = 0; }
         }
@@ -944,7 +978,7 @@ class system {
         const index p = cand[c];
         const index j = js[p];
         if (j < hi) {
-          const pair_result r = pair_force(cc, liquid_on, i, j, hs[p], pcs[p]);
+          const pair_result r = pair_force(cc, liquid_on, i, j, hs[p], pcs[p], cand_d[c].d, cand_d[c].d2);
           if (r.bridged | hs[p].touching) {
             F -= r.f2;
             T += r.t1;
@@ -962,7 +996,7 @@ class system {
           }
         }
       }
-      for (std::size_t k = 0; k < nw; ++k) nb += wall_force(cc, ws[k], whs[k][i], i, wall_liquid, F, T);
+      for (std::size_t k = 0; k < nw; ++k) nb += wall_force(cc, ws[k], whs[k][i], wls[k][i], i, wall_liquid, F, T);
       const S mi = ms[i];
       F.x += mi * g[0]; F.y += mi * g[1]; F.z += mi * g[2];
       if (alpha > S(0)) {  // PFC local damping: F -= alpha |F| sign(v), per component
@@ -984,13 +1018,24 @@ class system {
 
   static S sgn(S v) noexcept { return v > S(0) ? S(1) : (v < S(0) ? S(-1) : S(0)); }
 
-  /// Particle i against wall w; adds force and torque on i, returns 1 if bridged.
-  CAPILLARY_DEM_INLINE std::uint32_t wall_force(const contact_coeffs<S>& cc, const wall<S>& w, pair_state<S>& h, index i, bool liquid_on,
-                           v3<S>& F, v3<S>& T) const noexcept {
+  /// Particle i against wall w; adds force and torque on i, returns 1 if bridged. `live` is
+  /// h.touching | h.bridged, kept up to date here (so that h is read only near the wall).
+  CAPILLARY_DEM_INLINE std::uint32_t wall_force(const contact_coeffs<S>& cc, const wall<S>& w, pair_state<S>& h,
+                                                unsigned char& live, index i, bool liquid_on, v3<S>& F,
+                                                v3<S>& T) const noexcept {
     const S xi = x_[0][i], yi = x_[1][i], zi = x_[2][i], ri = r_[i];
     S dist;          // centre to wall surface
     S rho = S(0);    // cylinder: distance of the centre from the axis
     bool in_range = w.active;
+    if (w.kind != wall_kind::plane && !live) {
+      // far from the cylinder's surface, with nothing to clear: done without the square root.
+      // rho^2 < (R - r_i)^2 (1 - 64 eps) puts the gap below at more than 30 eps (R - r_i),
+      // far beyond the rounding of the exact test below when r_i < R/2, so both agree.
+      const S dx = xi - w.px, dy = yi - w.py, lim = w.radius - ri;
+      if (ri < S(0.5) * w.radius &&
+          dx * dx + dy * dy < lim * lim * (S(1) - S(64) * std::numeric_limits<S>::epsilon()))
+        return 0;
+    }
     if (w.kind == wall_kind::plane) {
       dist = (xi - w.px) * w.nx + (yi - w.py) * w.ny + (zi - w.pz) * w.nz;
       in_range = in_range && dist > S(0);
@@ -1001,8 +1046,8 @@ class system {
       in_range = in_range && zi >= w.z_bottom && zi <= w.z_top && dist > S(0);
     }
     const S gap = dist - ri;
-    if (!in_range || (gap > S(0) && !h.bridged)) {
-      if (h.touching || h.bridged) h = pair_state<S>{};
+    if (!in_range || (gap > S(0) && !(live && h.bridged))) {
+      if (live) { h = pair_state<S>{}; live = 0; }
       return 0;
     }
     // unit normal from the particle towards the wall (the cylinder's divisions only for
@@ -1031,6 +1076,7 @@ class system {
     }
     if (!liquid_on) {
       h.set_bridge(bridge<policy>{});
+      live = h.touching;
       return 0;
     }
     const pair_geometry<policy> g = pair_geometry<policy>::sphere_wall(ri, gap);
@@ -1038,6 +1084,7 @@ class system {
     b.set_volume(wall_volume(i));
     b.update(gap, gap > S(0) ? rupture_.template distance<policy>(g, fluid_, b.volume()) : S(0));
     h.set_bridge(b);
+    live = (unsigned char)(h.touching | h.bridged);
     if (!b.exists()) return 0;
     const S fc = kernel_.force(g, b.volume());
     F += fc * nrm;  // attractive: towards the wall
@@ -1092,15 +1139,22 @@ class system {
 
   std::vector<index> nl_begin_{0}, nl_j_;
   std::vector<pair_state<S>> hist_;
-  std::vector<contact_pair_coeffs<S>> pc_;  ///< per list pair, derived (not serialised)
+  std::vector<contact_pair_base<S>> pc_;  ///< per list pair, derived (not serialised)
   std::vector<index> in_begin_{0}, in_pair_, in_i_;
   std::vector<pair_out> out_;
   // scratch of build_list()
   std::vector<index> cell_of_, cell_start_, cell_items_, new_j_;
   std::vector<pair_state<S>> new_hist_;
   std::vector<pair_state<S>*> whs_;
+  /// Per wall and particle: touching | bridged of its wall record (1 byte instead of the
+  /// 64-byte record for the ~90 % of particles nowhere near a wall; derived, rebuilt from
+  /// wall_hist_ after anything but a force pass changed it).
+  std::vector<std::vector<unsigned char>> wall_live_;
+  std::vector<unsigned char*> wls_;
+  bool wall_live_valid_ = false;
   sync_slots sync_;
   std::vector<std::vector<index>> scratch_;  ///< per thread: the pairs kept by the prefilter
+  std::vector<std::vector<separation>> scratch_d_;  ///< per thread: their centre separations
   index most_pairs_ = 0;                     ///< most list pairs of one particle
   std::uint64_t pass_ = 0;  ///< force passes so far (the threads' signal value)
 
