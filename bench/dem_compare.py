@@ -10,6 +10,10 @@ cancel). Timings are never asserted anywhere: this only prints.
   bench/dem_compare.py --config dry=BIN:--w,0 --config wet=BIN:--w,0.01 [--rounds 8]
                        [--steps 1500] [--warmup 300] [--threads 1] [--lammps] [--json OUT] [--markdown]
 
+--cpu N pins every run (LAMMPS too) to CPU N with taskset. On the project's 2-vCPU VM the
+two vCPUs were seen running the same binary at the same moment at 4.3e6 and 6.7e6
+particle-steps/s (session 4), so unpinned runs also sample which vCPU the scheduler picked.
+
 A configuration is NAME=BINARY[:EXTRA,ARGS] (extra bench-dem arguments, comma-separated; a
 --threads there overrides the common one);
 --lammps adds the anchor `lammps` (shared/bench/lammps/run.sh 1 with STEPS/WARM set alike)
@@ -36,17 +40,21 @@ def parse_config(text):
     return name, binary, [a for a in extra.split(",") if a]
 
 
+def pin(args):
+    return ["taskset", "-c", str(args.cpu)] if args.cpu is not None else []
+
+
 def run_capillary(binary, extra, args):
     cmd = [binary, "bench-dem", "--bed", args.bed, "--steps", str(args.steps), "--warmup", str(args.warmup)]
     cmd += extra if "--threads" in extra else ["--threads", str(args.threads)] + extra
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    out = subprocess.run(pin(args) + cmd, check=True, capture_output=True, text=True).stdout
     d = json.loads(out)
     return d["particle_steps_per_s"], d
 
 
 def run_lammps(args):
     env = dict(os.environ, STEPS=str(args.steps), WARM=str(args.warmup))
-    out = subprocess.run([os.path.join(SHARED, "run.sh"), "1"], check=True, capture_output=True,
+    out = subprocess.run(pin(args) + [os.path.join(SHARED, "run.sh"), "1"], check=True, capture_output=True,
                          text=True, env=env).stdout
     fields = dict(kv.split("=") for kv in out.split())
     return float(fields["particle_steps_per_s"]), fields
@@ -62,11 +70,17 @@ def main():
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--lammps", action="store_true", help="add LAMMPS run.sh 1 as the anchor")
     ap.add_argument("--seed", type=int, default=1, help="seed of the per-round order")
+    ap.add_argument("--cpu", type=int, help="pin every run to this CPU (taskset -c)")
     ap.add_argument("--json", help="write all runs and the summary here")
     ap.add_argument("--markdown", action="store_true", help="also print the summary as a Markdown table")
     args = ap.parse_args()
 
     configs = ([("lammps", None, [])] if args.lammps else []) + args.config
+    if args.cpu is not None:
+        for name, _, extra in args.config:
+            threads = int(extra[extra.index("--threads") + 1]) if "--threads" in extra else args.threads
+            if threads != 1:
+                ap.error(f"--cpu pins to one CPU: configuration {name!r} asks for {threads} threads")
     names = [c[0] for c in configs]
     rates = {n: [] for n in names}
     runs = []

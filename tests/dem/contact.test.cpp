@@ -249,3 +249,62 @@ TEST_CASE("an unstable time step is refused", "[dem][dt]") {
   s.set_run(r);
   CHECK_THROWS_AS(s.step(), capillary::invalid_argument);
 }
+
+TEST_CASE("cylinder wall: contact exactly when the gap is negative, also next to the radius", "[dem][contact][wall]") {
+  // The force pass tests rho^2 against (R - r)^2 with a 64-eps margin before taking the
+  // square root (session 4). Expected here: the exact criterion (R - rho) - r < 0 computed in
+  // the test, for gaps from -1e-6 r to +1e-4 r, i.e. inside and outside that margin.
+  const double Rc = 4e-3;
+  for (const double rel : {-1e-6, -1e-12, -1e-15, 0.0, 1e-15, 1e-12, 1e-9, 1e-6, 1e-4}) {
+    const double x = (Rc - R) * (1 + rel), y = 0.3 * R;
+    const double px = std::sqrt(x * x - y * y);  // rho = x
+    sys_d s(contact_params{}, {}, no_gravity(1e-7));
+    s.add_wall(wall<double>::cylinder(0.0, 0.0, Rc, -1.0, 1.0));
+    s.add_particle(vec(px, y, 0.0), R, rho);
+    s.prepare();
+    const double rho_c = std::sqrt(px * px + y * y);
+    const bool expect = (Rc - rho_c) - R < 0;
+    INFO("relative offset " << rel << ", gap " << (Rc - rho_c) - R);
+    CHECK(s.wall_contact(0, 0) == expect);
+  }
+}
+
+TEST_CASE("wall history: cleared when a sphere leaves the wall, fresh when it comes back", "[dem][contact][wall]") {
+  // A sphere pushed sideways along the floor builds a shear spring; lifted clear it must have
+  // no wall record left (the force pass then skips it by a one-byte flag); put back, its
+  // first contact starts from a zero spring, as a sphere that never touched: the same
+  // tangential force after one step (exact: the same operations on the same state).
+  // both enter the push from a step at z = 2 R (no force stored for the first half kick)
+  auto first_push = [](sys_d& s) {
+    s.set_position(0, vec(0.0, 0.0, R - 1e-7));
+    s.set_velocity(0, vec(0.01, 0.0, 0.0));
+    s.set_angular_velocity(0, vec(0.0, 0.0, 0.0));
+    s.step();
+    return vec(s.force(0)[0], s.force(1)[0], s.force(2)[0]);
+  };
+  sys_d fresh(contact_params{}, {}, no_gravity(1e-6));
+  fresh.add_wall(wall<double>::floor(0.0));
+  fresh.add_particle(vec(0.0, 0.0, 2 * R), R, rho);
+  fresh.step();
+  const vec f_fresh = first_push(fresh);
+  REQUIRE(fresh.wall_contact(0, 0));
+  REQUIRE(f_fresh[0] != 0.0);  // a tangential force to compare
+
+  sys_d s(contact_params{}, {}, no_gravity(1e-6));
+  s.add_wall(wall<double>::floor(0.0));
+  s.add_particle(vec(0.0, 0.0, R - 1e-7), R, rho);
+  for (int k = 0; k < 50; ++k) {
+    s.set_velocity(0, vec(0.01, 0.0, 0.0));
+    s.step();
+  }
+  REQUIRE(s.wall_contact(0, 0));
+  s.set_position(0, vec(0.0, 0.0, 2 * R));
+  s.set_velocity(0, vec(0.0, 0.0, 0.0));
+  s.step();
+  CHECK_FALSE(s.wall_contact(0, 0));
+  CHECK(s.wall_contacts() == 0);
+  const vec f_back = first_push(s);
+  CHECK(f_back[0] == f_fresh[0]);
+  CHECK(f_back[1] == f_fresh[1]);
+  CHECK(f_back[2] == f_fresh[2]);
+}
