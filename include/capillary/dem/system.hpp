@@ -811,7 +811,7 @@ class system {
 
   /// The body-pair contact constants of list pair (i, j) (deformability kn = pi E* min(r)^2
   /// / (r_i + r_j), DEM_NOTES 1.2; m_c = m_i m_j / (m_i + m_j); Rbar = r_i r_j / (r_i + r_j)).
-  contact_pair_base<S> pair_coeffs(const contact_coeffs<S>& cc, index i, index j) const noexcept {
+  contact_pair_base<S> pair_base(const contact_coeffs<S>& cc, index i, index j) const noexcept {
     const S ri = r_[i], rj = r_[j], rsum = ri + rj;
     const S rmin = ri < rj ? ri : rj;
     const S inv_rsum = S(1) / rsum;
@@ -829,7 +829,7 @@ class system {
     CAPILLARY_DEM_PRAGMA(omp parallel for schedule(static) if (n >= parallel_min))
     for (std::ptrdiff_t i = 0; i < n; ++i)
       for (index p = nl_begin_[std::size_t(i)]; p < nl_begin_[std::size_t(i) + 1]; ++p)
-        pc_[p] = pair_coeffs(cc, index(i), nl_j_[p]);
+        pc_[p] = pair_base(cc, index(i), nl_j_[p]);
     pc_valid_ = true;
   }
 
@@ -1027,21 +1027,18 @@ class system {
     S dist;          // centre to wall surface
     S rho = S(0);    // cylinder: distance of the centre from the axis
     bool in_range = w.active;
-    if (w.kind != wall_kind::plane && !live) {
-      // far from the cylinder's surface, with nothing to clear: done without the square root.
-      // rho^2 < (R - r_i)^2 (1 - 64 eps) puts the gap below at more than 30 eps (R - r_i),
-      // far beyond the rounding of the exact test below when r_i < R/2, so both agree.
-      const S dx = xi - w.px, dy = yi - w.py, lim = w.radius - ri;
-      if (ri < S(0.5) * w.radius &&
-          dx * dx + dy * dy < lim * lim * (S(1) - S(64) * std::numeric_limits<S>::epsilon()))
-        return 0;
-    }
     if (w.kind == wall_kind::plane) {
       dist = (xi - w.px) * w.nx + (yi - w.py) * w.ny + (zi - w.pz) * w.nz;
       in_range = in_range && dist > S(0);
     } else {
-      const S dx = xi - w.px, dy = yi - w.py;
-      rho = std::sqrt(dx * dx + dy * dy);
+      const S dx = xi - w.px, dy = yi - w.py, rho2 = dx * dx + dy * dy;
+      // far from the surface with nothing to clear: done without the square root.
+      // rho^2 < (R - r_i)^2 (1 - 64 eps) keeps the gap above 30 eps (R - r_i), far beyond
+      // the rounding of the exact test below when r_i < R/2, so both agree.
+      const S lim = w.radius - ri;
+      if (!live && ri < S(0.5) * w.radius && rho2 < lim * lim * (S(1) - S(64) * std::numeric_limits<S>::epsilon()))
+        return 0;
+      rho = std::sqrt(rho2);
       dist = w.radius - rho;
       in_range = in_range && zi >= w.z_bottom && zi <= w.z_top && dist > S(0);
     }
