@@ -11,11 +11,22 @@
 /// kg/s for a particle pair, dp_mode 0 (unclipped, as LAMMPS). Differences: walls (kn is
 /// pi E* R = 2x the pair value, damping by ratio), no rolling dashpot, contact lever arm
 /// R - delta/2. With --w > 0 the toroidal law + Lian rupture add bridges at contacts.
+///
+/// Paired mode: `--w 0,0.01` and/or `--threads 1,2` time every combination in the same
+/// process, the timed steps cut into `--segments` blocks run in turn (order reversed every
+/// other round), so that the ratios between configurations are measured seconds apart on a
+/// host whose speed drifts by tens of per cent over minutes. One system per water content;
+/// its thread counts take turns on it (the step is bitwise the same for any thread count).
+/// One-thread configurations run segment k pinned to CPU k mod (CPUs available), all of them
+/// on the same CPU within a round: the two vCPUs of the project's VM were seen running the
+/// same code at rates 1.5x apart at the same moment, so a one-thread rate is reported per CPU
+/// and a two-thread rate can be set against the sum of the two (parallel efficiency).
 #include "command.hpp"
 
 #include <capillary/dem/system.hpp>
 #include <capillary/errors.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +37,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -38,8 +50,10 @@ struct options {
   std::string bed = "/work/shared/bench/lammps/bed.data.gz";
   long steps = 20000;
   long warmup = 2000;
-  int threads = 0;
-  double w = 0;
+  std::vector<int> threads{0};
+  std::vector<double> w{0.0};
+  long segments = 0;  // 0: 1 for a single configuration, 10 for several
+  bool balance = true;
 };
 
 struct bead {
@@ -112,54 +126,207 @@ double process_cpu_seconds() {
   return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
+/// The bench system: the bed with the LAMMPS workload's model (see the file comment), water content w.
+std::unique_ptr<sys_t> make_system(const std::vector<bead>& beads, double w, bool balance) {
+  // LAMMPS workload (README): kn = 1800 N/m, kt = 514.2857 N/m, gamma_n = 0.05 kg/s,
+  // gamma_t = 0.025 kg/s, mu = 0.25, k_roll = 233.28 N/m, mu_roll = 0.24, dt = 1e-5 s.
+  const double R = 0.5 * beads.front().d, rho = beads.front().rho;
+  const double pi = capillary::constants<double>::pi;
+  const double m = 4.0 / 3.0 * pi * R * R * R * rho, mc = 0.5 * m;
+  const double kn = 1800.0, kt = 514.2857, gn = 0.05, gt = 0.025, k_roll = 233.28;
+  capillary::dem::contact_params c;
+  c.emod = 2.0 * kn / (pi * R);  // pi E* min(R)^2 / (2R) = kn
+  c.kratio = kn / kt;
+  c.fric = 0.25;
+  c.rr_fric = 0.24;
+  c.dp_nratio = gn / (2.0 * std::sqrt(mc * kn));
+  c.dp_sratio = gt / (2.0 * std::sqrt(mc * kt));
+  c.dp_mode = capillary::dem::dashpot_mode::full;
+  c.rr_kr_factor = k_roll / kt;  // k_roll R_eff^2 = factor * kt * R_eff^2
+  capillary::dem::liquid_params l;
+  l.w = w;
+  capillary::dem::run_params r;
+  r.dt = 1e-5;
+  r.gz = -9.81;
+  r.skin = 0.45e-3;
+  auto s = std::make_unique<sys_t>(c, l, r);
+  s->add_wall(capillary::dem::wall<double>::floor(0.0));
+  s->add_wall(capillary::dem::wall<double>::cylinder(0.0, 0.0, 0.030, -1.0, 1.0));
+  for (const bead& b : beads)
+    s->add_particle(sys_t::vec(b.x, b.y, b.z), 0.5 * b.d, b.rho, sys_t::vec(b.v[0], b.v[1], b.v[2]),
+                    sys_t::vec(b.om[0], b.om[1], b.om[2]));
+  s->balance_threads(balance);
+  s->prepare();
+  return s;
+}
+
+void set_threads(int threads) {
+#if defined(_OPENMP)
+  if (threads > 0) omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+}
+
+/// The state of one system after a timed run, as JSON fields.
+void describe(cli::json& out, const sys_t& s) {
+  const double n = double(s.size());
+  out["particles"] = s.size();
+  out["pairs_per_particle"] = double(s.pairs()) / n;
+  out["contacts_per_particle"] = double(s.contacts()) / n;
+  out["wall_contacts"] = s.wall_contacts();
+  out["bridges"] = s.bridges();
+  out["wall_bridges"] = s.wall_bridges();
+  out["liquid_in_bridges_m3"] = s.liquid_in_bridges();
+  out["kinetic_energy_J"] = s.kinetic_energy();
+  out["rotational_energy_J"] = s.rotational_energy();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t k = v.size() / 2;
+  return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
+}
+
+/// One configuration of the paired mode: a system (shared by the thread counts of one w),
+/// a thread count, and what was timed.
+struct config {
+  sys_t* sys;
+  double w;
+  int threads;
+  double seconds = 0;
+  std::vector<double> rates;  // particle-steps/s per segment
+  std::vector<int> cpus;      // the CPU a one-thread segment was pinned to (-1: not pinned)
+};
+
+/// Pins the calling thread to `cpu` (-1: back to `all`).
+void pin_to(int cpu, const cpu_set_t& all) {
+  if (cpu < 0) {
+    sched_setaffinity(0, sizeof all, &all);
+    return;
+  }
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  if (sched_setaffinity(0, sizeof one, &one) != 0) cli::fail("cannot pin to CPU " + std::to_string(cpu));
+}
+
+int run_paired(const options& o, const std::vector<bead>& beads) {
+  std::vector<std::unique_ptr<sys_t>> systems;
+  std::vector<config> configs;
+  const int default_threads = capillary::dem::max_threads();  // what --threads 0 means
+  for (double w : o.w) {
+    systems.push_back(make_system(beads, w, o.balance));
+    for (int t : o.threads) configs.push_back({systems.back().get(), w, t > 0 ? t : default_threads, 0.0, {}, {}});
+  }
+  // the CPUs this process may use, in order; the OpenMP workers already exist (make_system
+  // ran a force pass with the default team) and keep the full mask.
+  cpu_set_t all;
+  CPU_ZERO(&all);
+  sched_getaffinity(0, sizeof all, &all);
+  std::vector<int> cpu_list;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &all)) cpu_list.push_back(c);
+  const long segments = o.segments > 0 ? o.segments : 10;
+  if (o.steps < segments) cli::fail("--steps must be at least --segments");
+  for (auto& s : systems) s->run(std::uint64_t(o.warmup));
+  const double n = double(beads.size());
+  const std::vector<long> cuts = [&] {
+    std::vector<long> c(std::size_t(segments) + 1);
+    for (long k = 0; k <= segments; ++k) c[std::size_t(k)] = o.steps * k / segments;
+    return c;
+  }();
+  for (long k = 0; k < segments; ++k) {
+    const long len = cuts[std::size_t(k) + 1] - cuts[std::size_t(k)];
+    for (std::size_t q = 0; q < configs.size(); ++q) {
+      config& c = configs[k % 2 ? configs.size() - 1 - q : q];
+      const int cpu = c.threads == 1 ? cpu_list[std::size_t(k) % cpu_list.size()] : -1;
+      pin_to(cpu, all);
+      c.cpus.push_back(cpu);
+      set_threads(c.threads);
+      const auto t0 = std::chrono::steady_clock::now();
+      c.sys->run(std::uint64_t(len));
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      c.seconds += dt;
+      c.rates.push_back(n * double(len) / dt);
+    }
+    pin_to(-1, all);
+    std::fprintf(stderr, "bench-dem: segment %ld/%ld done\n", k + 1, segments);
+  }
+  cli::json out;
+  out["steps"] = o.steps;
+  out["warmup"] = o.warmup;
+  out["segments"] = segments;
+  out["balance"] = o.balance;
+  out["particles"] = beads.size();
+  cli::json list = cli::json::array();
+  for (const config& c : configs) {
+    cli::json e;
+    e["w"] = c.w;
+    e["threads"] = c.threads;
+    e["particle_steps_per_s"] = n * double(o.steps) / c.seconds;
+    e["loop_s"] = c.seconds;
+    e["segment_rates"] = c.rates;
+    e["segment_cpus"] = c.cpus;
+    if (c.threads == 1) {
+      cli::json by_cpu = cli::json::object();
+      for (int cpu : cpu_list) {
+        std::vector<double> v;
+        for (std::size_t k = 0; k < c.rates.size(); ++k)
+          if (c.cpus[k] == cpu) v.push_back(c.rates[k]);
+        if (!v.empty()) by_cpu[std::to_string(cpu)] = median(v);
+      }
+      e["median_rate_by_cpu"] = by_cpu;
+    }
+    describe(e, *c.sys);
+    e["thread_split"] = c.sys->thread_split();
+    std::vector<double> ratio;
+    for (std::size_t k = 0; k < c.rates.size(); ++k) ratio.push_back(c.rates[k] / configs.front().rates[k]);
+    e["ratio_to_first"] = configs.front().seconds / c.seconds;
+    e["median_segment_ratio_to_first"] = median(ratio);
+    e["min_segment_ratio_to_first"] = *std::min_element(ratio.begin(), ratio.end());
+    e["max_segment_ratio_to_first"] = *std::max_element(ratio.begin(), ratio.end());
+    list.push_back(e);
+  }
+  out["configs"] = list;
+  cli::print_json(out);
+  return 0;
+}
+
 cli::run_callback setup(CLI::App& sub) {
   auto o = std::make_shared<options>();
   sub.add_option("--bed", o->bed, "LAMMPS data file of the settled bed (.gz read through gzip)")->capture_default_str();
-  sub.add_option("--steps", o->steps, "timed steps")->capture_default_str();
+  sub.add_option("--steps", o->steps, "timed steps (per configuration)")->capture_default_str();
   sub.add_option("--warmup", o->warmup, "untimed steps before the timed ones")->capture_default_str();
-  sub.add_option("--threads", o->threads, "OpenMP threads (0: the OpenMP default)")->capture_default_str();
-  sub.add_option("--w", o->w, "water content m_w/m_s (0: dry; e.g. 0.01 for 1 %)")->capture_default_str();
-  sub.footer("Prints {particle_steps_per_s, particles, steps, warmup, threads, pairs_per_particle, ...}.\n"
+  sub.add_option("--threads", o->threads, "OpenMP threads (0: the OpenMP default); a list (1,2) times each in turn")
+      ->delimiter(',')
+      ->capture_default_str();
+  sub.add_option("--w", o->w, "water content m_w/m_s (0: dry; e.g. 0.01 for 1 %); a list (0,0.01) times each in turn")
+      ->delimiter(',')
+      ->capture_default_str();
+  sub.add_option("--segments", o->segments,
+                 "timed blocks per configuration, run in turn (default: 1, or 10 with several configurations)");
+  sub.add_option("--balance", o->balance, "size the threads' particle ranges by their measured speed (0: equal)")
+      ->capture_default_str();
+  sub.footer("Prints {particle_steps_per_s, particles, steps, warmup, threads, pairs_per_particle, ...};\n"
+             "with several --w or --threads values {configs: [...]} with the per-segment rates and ratios.\n"
              "Workload and model mapping: shared/bench/lammps/README.md, docs/dem.md.");
   return [o]() -> int {
     capillary::check::in_range("steps", double(o->steps), 1, 1e12, true);
     capillary::check::in_range("warmup", double(o->warmup), 0, 1e12, true);
-    capillary::check::in_range("threads", double(o->threads), 0, 1024, true);
-    capillary::check::in_range("w", o->w, 0, 1, true);
-#if defined(_OPENMP)
-    if (o->threads > 0) omp_set_num_threads(o->threads);
-#else
-    if (o->threads > 1) cli::warn("built without OpenMP: running on one thread");
+    capillary::check::in_range("segments", double(o->segments), 0, 1e6, true);
+    if (o->threads.empty() || o->w.empty()) cli::fail("--threads and --w need at least one value");
+    for (int t : o->threads) capillary::check::in_range("threads", double(t), 0, 1024, true);
+    for (double w : o->w) capillary::check::in_range("w", w, 0, 1, true);
+#if !defined(_OPENMP)
+    for (int t : o->threads)
+      if (t > 1) cli::warn("built without OpenMP: running on one thread");
 #endif
     const std::vector<bead> beads = read_bed(o->bed);
-    // LAMMPS workload (README): kn = 1800 N/m, kt = 514.2857 N/m, gamma_n = 0.05 kg/s,
-    // gamma_t = 0.025 kg/s, mu = 0.25, k_roll = 233.28 N/m, mu_roll = 0.24, dt = 1e-5 s.
-    const double R = 0.5 * beads.front().d, rho = beads.front().rho;
-    const double pi = capillary::constants<double>::pi;
-    const double m = 4.0 / 3.0 * pi * R * R * R * rho, mc = 0.5 * m;
-    const double kn = 1800.0, kt = 514.2857, gn = 0.05, gt = 0.025, k_roll = 233.28;
-    capillary::dem::contact_params c;
-    c.emod = 2.0 * kn / (pi * R);  // pi E* min(R)^2 / (2R) = kn
-    c.kratio = kn / kt;
-    c.fric = 0.25;
-    c.rr_fric = 0.24;
-    c.dp_nratio = gn / (2.0 * std::sqrt(mc * kn));
-    c.dp_sratio = gt / (2.0 * std::sqrt(mc * kt));
-    c.dp_mode = capillary::dem::dashpot_mode::full;
-    c.rr_kr_factor = k_roll / kt;  // k_roll R_eff^2 = factor * kt * R_eff^2
-    capillary::dem::liquid_params l;
-    l.w = o->w;
-    capillary::dem::run_params r;
-    r.dt = 1e-5;
-    r.gz = -9.81;
-    r.skin = 0.45e-3;
-    sys_t s(c, l, r);
-    s.add_wall(capillary::dem::wall<double>::floor(0.0));
-    s.add_wall(capillary::dem::wall<double>::cylinder(0.0, 0.0, 0.030, -1.0, 1.0));
-    for (const bead& b : beads)
-      s.add_particle(sys_t::vec(b.x, b.y, b.z), 0.5 * b.d, b.rho, sys_t::vec(b.v[0], b.v[1], b.v[2]),
-                     sys_t::vec(b.om[0], b.om[1], b.om[2]));
-    s.prepare();
+    if (o->threads.size() > 1 || o->w.size() > 1 || o->segments > 1) return run_paired(*o, beads);
+    set_threads(o->threads.front());
+    const std::unique_ptr<sys_t> sp = make_system(beads, o->w.front(), o->balance);
+    sys_t& s = *sp;
     s.run(std::uint64_t(o->warmup));
     const std::uint64_t rebuilds0 = s.rebuilds();
     const auto [b0, t0] = cpu_sample();
@@ -176,20 +343,13 @@ cli::run_callback setup(CLI::App& sub) {
     const int ncpu = int(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
     cli::json out;
     out["particle_steps_per_s"] = n * double(o->steps) / wall;
-    out["particles"] = s.size();
     out["steps"] = o->steps;
     out["warmup"] = o->warmup;
     out["threads"] = capillary::dem::max_threads();
-    out["pairs_per_particle"] = double(s.pairs()) / n;
-    out["contacts_per_particle"] = double(s.contacts()) / n;
-    out["wall_contacts"] = s.wall_contacts();
+    describe(out, s);
     out["rebuilds"] = s.rebuilds() - rebuilds0;
-    out["w"] = o->w;
-    out["bridges"] = s.bridges();
-    out["wall_bridges"] = s.wall_bridges();
-    out["liquid_in_bridges_m3"] = s.liquid_in_bridges();
-    out["kinetic_energy_J"] = s.kinetic_energy();
-    out["rotational_energy_J"] = s.rotational_energy();
+    out["w"] = o->w.front();
+    out["balance"] = o->balance;
     out["loop_s"] = wall;
     out["process_cpu_s"] = cpu1 - cpu0;
     out["busy_cores"] = (t1 > t0) ? (b1 - b0) / (t1 - t0) * ncpu : 0.0;

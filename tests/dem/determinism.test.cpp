@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Determinism of capillary::dem::system: bitwise identical results for 1, 2 and 3 OpenMP
-// threads, and for an interrupted run resumed from serialize()/deserialize() (also from a
+// threads and for any split of the particles between them, and for an interrupted run resumed from serialize()/deserialize() (also from a
 // blob of the previous format); the float
 // instantiation compiles and runs; particle removal keeps the history of the others.
 #include <capillary/dem/system.hpp>
@@ -81,6 +81,58 @@ TEST_CASE("results are bitwise identical for 1, 2 and 3 threads", "[dem][determi
 #else
   WARN("built without OpenMP: thread-count determinism not exercised");
 #endif
+}
+
+// The threads' chunks are sized by measured speed (balance_threads, default on), so the
+// chunk bounds differ from run to run; the result must not depend on them. Fixed, lopsided
+// bounds (one particle, an empty chunk) against the serial run; then the balancer's own
+// bounds are well formed.
+TEST_CASE("results do not depend on where the thread chunks end", "[dem][determinism][balance]") {
+#if defined(_OPENMP)
+  const int saved = omp_get_max_threads();
+  const double w = 0.01;
+  omp_set_num_threads(1);
+  auto a = heap<double>(w);
+  a.run(600);
+  REQUIRE(a.rebuilds() > 0);
+  const std::size_t n = a.size();
+  const std::vector<std::vector<std::size_t>> splits = {
+      {0, 1, n}, {0, n - 1, n}, {0, 0, n}, {0, n / 3, n / 3, n}, {0, 1, 2, n}};
+  for (const auto& split : splits) {
+    CAPTURE(split);
+    omp_set_num_threads(int(split.size()) - 1);
+    auto b = heap<double>(w);
+    b.set_thread_split(split);
+    b.run(600);
+    CHECK(b.thread_split() == split);
+    CHECK(same_state(a, b));
+  }
+  // balanced (the default): bounds from 0 to n, nondecreasing, no chunk below a quarter of
+  // the equal share (the balancer's floor, less rounding)
+  omp_set_num_threads(2);
+  auto c = heap<double>(w);
+  c.run(600);
+  CHECK(same_state(a, c));
+  const std::vector<std::size_t> got = c.thread_split();
+  REQUIRE(got.size() == 3);
+  CHECK(got.front() == 0);
+  CHECK(got.back() == n);
+  CHECK(got[1] >= n / 8 - 1);
+  CHECK(n - got[1] >= n / 8 - 1);
+  omp_set_num_threads(saved);
+#else
+  WARN("built without OpenMP: thread chunks not exercised");
+#endif
+}
+
+TEST_CASE("set_thread_split refuses bounds that are not a split", "[dem][balance]") {
+  auto s = heap<double>(0.0, 300);
+  CHECK_THROWS_WITH(s.set_thread_split({0, 200, 100, 300}), Catch::Contains("nondecreasing"));
+  CHECK_THROWS_WITH(s.set_thread_split({5, 100, 300}), Catch::Contains("first thread split bound"));
+  // bounds for another size or team are ignored (equal chunks), not an error
+  s.set_thread_split({0, 10, 20});
+  s.run(20);
+  CHECK(s.steps() == 20);
 }
 
 TEST_CASE("a resumed run equals the uninterrupted one, bitwise", "[dem][determinism][checkpoint]") {

@@ -41,6 +41,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -247,12 +248,15 @@ class system {
     const S limit = half_skin * half_skin;
     begin_force_pass();
     bool rebuild = false;
+    std::ptrdiff_t team = 1;
     const int want = n >= parallel_min ? max_threads() : 1;
     (void)want;
     CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
     {
       const auto [t, nt] = thread_slot::current();
-      const std::ptrdiff_t lo = n * t / nt, hi = n * (t + 1) / nt;
+      if (t == 0) team = nt;
+      const clock::time_point t_start = nt > 1 ? clock::now() : clock::time_point{};
+      const auto [lo, hi] = chunk(t, nt);
       S* xs = x_[0].data(); S* ys = x_[1].data(); S* zs = x_[2].data();
       S* vxs = v_[0].data(); S* vys = v_[1].data(); S* vzs = v_[2].data();
       S* wxs = w_[0].data(); S* wys = w_[1].data(); S* wzs = w_[2].data();
@@ -272,12 +276,16 @@ class system {
       }
       update_shares(lo, hi);
       sync_.maxd2(std::size_t(t)) = maxd2;
+      const clock::time_point t_drift = nt > 1 ? clock::now() : clock::time_point{};
       CAPILLARY_DEM_PRAGMA(omp barrier)
+      const clock::time_point t_force = nt > 1 ? clock::now() : clock::time_point{};
       for (std::ptrdiff_t k = 0; k < nt; ++k) maxd2 = sync_.maxd2(std::size_t(k)) > maxd2 ? sync_.maxd2(std::size_t(k)) : maxd2;
       if (maxd2 > limit) {
         if (t == 0) rebuild = true;
       } else {
-        force_pass(true, t, nt);
+        const double waited = force_pass(true, t, nt);
+        if (nt > 1)  // this thread's own work: the drift and the force pass, not the waits
+          sync_.busy(std::size_t(t)) = seconds(t_drift - t_start) + seconds(clock::now() - t_force) - waited;
       }
     }
     if (rebuild) {
@@ -285,6 +293,7 @@ class system {
       compute_forces(true);
     } else {
       end_force_pass();
+      if (team > 1) balance(int(team));
     }
     ++steps_;
     time_ += run_.dt;
@@ -294,6 +303,34 @@ class system {
   void run(std::uint64_t n) {
     for (std::uint64_t k = 0; k < n; ++k) step();
   }
+
+  // ---- threads -------------------------------------------------------------------------
+  // Each thread of a step owns a contiguous range of particles (its chunk). The result does
+  // not depend on where the chunks end (force_pass()), so they are sized to the measured
+  // speed of each thread: every balance_window steps without a rebuild, chunk t is set in
+  // proportion to (its particles / its busy seconds), the waits not counted. On a host
+  // whose cores run at different speeds (the project's VM: up to 1.5x apart) equal chunks
+  // leave the fast thread idle at the end of every step.
+
+  /// Sizes the chunks by measured speed (default) or keeps them equal.
+  void balance_threads(bool on) {
+    balance_on_ = on;
+    split_.clear();
+  }
+  /// Fixes the chunks: bounds = {0, b_1, ..., n} (nondecreasing, one entry per thread + 1)
+  /// and switches balancing off; an empty vector returns to equal chunks. Used when the
+  /// team has bounds.size() - 1 threads and the system bounds.back() particles.
+  void set_thread_split(const std::vector<std::size_t>& bounds) {
+    for (std::size_t k = 1; k < bounds.size(); ++k)
+      if (bounds[k] < bounds[k - 1]) throw invalid_argument("thread split bound", double(bounds[k]), "nondecreasing");
+    if (!bounds.empty() && bounds.front() != 0) throw invalid_argument("first thread split bound", double(bounds.front()), "0");
+    split_.assign(bounds.begin(), bounds.end());
+    balance_on_ = false;
+  }
+  /// The chunk bounds of the last balanced or fixed split (empty: equal chunks).
+  std::vector<std::size_t> thread_split() const { return {split_.begin(), split_.end()}; }
+  /// Steps of measurement between two re-sizings of the chunks.
+  static constexpr int balance_window = 8;
 
   /// Validates dt, builds the list and evaluates the initial forces if needed (step() calls
   /// it; call it explicitly to get the setup forces, e.g. before reading contact counts).
@@ -507,6 +544,7 @@ class system {
   struct alignas(64) sync_slot {
     std::atomic<std::uint64_t> pass{0};
     S maxd2 = S(0);
+    double busy = 0;  ///< seconds of own work in the last step (balance())
   };
   /// The threads' slots. Scratch: a copy of the system starts with fresh slots.
   class sync_slots {
@@ -523,6 +561,7 @@ class system {
         if (spins > 1000) std::this_thread::yield();  // the other thread may be preempted
     }
     S& maxd2(std::size_t t) noexcept { return p_[t].maxd2; }
+    double& busy(std::size_t t) noexcept { return p_[t].busy; }
    private:
     std::unique_ptr<sync_slot[]> p_;
     std::size_t n_ = 0;
@@ -718,6 +757,50 @@ class system {
 
   // ---- forces ------------------------------------------------------------------------
 
+  using clock = std::chrono::steady_clock;
+  static double seconds(clock::duration d) noexcept { return std::chrono::duration<double>(d).count(); }
+
+  /// The particles [lo, hi) of thread t of nt: split_ when it fits this team and size, else equal.
+  std::pair<std::ptrdiff_t, std::ptrdiff_t> chunk(std::ptrdiff_t t, std::ptrdiff_t nt) const noexcept {
+    const std::ptrdiff_t n = std::ptrdiff_t(size());
+    if (split_.size() == std::size_t(nt) + 1 && split_.back() == std::size_t(n))
+      return {std::ptrdiff_t(split_[std::size_t(t)]), std::ptrdiff_t(split_[std::size_t(t) + 1])};
+    return {n * t / nt, n * (t + 1) / nt};
+  }
+
+  /// After a step of nt threads without a rebuild: adds their busy times and, every
+  /// balance_window steps, sizes chunk t in proportion to its particles per busy second.
+  void balance(int nt) {
+    if (!balance_on_) return;
+    const std::size_t m = std::size_t(nt), n = size();
+    if (busy_sum_.size() != m) { busy_sum_.assign(m, 0.0); busy_steps_ = 0; }
+    for (std::size_t t = 0; t < m; ++t) busy_sum_[t] += sync_.busy(t);
+    if (++busy_steps_ < balance_window) return;
+    std::vector<double> speed(m);
+    double total = 0;
+    for (std::size_t t = 0; t < m; ++t) {
+      const auto [lo, hi] = chunk(std::ptrdiff_t(t), nt);
+      speed[t] = busy_sum_[t] > 0 ? double(hi - lo) / busy_sum_[t] : 0.0;
+      total += speed[t];
+    }
+    busy_sum_.assign(m, 0.0);
+    busy_steps_ = 0;
+    if (!(total > 0) || !std::isfinite(total)) return;
+    // no chunk below a quarter of the equal share: a thread that was preempted for a
+    // whole window is not starved for the next one
+    const double floor_share = 0.25 / double(m);
+    std::vector<double> share(m);
+    double sum = 0;
+    for (std::size_t t = 0; t < m; ++t) sum += share[t] = std::max(speed[t] / total, floor_share);
+    split_.assign(m + 1, 0);
+    double acc = 0;
+    for (std::size_t t = 0; t + 1 < m; ++t) {
+      acc += share[t] / sum;
+      split_[t + 1] = std::min(n, std::max(split_[t], std::size_t(acc * double(n) + 0.5)));
+    }
+    split_[m] = n;
+  }
+
   /// share_[i] for particles lo..hi-1: what each bridge of particle i receives from it,
   /// the term V_i/N_i of Eq. 5 with the previous step's bridge count (a new bridge counts
   /// itself: N >= 1; the printed convention's V_i is itself divided by N_i, SPEC 3). Once
@@ -843,7 +926,8 @@ class system {
     CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
     {
       const auto [t, nt] = thread_slot::current();
-      update_shares(n * t / nt, n * (t + 1) / nt);
+      const auto [lo, hi] = chunk(t, nt);
+      update_shares(lo, hi);
       CAPILLARY_DEM_PRAGMA(omp barrier)
       force_pass(kick, t, nt);
     }
@@ -896,7 +980,8 @@ class system {
   /// and they are kicked after the wait. No barrier is needed; the order above holds for any
   /// chunking, hence any thread count gives the same bits, and one thread is a plain serial
   /// scatter loop.
-  void force_pass(bool kick, std::ptrdiff_t t, std::ptrdiff_t nt) noexcept {
+  /// Returns the seconds this thread spent waiting for the others (0 for nt = 1).
+  double force_pass(bool kick, std::ptrdiff_t t, std::ptrdiff_t nt) noexcept {
     const std::ptrdiff_t n = std::ptrdiff_t(size());
     const contact_coeffs<S> cc = coeffs_;
     const bool liquid_on = wet();
@@ -923,8 +1008,10 @@ class system {
     const S* rs = r_.data();
     index* cand = scratch_[std::size_t(t)].data();
     separation* cand_d = scratch_d_[std::size_t(t)].data();
-    const index lo = index(n * t / nt), hi = index(n * (t + 1) / nt);
+    const auto [lo_, hi_] = chunk(t, nt);
+    const index lo = index(lo_), hi = index(hi_);
     const index p_lo = begin[lo];
+    double waited_s = 0;
     // the pairs from earlier chunks (evaluated here, kept for their first particle's owner),
     // which start each sum of this chunk
     for (index j = lo; j < hi; ++j) {
@@ -947,7 +1034,9 @@ class system {
     bool waited = nt == 1 || t == nt - 1;
     for (index i = lo; i < hi; ++i) {
       if (!waited && begin[i + 1] > begin[i] && js[begin[i + 1] - 1] >= hi) {
+        const clock::time_point w0 = clock::now();
         for (std::ptrdiff_t k = t + 1; k < nt; ++k) sync_.wait(std::size_t(k), pass_);
+        waited_s = seconds(clock::now() - w0);
         waited = true;
       }
       // prefilter without a data-dependent branch: the pairs that are apart and unbridged
@@ -1014,6 +1103,8 @@ class system {
         wx[i] += b * T.x; wy[i] += b * T.y; wz[i] += b * T.z;
       }
     }
+    (void)n;
+    return waited_s;
   }
 
   static S sgn(S v) noexcept { return v > S(0) ? S(1) : (v < S(0) ? S(-1) : S(0)); }
@@ -1154,6 +1245,11 @@ class system {
   std::vector<std::vector<separation>> scratch_d_;  ///< per thread: their centre separations
   index most_pairs_ = 0;                     ///< most list pairs of one particle
   std::uint64_t pass_ = 0;  ///< force passes so far (the threads' signal value)
+  // thread chunks (derived, not serialised: the results do not depend on them)
+  std::vector<std::size_t> split_;  ///< chunk bounds (empty: equal chunks)
+  std::vector<double> busy_sum_;    ///< per thread: busy seconds in the current window
+  int busy_steps_ = 0;
+  bool balance_on_ = true;
 
   std::uint64_t steps_ = 0, rebuilds_ = 0;
   double time_ = 0;
