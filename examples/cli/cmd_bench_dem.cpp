@@ -53,7 +53,7 @@ struct options {
   std::vector<int> threads{0};
   std::vector<double> w{0.0};
   long segments = 0;  // 0: 1 for a single configuration, 10 for several
-  bool balance = true;
+  std::vector<int> balance{1};
 };
 
 struct bead {
@@ -193,6 +193,7 @@ double median(std::vector<double> v) {
 struct config {
   sys_t* sys;
   double w;
+  int balance;
   int threads;
   double seconds = 0;
   std::vector<double> rates;  // particle-steps/s per segment
@@ -215,10 +216,12 @@ int run_paired(const options& o, const std::vector<bead>& beads) {
   std::vector<std::unique_ptr<sys_t>> systems;
   std::vector<config> configs;
   const int default_threads = capillary::dem::max_threads();  // what --threads 0 means
-  for (double w : o.w) {
-    systems.push_back(make_system(beads, w, o.balance));
-    for (int t : o.threads) configs.push_back({systems.back().get(), w, t > 0 ? t : default_threads, 0.0, {}, {}});
-  }
+  for (double w : o.w)
+    for (int bal : o.balance) {
+      systems.push_back(make_system(beads, w, bal != 0));
+      for (int t : o.threads)
+        configs.push_back({systems.back().get(), w, bal, t > 0 ? t : default_threads, 0.0, {}, {}});
+    }
   // the CPUs this process may use, in order; the OpenMP workers already exist (make_system
   // ran a force pass with the default team) and keep the full mask.
   cpu_set_t all;
@@ -257,13 +260,13 @@ int run_paired(const options& o, const std::vector<bead>& beads) {
   out["steps"] = o.steps;
   out["warmup"] = o.warmup;
   out["segments"] = segments;
-  out["balance"] = o.balance;
   out["particles"] = beads.size();
   cli::json list = cli::json::array();
   for (const config& c : configs) {
     cli::json e;
     e["w"] = c.w;
     e["threads"] = c.threads;
+    e["balance"] = c.balance != 0;
     e["particle_steps_per_s"] = n * double(o.steps) / c.seconds;
     e["loop_s"] = c.seconds;
     e["segment_rates"] = c.rates;
@@ -306,7 +309,9 @@ cli::run_callback setup(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--segments", o->segments,
                  "timed blocks per configuration, run in turn (default: 1, or 10 with several configurations)");
-  sub.add_option("--balance", o->balance, "size the threads' particle ranges by their measured speed (0: equal)")
+  sub.add_option("--balance", o->balance,
+                 "size the threads' particle ranges by their measured speed (0: equal); a list (0,1) times each in turn")
+      ->delimiter(',')
       ->capture_default_str();
   sub.footer("Prints {particle_steps_per_s, particles, steps, warmup, threads, pairs_per_particle, ...};\n"
              "with several --w or --threads values {configs: [...]} with the per-segment rates and ratios.\n"
@@ -323,9 +328,11 @@ cli::run_callback setup(CLI::App& sub) {
       if (t > 1) cli::warn("built without OpenMP: running on one thread");
 #endif
     const std::vector<bead> beads = read_bed(o->bed);
-    if (o->threads.size() > 1 || o->w.size() > 1 || o->segments > 1) return run_paired(*o, beads);
+    if (o->balance.empty()) cli::fail("--balance needs a value");
+    if (o->threads.size() > 1 || o->w.size() > 1 || o->balance.size() > 1 || o->segments > 1)
+      return run_paired(*o, beads);
     set_threads(o->threads.front());
-    const std::unique_ptr<sys_t> sp = make_system(beads, o->w.front(), o->balance);
+    const std::unique_ptr<sys_t> sp = make_system(beads, o->w.front(), o->balance.front() != 0);
     sys_t& s = *sp;
     s.run(std::uint64_t(o->warmup));
     const std::uint64_t rebuilds0 = s.rebuilds();
@@ -349,7 +356,7 @@ cli::run_callback setup(CLI::App& sub) {
     describe(out, s);
     out["rebuilds"] = s.rebuilds() - rebuilds0;
     out["w"] = o->w.front();
-    out["balance"] = o->balance;
+    out["balance"] = o->balance.front() != 0;
     out["loop_s"] = wall;
     out["process_cpu_s"] = cpu1 - cpu0;
     out["busy_cores"] = (t1 > t0) ? (b1 - b0) / (t1 - t0) * ncpu : 0.0;

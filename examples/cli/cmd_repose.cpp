@@ -78,7 +78,7 @@ struct options {
   CLI::Option* lambda_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
   CLI::Option* w_opt = nullptr;
-  bool no_wall_bridges = false, no_render = false;
+  bool no_wall_bridges = false, no_render = false, lift_to_fill_top = false;
   double frame_every = 0, checkpoint_every = 300, progress_every = 10;
   std::uint64_t stop_at_step = 0;  ///< testing: behave as if SIGINT arrived before this step
   std::deque<override_slot> overrides;
@@ -130,6 +130,7 @@ cli::json card_json(const sc::cylinder_test& c, const std::string& preset, const
       {"procedure",
        {{"lift_speed_m_per_s", c.lift_speed},
         {"clearance_2rmax", c.clearance},
+        {"remove_when_clear", c.remove_when_clear},
         {"settle_damping", c.settle_damping},
         {"settle_max_s", c.settle_max_time},
         {"wet_settle_s", c.wet_settle_time},
@@ -398,6 +399,9 @@ cli::run_callback setup(CLI::App& sub) {
       ->check(CLI::IsMember({"corrected", "printed"}))
       ->default_str("corrected");
   sub.add_flag("--no-wall-bridges", o->no_wall_bridges, "No particle-wall bridges");
+  sub.add_flag("--lift-to-fill-top", o->lift_to_fill_top,
+               "Remove the cylinder only when its bottom is clearance above the settled fill's top "
+               "(default: as soon as it is clear of the deposit)");
   cli::add_quantity(sub, "--frame-every", o->frame_every, quantity_kind::number,
                     "Also write a frame every this many simulated seconds (0: phase frames only)", "0");
   cli::add_quantity(sub, "--checkpoint-every", o->checkpoint_every, quantity_kind::number,
@@ -511,6 +515,7 @@ cli::run_callback setup(CLI::App& sub) {
     card.liquid.convention =
         o->convention == "printed" ? capillary::liquid_convention::printed : capillary::liquid_convention::corrected;
     card.liquid.wall_bridges = !o->no_wall_bridges;
+    card.remove_when_clear = !o->lift_to_fill_top;
     capillary::check::in_range("water content w", o->w, 0.0, 1.0, true);
     if (capillary::exceeds_toroidal_range(o->w))
       cli::warn(fmt::format("w = {} is above the paper's 0-5 % range of the toroidal approximation", o->w));

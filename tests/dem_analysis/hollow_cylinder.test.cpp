@@ -76,14 +76,50 @@ TEST_CASE("tiny dry heap runs end to end through every phase", "[dem][scenario]"
   CHECK(r.stuck_to_wall == 0);  // dry beads do not stick to the wall
   CHECK(r.t_lift >= r.t_settled);
   CHECK(r.t_removed > r.t_lift);
-  // The cylinder was lifted by at least the fill height + clearance before removal.
-  CHECK((r.t_removed - r.t_lift) * h.card().lift_speed >= r.fill_top + 2 * 2 * 1.25e-3 - 1e-9);
+  // Removed once clear of the deposit (remove_when_clear), at the latest at fill top + clearance.
+  CHECK((r.t_removed - r.t_lift) * h.card().lift_speed <= r.fill_top + 2 * 2 * 1.25e-3 + 2 * h.card().check_interval * h.card().lift_speed);
   CHECK(r.bridges == 0);
   // A heap of ~180 beads is about three bead diameters tall: its angle is not a physical
   // result, only a measurable one.
   CHECK(std::isfinite(r.angle.alpha_deg));
   CHECK(r.angle.alpha_deg < 60);
   CHECK_FALSE(h.engine().walls()[h.state().cylinder].active);
+}
+
+// remove_when_clear: the cylinder goes once it is clearance x 2 r_max above every bead below
+// it and every bead above it moves with it. Checked at the removal itself (the phase callback
+// runs right after it), and against the conservative rule (lift to fill top + clearance): the
+// same beads are deposited and stuck, and the deposits' angles agree, while the lift is shorter.
+TEST_CASE("the cylinder is removed as soon as it is clear of the deposit", "[dem][scenario]") {
+  for (const double w : {0.0, 0.01}) {
+    CAPTURE(w);
+    sc::cylinder_test early = tiny(w), late = tiny(w);
+    late.remove_when_clear = false;
+    cyl a(early), b(late);
+    double min_gap = 1e9;
+    a.set_phase_callback([&](sc::phase p) {
+      if (p != sc::phase::rest) return;
+      const auto& s = a.engine();
+      const double zb = s.walls()[a.state().cylinder].z_bottom;
+      for (std::size_t i = 0; i < s.size(); ++i)
+        min_gap = std::min(min_gap, zb - (s.position(2)[i] + s.radius()[i]));
+    });
+    a.generate();
+    b.generate();
+    REQUIRE(a.run());
+    REQUIRE(b.run());
+    const sc::cylinder_result ra = a.result(), rb = b.result();
+    // the bottom edge was at least the clearance above every remaining bead's top
+    CHECK(min_gap >= early.clearance * 2 * early.r_max);
+    CHECK(ra.t_removed < rb.t_removed);
+    CHECK(ra.t_lift == rb.t_lift);  // identical up to the lift
+    CHECK(ra.deposit == rb.deposit);
+    CHECK(ra.stuck_to_wall == rb.stuck_to_wall);
+    // the deposits differ only by creep after the early removal (nothing touches the cylinder
+    // then; the rest phases end at different times): measured 0 dry, 1.5e-5 deg wet; 0.5 deg
+    // allowed, a small fraction of the tiny heap's sector scatter
+    CHECK(std::abs(ra.angle.alpha_deg - rb.angle.alpha_deg) < 0.5);
+  }
 }
 
 TEST_CASE("tiny wet heap: bridges form when the liquid is switched on", "[dem][scenario]") {

@@ -19,11 +19,14 @@
 ///  3. **wet** (w > 0 only): the liquid is switched on; bridges form at every touching pair at the
 ///     next force evaluation (DEM_NOTES 2: near contacts 0 < h <= L_r get none). Settle for
 ///     `wet_settle_time`, still damped.
-///  4. **lift**: local damping 0, the cylinder moves up at `lift_speed` until its bottom edge is
-///     `clearance` x 2 r_max above the top of the settled fill (no deposit bead can be higher).
-///     Then every bead whose centre is still inside the cylinder's z range is held by the wall
-///     (directly or through bridges): it is counted as stuck to the wall, removed from the
-///     system and kept for output (tag 1); the cylinder is deactivated.
+///  4. **lift**: local damping 0, the cylinder moves up at `lift_speed` until it is clear of the
+///     deposit: its bottom edge `clearance` x 2 r_max above the top of every bead whose centre is
+///     below it, and every bead whose centre is above it moving with the cylinder (|v - v_wall|
+///     < rest_vmax), both for `rest_hold` seconds (`remove_when_clear`); at the latest when the
+///     bottom edge is `clearance` x 2 r_max above the top of the settled fill (no deposit bead
+///     can be higher). Then every bead whose centre is still inside the cylinder's z range is
+///     held by the wall (directly or through bridges): it is counted as stuck to the wall,
+///     removed from the system and kept for output (tag 1); the cylinder is deactivated.
 ///  5. **rest**: run until at rest or `rest_max_time` after the removal.
 /// At rest (DEM_NOTES 3.4, kinetic-energy form): KE_tot < rest_ke_factor N m_mean g d_mean and
 /// max |v| < rest_vmax, both holding at every check point for `rest_hold` seconds. Beads farther
@@ -72,6 +75,10 @@ struct cylinder_test {
   // procedure (DEM_NOTES 3.2-3.4)
   double lift_speed = 0.02;       ///< [m/s] (paper: 2.0 cm/s)
   double clearance = 2.0;         ///< lift until bottom edge > fill top + clearance * 2 r_max
+  /// Remove the cylinder as soon as it is clear of the deposit (file comment, step 4) instead
+  /// of only at fill top + clearance: the same deposit without lifting through empty space
+  /// (about a third of the small preset's simulated time).
+  bool remove_when_clear = true;
   double settle_damping = 0.7;    ///< local damping during settle and wet settle only
   double settle_max_time = 0.8;   ///< cap on the dry settle [s]
   double wet_settle_time = 0.1;   ///< wet settle before the lift [s]
@@ -152,6 +159,7 @@ struct cylinder_state {
   std::uint64_t phase_start_step = 0;  ///< engine step count when the phase began
   std::uint64_t next_check_step = 0;
   std::uint64_t rest_checks = 0;       ///< consecutive check points at rest
+  std::uint64_t clear_checks = 0;      ///< consecutive lift check points with the cylinder clear
   std::uint64_t particles_initial = 0;
   std::uint64_t stuck = 0, runaway = 0;
   double packed_mass = 0;              ///< [kg]
@@ -198,7 +206,7 @@ struct checkpoint_header {
 
 namespace detail {
 inline constexpr std::uint64_t checkpoint_magic = 0x314c594348504143ull;  // "CAPHCYL1"
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr std::uint32_t checkpoint_version = 2;  // 2: remove_when_clear, clear_checks
 
 template <class T>
 void put(std::ostream& os, const T& v) {
@@ -510,6 +518,7 @@ class hollow_cylinder {
     st_.next_check_step = sys_.steps();  // first check at the phase start (stepped over in advance)
     st_.next_check_step += steps_for(card_.check_interval);
     st_.rest_checks = 0;
+    st_.clear_checks = 0;
     if (on_phase_) on_phase_(p);
   }
   double phase_time() const { return double(sys_.steps() - st_.phase_start_step) * card_.run.dt; }
@@ -547,6 +556,26 @@ class hollow_cylinder {
       sys_.remove_particles(rm);
       st_.runaway += k;
     }
+  }
+
+  /// The lifted cylinder is clear of the deposit: its bottom edge is clearance x 2 r_max above
+  /// the top of every bead whose centre is below it, and every bead whose centre is above it
+  /// moves with it (|v - v_wall| < rest_vmax: held by the wall, so counted as stuck whenever
+  /// the cylinder is removed).
+  bool clear_of_deposit(const wall<double>& cyl) const {
+    const double zb = cyl.z_bottom, gap = card_.clearance * 2 * card_.r_max;
+    const double v2max = card_.rest_vmax * card_.rest_vmax;
+    for (std::size_t i = 0; i < sys_.size(); ++i) {
+      const double z = sys_.position(2)[i];
+      if (z >= zb) {
+        const double dx = sys_.velocity(0)[i] - cyl.vx, dy = sys_.velocity(1)[i] - cyl.vy,
+                     dz = sys_.velocity(2)[i] - cyl.vz;
+        if (!(dx * dx + dy * dy + dz * dz < v2max)) return false;
+      } else if (!(z + double(sys_.radius()[i]) + gap <= zb)) {
+        return false;
+      }
+    }
+    return true;
   }
 
   void remove_cylinder() {
@@ -600,7 +629,10 @@ class hollow_cylinder {
       case phase::lift: {
         remove_runaway();
         const wall<double>& cyl = sys_.walls()[st_.cylinder];
-        if (cyl.z_bottom >= st_.fill_top + card_.clearance * 2 * card_.r_max) {
+        st_.clear_checks = card_.remove_when_clear && clear_of_deposit(cyl) ? st_.clear_checks + 1 : 0;
+        const bool clear = st_.clear_checks > 0 &&
+                           double(st_.clear_checks) * card_.check_interval >= card_.rest_hold - 1e-12;
+        if (clear || cyl.z_bottom >= st_.fill_top + card_.clearance * 2 * card_.r_max) {
           st_.t_removed = sys_.time();
           remove_cylinder();
           begin_phase(phase::rest);
