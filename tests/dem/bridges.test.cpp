@@ -95,6 +95,43 @@ TEST_CASE("a bridge forms at contact, holds to the rupture distance, then is gon
   CHECK(s.force(0)[0] == 0.0);
 }
 
+// The wet list (system::build_list): the cell search reaches the largest rupture distance, but
+// only the pairs within r_i + r_j + skin and the bridged ones are kept. A bridge stretched
+// beyond the skin survives a rebuild and keeps its force; a pair that never touched, with a gap
+// between the skin and the rupture distance, is not in the list (it could not touch before the
+// next rebuild, and a bridge forms only at contact).
+TEST_CASE("a wet list keeps the pairs within the skin and every bridged pair", "[dem][bridge][list]") {
+  run_params rp = no_gravity();
+  rp.skin = 0.3e-3;  // below L_r = 0.59 mm, so that a rebuild happens with the bridge beyond it
+  sys_d s(contact_params{}, wet(), rp);
+  const double v = 1e-3;
+  s.add_particle(vec(0, 0, 0), R, heavy);
+  s.add_particle(vec(2 * R - 1e-7, 0, 0), R, heavy, vec(v, 0, 0));
+  // a pair far away, at rest, gap 0.4 mm: inside skin + L_r, outside the skin, never touched
+  s.add_particle(vec(0.1, 0, 0), R, heavy);
+  s.add_particle(vec(0.1 + 2 * R + 0.4e-3, 0, 0), R, heavy);
+  const double V = 2 * Vi(R), Lr = std::cbrt(V);
+  REQUIRE(Lr > rp.skin);
+  s.prepare();
+  CHECK(s.pairs() == 1);  // the touching pair only
+  s.step();
+  REQUIRE(s.bridges() == 1);
+  bool checked = false;
+  for (int k = 0; k < 100000 && !checked; ++k) {
+    const std::uint64_t before = s.rebuilds();
+    s.step();
+    const double h = s.position_of(1)[0] - s.position_of(0)[0] - 2 * R;
+    if (s.rebuilds() > before && h > rp.skin) {
+      REQUIRE(h < Lr);
+      CHECK(s.pairs() == 1);  // the stretched bridge, not the far pair
+      CHECK(s.bridges() == 1);
+      CHECK_THAT(s.force(0)[0], test::within_rel(toroidal_F(R, h, V), 1e-9));
+      checked = true;
+    }
+  }
+  CHECK(checked);
+}
+
 TEST_CASE("bridge volume is partitioned by the previous step's bridge counts", "[dem][bridge][liquid]") {
   // Chain A - B - C touching: N_A = N_C = 1, N_B = 2 once the bridges exist. No dashpots,
   // so that the dry twin below has the same contact forces to ~1e-8 (relative).

@@ -125,6 +125,25 @@ TEST_CASE("results do not depend on where the thread chunks end", "[dem][determi
 #endif
 }
 
+// Pairs that neither touch nor carry a bridge contribute nothing and leave no trace in the
+// sums, so a longer list (a larger skin: more such pairs, other rebuild steps) gives the same
+// bits. This is what lets the wet list drop them (build_list).
+TEST_CASE("pairs that neither touch nor carry a bridge change no bit", "[dem][determinism][list]") {
+  for (const double w : {0.0, 0.01}) {
+    CAPTURE(w);
+    auto a = heap<double>(w);
+    run_params wide;
+    wide.skin = 4 * run_params{}.skin;
+    auto b = heap<double>(w);
+    b.set_run(wide);
+    a.run(800);
+    b.run(800);
+    CHECK(b.pairs() > a.pairs() + a.size());  // the wide list is much longer
+    CHECK(b.rebuilds() < a.rebuilds());
+    CHECK(same_state(a, b));
+  }
+}
+
 TEST_CASE("set_thread_split refuses bounds that are not a split", "[dem][balance]") {
   auto s = heap<double>(0.0, 300);
   CHECK_THROWS_WITH(s.set_thread_split({0, 200, 100, 300}), Catch::Contains("nondecreasing"));

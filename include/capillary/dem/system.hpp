@@ -438,7 +438,8 @@ class system {
     for (const S x : liq_) v += double(x);
     return v;
   }
-  /// Neighbour-list cutoff beyond r_i + r_j: the largest rupture distance plus the skin.
+  /// Neighbour-search cutoff beyond r_i + r_j: the largest rupture distance plus the skin (a
+  /// wet list then keeps only the pairs within the skin and the bridged ones, build_list()).
   S list_margin() const { return max_rupture_distance() + S(run_.skin); }
   /// The largest rupture distance any bridge can have (both particles' liquid, N = 1 each).
   S max_rupture_distance() const {
@@ -720,6 +721,7 @@ class system {
           }
         }
       }
+      if (margin > S(run_.skin)) drop_unbridged_beyond_skin(new_begin);
     } else {
       new_j_.clear();
       new_hist_.clear();
@@ -733,6 +735,36 @@ class system {
     pc_valid_ = false;
     list_dirty_ = false;
     ++rebuilds_;
+  }
+
+  /// Wet lists: the cell search reaches r_i + r_j + largest rupture distance + skin so that
+  /// every bridged pair is found; of the pairs found, those farther apart than r_i + r_j +
+  /// skin that carry no bridge are dropped. They cannot touch before the next rebuild (each
+  /// particle moves less than skin/2 until then), and a bridge forms only at contact, so they
+  /// would contribute nothing: the forces are the same bits, with the list of a dry run plus
+  /// the stretched bridges (4.2 + 0.1 instead of 6.6 pairs per particle on the bench bed).
+  void drop_unbridged_beyond_skin(std::vector<index>& begin) {
+    const std::size_t n = size();
+    const S skin = S(run_.skin);
+    index k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const S xi = x_[0][i], yi = x_[1][i], zi = x_[2][i], ri = r_[i] + skin;
+      const index b = begin[i], e = begin[i + 1];
+      begin[i] = k;
+      for (index p = b; p < e; ++p) {
+        const index j = new_j_[p];
+        const S dx = x_[0][j] - xi, dy = x_[1][j] - yi, dz = x_[2][j] - zi;
+        const S cut = ri + r_[j];
+        if (new_hist_[p].bridged || dx * dx + dy * dy + dz * dz < cut * cut) {
+          new_j_[k] = j;
+          new_hist_[k] = new_hist_[p];
+          ++k;
+        }
+      }
+    }
+    begin[n] = k;
+    new_j_.resize(k);
+    new_hist_.resize(k);
   }
 
   /// For each j, the pairs (i, j) in increasing pair order and their i (a counting sort;
