@@ -37,8 +37,11 @@ run() {  # run NAME W
 if [ "$(nproc)" -ge 2 ]; then
   run w0 0 & p0=$!
   run w1 1% & p1=$!
+  tick=0
   while kill -0 "$p0" 2>/dev/null || kill -0 "$p1" 2>/dev/null; do
-    sleep 30
+    sleep 1  # notice the end at once; report every 30 s
+    tick=$((tick + 1))
+    [ $((tick % 30)) -eq 0 ] || continue
     for k in w0 w1; do
       line=$(tail -n 1 "$out/$k.log" 2>/dev/null | sed -e 's/^capillary repose: //' | cut -c1-110)
       [ -n "$line" ] && echo "  [$k] $line"

@@ -742,7 +742,7 @@ class system {
   /// skin that carry no bridge are dropped. They cannot touch before the next rebuild (each
   /// particle moves less than skin/2 until then), and a bridge forms only at contact, so they
   /// would contribute nothing: the forces are the same bits, with the list of a dry run plus
-  /// the stretched bridges (4.2 + 0.1 instead of 6.6 pairs per particle on the bench bed).
+  /// the stretched bridges (bench bed at w = 1 %: 4.17 pairs per particle as dry, not 6.62).
   void drop_unbridged_beyond_skin(std::vector<index>& begin) {
     const std::size_t n = size();
     const S skin = S(run_.skin);
@@ -1014,7 +1014,6 @@ class system {
   /// scatter loop.
   /// Returns the seconds this thread spent waiting for the others (0 for nt = 1).
   double force_pass(bool kick, std::ptrdiff_t t, std::ptrdiff_t nt) noexcept {
-    const std::ptrdiff_t n = std::ptrdiff_t(size());
     const contact_coeffs<S> cc = coeffs_;
     const bool liquid_on = wet();
     const index* begin = nl_begin_.data(); const index* js = nl_j_.data();
@@ -1135,7 +1134,6 @@ class system {
         wx[i] += b * T.x; wy[i] += b * T.y; wz[i] += b * T.z;
       }
     }
-    (void)n;
     return waited_s;
   }
 
