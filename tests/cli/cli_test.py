@@ -540,6 +540,59 @@ def dem_commands_wait_passively():
         check(len(s) == 1 and s[0] != "0", f"{cmd[0]}: the caller's OMP_WAIT_POLICY=active is kept: {s}")
 
 
+def _tiny_bed(path, n=400):
+    """A LAMMPS data file (atom_style sphere) of n touching spheres, d = 2.25 mm, on a square
+    lattice of spacing 2.24 mm inside the benchmark's 30 mm cylinder."""
+    rows = []
+    a, k = 2.24e-3, 0
+    while len(rows) < n:
+        for j in range(-12, 13):
+            for i in range(-12, 13):
+                x, y, z = i * a, j * a, 1.125e-3 + k * a
+                if x * x + y * y < 0.027 ** 2 and len(rows) < n:
+                    rows.append(f"{len(rows) + 1} 1 0.00225 2500 {x!r} {y!r} {z!r} 0 0 0")
+        k += 1
+    with open(path, "w") as f:
+        f.write(f"tiny bed\n\n{n} atoms\n1 atom types\n\nAtoms # sphere\n\n" + "\n".join(rows) + "\n")
+
+
+@case
+def bench_dem_paired_mode():
+    # bench-dem with lists times the configurations in turn in one process. Checked against
+    # single-configuration runs of the same total length: thread counts share one system, so
+    # after `warmup + steps` per thread count it must hold the bits of one run of
+    # warmup + 2 steps (the step is bitwise the same for any thread count); each water
+    # content has its own system, equal to a single run of warmup + steps.
+    with tempfile.TemporaryDirectory() as d:
+        bed = os.path.join(d, "bed.data")
+        _tiny_bed(bed)
+        common = ["bench-dem", "--bed", bed, "--warmup", "10"]
+        single = run_json(*common, "--steps", "40", "--threads", "1", "--w", "0.01")
+        check(single["particles"] == 400 and single["bridges"] > 0, f"tiny bed: {single}")
+        paired = run_json(*common, "--steps", "20", "--threads", "1,2", "--w", "0.01", "--segments", "4",
+                          warnings=True)
+        cs = paired["configs"]
+        check([c["threads"] for c in cs] == [1, 2], f"configurations: {[c['threads'] for c in cs]}")
+        for c in cs:
+            check(len(c["segment_rates"]) == 4 and all(r > 0 for r in c["segment_rates"]), f"segments: {c}")
+            check(c["kinetic_energy_J"] == single["kinetic_energy_J"],
+                  f"{c['threads']} threads: KE {c['kinetic_energy_J']!r} vs single run {single['kinetic_energy_J']!r}")
+            check(c["rotational_energy_J"] == single["rotational_energy_J"], "rotational energy differs")
+        check(cs[0]["ratio_to_first"] == 1.0 and cs[0]["median_segment_ratio_to_first"] == 1.0, "first ratio")
+        # one-thread blocks are pinned, CPU k mod (CPUs) in block k; others are not pinned
+        cpus = cs[0]["segment_cpus"]
+        allowed = sorted(os.sched_getaffinity(0))
+        check(cpus == [allowed[k % len(allowed)] for k in range(4)], f"pinned CPUs: {cpus}, allowed {allowed}")
+        check(cs[1]["segment_cpus"] == [-1] * 4, f"two-thread blocks pinned: {cs[1]['segment_cpus']}")
+        check(set(cs[0]["median_rate_by_cpu"]) == {str(c) for c in cpus}, "per-CPU medians")
+        wd = run_json(*common, "--steps", "20", "--threads", "1", "--w", "0,0.01", "--segments", "2", warnings=True)
+        for c in wd["configs"]:
+            one = run_json(*common, "--steps", "20", "--threads", "1", "--w", str(c["w"]))
+            check(c["kinetic_energy_J"] == one["kinetic_energy_J"], f"w = {c['w']}: paired vs single KE")
+            check(c["pairs_per_particle"] == one["pairs_per_particle"], f"w = {c['w']}: pairs")
+        expect_bad_input(common + ["--steps", "3", "--w", "0,0.01", "--segments", "4"], "segments")
+
+
 def main(argv):
     global BIN
     if len(argv) == 2 and argv[1] == "--list":
