@@ -15,8 +15,9 @@
 /// Paired mode: `--w 0,0.01` and/or `--threads 1,2` time every combination in the same
 /// process, the timed steps cut into `--segments` blocks run in turn (order reversed every
 /// other round), so that the ratios between configurations are measured seconds apart on a
-/// host whose speed drifts by tens of per cent over minutes. One system per water content;
-/// its thread counts take turns on it (the step is bitwise the same for any thread count).
+/// host whose speed drifts by tens of per cent over minutes. One system per (water content,
+/// balance); its thread counts take turns on it (the step is bitwise the same for any thread
+/// count).
 /// One-thread configurations run segment k pinned to CPU k mod (CPUs available), all of them
 /// on the same CPU within a round: the two vCPUs of the project's VM were seen running the
 /// same code at rates 1.5x apart at the same moment, so a one-thread rate is reported per CPU
@@ -188,7 +189,7 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
 }
 
-/// One configuration of the paired mode: a system (shared by the thread counts of one w),
+/// One configuration of the paired mode: a system (shared by the thread counts of one w and balance),
 /// a thread count, and what was timed.
 struct config {
   sys_t* sys;

@@ -122,6 +122,17 @@ TEST_CASE("the cylinder is removed as soon as it is clear of the deposit", "[dem
   }
 }
 
+// rest_hold = 0 asks for the condition at one check point, not for none: the falling packing
+// is not at rest at the first check, so the settle must not end there.
+TEST_CASE("rest_hold = 0 still needs one check point at rest", "[dem][scenario]") {
+  sc::cylinder_test c = tiny(0.0);
+  c.rest_hold = 0;
+  cyl h(c);
+  h.generate();
+  while (h.state().ph == sc::phase::settle) h.advance();
+  CHECK(h.state().t_settled > 10 * c.check_interval);
+}
+
 TEST_CASE("tiny wet heap: bridges form when the liquid is switched on", "[dem][scenario]") {
   cyl h(tiny(0.01));
   std::vector<sc::phase> seen;

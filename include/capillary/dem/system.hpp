@@ -255,7 +255,8 @@ class system {
     {
       const auto [t, nt] = thread_slot::current();
       if (t == 0) team = nt;
-      const clock::time_point t_start = nt > 1 ? clock::now() : clock::time_point{};
+      const bool timed = nt > 1 && balance_on_;  // balance() needs each thread's busy time
+      const clock::time_point t_start = timed ? clock::now() : clock::time_point{};
       const auto [lo, hi] = chunk(t, nt);
       S* xs = x_[0].data(); S* ys = x_[1].data(); S* zs = x_[2].data();
       S* vxs = v_[0].data(); S* vys = v_[1].data(); S* vzs = v_[2].data();
@@ -276,15 +277,15 @@ class system {
       }
       update_shares(lo, hi);
       sync_.maxd2(std::size_t(t)) = maxd2;
-      const clock::time_point t_drift = nt > 1 ? clock::now() : clock::time_point{};
+      const clock::time_point t_drift = timed ? clock::now() : clock::time_point{};
       CAPILLARY_DEM_PRAGMA(omp barrier)
-      const clock::time_point t_force = nt > 1 ? clock::now() : clock::time_point{};
+      const clock::time_point t_force = timed ? clock::now() : clock::time_point{};
       for (std::ptrdiff_t k = 0; k < nt; ++k) maxd2 = sync_.maxd2(std::size_t(k)) > maxd2 ? sync_.maxd2(std::size_t(k)) : maxd2;
       if (maxd2 > limit) {
         if (t == 0) rebuild = true;
       } else {
         const double waited = force_pass(true, t, nt);
-        if (nt > 1)  // this thread's own work: the drift and the force pass, not the waits
+        if (timed)  // this thread's own work: the drift and the force pass, not the waits
           sync_.busy(std::size_t(t)) = seconds(t_drift - t_start) + seconds(clock::now() - t_force) - waited;
       }
     }

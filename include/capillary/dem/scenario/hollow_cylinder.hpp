@@ -535,9 +535,13 @@ class hollow_cylinder {
     const double ke_limit = card_.rest_ke_factor * double(n) * (msum / double(n)) * g * (2 * rsum / double(n));
     return sys_.kinetic_energy() < ke_limit && sys_.max_speed() < card_.rest_vmax;
   }
+  /// A condition true at `checks` consecutive check points (at least one) has held for rest_hold.
+  bool held(std::uint64_t checks) const {
+    return checks > 0 && double(checks) * card_.check_interval >= card_.rest_hold - 1e-12;
+  }
   bool rest_held() {
     st_.rest_checks = at_rest_now() ? st_.rest_checks + 1 : 0;
-    return double(st_.rest_checks) * card_.check_interval >= card_.rest_hold - 1e-12;
+    return held(st_.rest_checks);
   }
 
   void remove_runaway() {
@@ -630,9 +634,7 @@ class hollow_cylinder {
         remove_runaway();
         const wall<double>& cyl = sys_.walls()[st_.cylinder];
         st_.clear_checks = card_.remove_when_clear && clear_of_deposit(cyl) ? st_.clear_checks + 1 : 0;
-        const bool clear = st_.clear_checks > 0 &&
-                           double(st_.clear_checks) * card_.check_interval >= card_.rest_hold - 1e-12;
-        if (clear || cyl.z_bottom >= st_.fill_top + card_.clearance * 2 * card_.r_max) {
+        if (held(st_.clear_checks) || cyl.z_bottom >= st_.fill_top + card_.clearance * 2 * card_.r_max) {
           st_.t_removed = sys_.time();
           remove_cylinder();
           begin_phase(phase::rest);
