@@ -16,9 +16,11 @@
 /// SIGINT, 143 for SIGTERM). `--resume DIR` continues from DIR/checkpoint.bin (card, law and
 /// state from the file) and ends bitwise identical to the uninterrupted run.
 #include "command.hpp"
+#include "capillary_commit.hpp"
 #include "law_table.hpp"
 #include "quantity_parse.hpp"
 
+#include <capillary/dem/analysis/packing.hpp>
 #include <capillary/dem/analysis/repose_angle.hpp>
 #include <capillary/dem/io/particles.hpp>
 #include <capillary/dem/io/repose.hpp>
@@ -78,7 +80,8 @@ struct options {
   CLI::Option* lambda_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
   CLI::Option* w_opt = nullptr;
-  bool no_wall_bridges = false, no_render = false, lift_to_fill_top = false;
+  bool no_wall_bridges = false, no_render = false, lift_to_fill_top = false, packing_only = false;
+  std::string save_packing, from_packing;
   double frame_every = 0, checkpoint_every = 300, progress_every = 10;
   std::uint64_t stop_at_step = 0;  ///< testing: behave as if SIGINT arrived before this step
   std::deque<override_slot> overrides;
@@ -132,6 +135,8 @@ cli::json card_json(const sc::cylinder_test& c, const std::string& preset, const
         {"clearance_2rmax", c.clearance},
         {"remove_when_clear", c.remove_when_clear},
         {"settle_damping", c.settle_damping},
+        {"settle_mu", c.settle_fric},
+        {"settle_mu_r", c.settle_rr_fric},
         {"settle_max_s", c.settle_max_time},
         {"wet_settle_s", c.wet_settle_time},
         {"rest_max_s", c.rest_max_time},
@@ -202,11 +207,43 @@ void write_frame(const fs::path& dir, const std::string& name, const dio::partic
                              [&](std::ostream& os) { dio::write_particles_vtk(os, f, "capillary repose " + name); });
 }
 
+/// packing.csv: solid fraction of the settled fill against height (over the core radius) and
+/// against radius (over the core's heights), analysis/packing.hpp.
+template <class H>
+void write_packing_profiles(const fs::path& d, const H& h) {
+  an::packing_options po;
+  po.bore_radius = 0.5 * h.card().diameter;
+  const auto& e = h.engine();
+  an::packing_result pk;
+  try {
+    pk = an::measure_packing(e.position(0), e.position(1), e.position(2), e.radius(), po);
+  } catch (const capillary::invalid_argument& ex) {
+    cli::warn(std::string("no packing.csv: ") + ex.what());
+    return;
+  }
+  dio::write_file_atomically((d / "packing.csv").string(), [&](std::ostream& os) {
+    os << "# core: rho < " << pk.core_radius << " m, " << pk.core_z_lo << " <= z <= " << pk.core_z_hi
+       << " m; porosity_core " << pk.porosity_core << ", porosity_bulk " << pk.porosity_bulk << ", fill_height "
+       << pk.fill_height << " m; lattice pitch " << pk.spacing << " m\n";
+    os << "profile,at_m,solid_fraction,porosity\n";
+    os.precision(10);
+    for (std::size_t k = 0; k < pk.by_height.at.size(); ++k)
+      os << "height," << pk.by_height.at[k] << ',' << pk.by_height.fraction[k] << ',' << 1 - pk.by_height.fraction[k]
+         << '\n';
+    for (std::size_t k = 0; k < pk.by_radius.at.size(); ++k)
+      os << "radius," << pk.by_radius.at[k] << ',' << pk.by_radius.fraction[k] << ',' << 1 - pk.by_radius.fraction[k]
+         << '\n';
+  });
+}
+
 template <class L, class C>
-int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const std::string& preset) {
+int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const std::string& preset,
+             bool from_packing = false) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const double wall_before = h.state().wall_seconds;
+  // the part of wall_before spent on a shared packing (--from-packing): included in wall_s
+  const double packing_wall_s = from_packing ? wall_before : 0.0;
   const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   const std::string dir = o.out.empty() ? o.resume : o.out;
   const bool have_dir = !dir.empty();
@@ -234,11 +271,33 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
     last = p;
   });
 
+  bool settled_now = false;
+  cli::json packing_json;
+  h.set_settled_callback([&] {
+    settled_now = true;
+    const auto& st = h.state();
+    packing_json = {{"porosity_core", st.porosity_core},
+                    {"porosity_bulk", st.porosity_bulk},
+                    {"fill_height_m", st.fill_height},
+                    {"fill_top_m", st.fill_top},
+                    {"t_settled_s", st.t_settled},
+                    {"settle_capped", st.settle_capped != 0}};
+    if (have_dir) write_packing_profiles(d, h);
+    if (!o.save_packing.empty()) {
+      dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os); }, true);
+      std::cerr << "capillary repose: packing written to " << o.save_packing << '\n';
+    }
+  });
+
   // Handlers first: a signal during the packing generation stops the run at its first step.
   g_signal = 0;
   auto old_int = std::signal(SIGINT, on_signal);
   auto old_term = std::signal(SIGTERM, on_signal);
-  if (!resumed) h.generate();
+  if (!resumed && !from_packing) h.generate();
+  if (from_packing && have_dir) {  // the packing's frame and profiles (no step taken since)
+    write_frame(d, "packed", h.frame());
+    write_packing_profiles(d, h);
+  }
   if (!resumed)
     std::cerr << fmt::format("capillary repose: {} beads, {:.4g} kg, w = {}, law {}, {} thread(s)\n",
                              h.engine().size(), h.state().packed_mass, h.card().liquid.w, L::name,
@@ -248,9 +307,10 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
   std::uint64_t steps_at_progress = h.steps();
   double next_frame = o.frame_every > 0 ? std::floor(h.time() / o.frame_every + 1) * o.frame_every : 0;
   const std::uint64_t stop_at = o.stop_at_step;
-  h.run([&h, stop_at] {
+  const bool packing_only = o.packing_only;
+  h.run([&h, stop_at, &settled_now, packing_only] {
           if (stop_at > 0 && h.steps() >= stop_at && g_signal == 0) g_signal = SIGINT;
-          return g_signal != 0;
+          return g_signal != 0 || (packing_only && settled_now);
         },
         [&](const sc::progress_info& p) {
           const double now = elapsed();
@@ -277,6 +337,16 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
 
+  if (packing_only && settled_now && g_signal == 0) {
+    cli::json j = {{"status", "packed"}, {"packing", packing_json}, {"particles", h.engine().size()},
+                   {"steps", h.steps()}, {"wall_s", wall_before + elapsed()}, {"card", card}};
+    if (have_dir) {
+      write_frame(d, "packed", h.frame());
+      dio::write_file_atomically((d / "packing.json").string(), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+    }
+    cli::print_json(j);
+    return 0;
+  }
   if (!h.done()) {  // interrupted
     const int sig = int(g_signal);
     cli::json j = {{"status", "interrupted"},
@@ -314,8 +384,10 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
       {"steps", r.steps},
       {"simulated_s", r.simulated_s},
       {"wall_s", wall_s},
+      {"wall_s_packing", packing_wall_s},
       {"seed", h.card().seed},
       {"threads", capillary::dem::max_threads()},
+      {"commit", CAPILLARY_COMMIT},
       {"window",
        {{"H_heap_m", a.window.H_heap},
         {"z_lo_m", a.window.z_lo},
@@ -328,6 +400,12 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
         {"flanks_used", a.flanks_used},
         {"R_base_m", a.R_base},
         {"R_top_m", a.R_top}}},
+      {"packing",
+       {{"porosity_core", r.porosity_core},
+        {"porosity_bulk", r.porosity_bulk},
+        {"fill_height_m", r.fill_height},
+        {"fill_top_m", r.fill_top},
+        {"settle_capped", r.settle_capped}}},
       {"phases",
        {{"packed_mass_kg", r.packed_mass},
         {"fill_top_m", r.fill_top},
@@ -409,6 +487,14 @@ cli::run_callback setup(CLI::App& sub) {
   cli::add_quantity(sub, "--progress", o->progress_every, quantity_kind::number,
                     "Progress line on stderr every this many wall-clock seconds", "10");
   sub.add_flag("--no-render", o->no_render, "Do not call scripts/render_deposit.py");
+  sub.add_option("--save-packing", o->save_packing,
+                 "Also write the settled packing to FILE (a checkpoint that --from-packing continues)");
+  sub.add_option("--from-packing", o->from_packing,
+                 "Start from a packing written by --save-packing: the card may differ only in what acts after "
+                 "the settle (--w, --gamma, --theta, --mu, --mu-r, lift and rest options, law parameters); "
+                 "bitwise the same run as from scratch");
+  sub.add_flag("--packing-only", o->packing_only,
+               "Stop when the fill has settled: print its porosity and fill height (packing.json, packing.csv)");
   sub.add_option("--stop-at-step", o->stop_at_step,
                  "Testing: act as if SIGINT arrived at this step (checkpoint, exit 130)");
 
@@ -457,11 +543,15 @@ cli::run_callback setup(CLI::App& sub) {
       [](T& c, double v) { c.contact.local_damping = v; });
   add("--settle-damping", quantity_kind::number, "Local damping during the packing settle", "0.7",
       [](T& c, double v) { c.settle_damping = v; });
+  add("--settle-mu", quantity_kind::number, "Sliding friction while the fill settles", "0.075",
+      [](T& c, double v) { c.settle_fric = v; });
+  add("--settle-mu-r", quantity_kind::number, "Rolling-resistance coefficient while the fill settles", "0.24",
+      [](T& c, double v) { c.settle_rr_fric = v; });
   add("--gamma", quantity_kind::surface_tension, "Surface tension", "72mN/m",
       [](T& c, double v) { c.liquid.surface_tension = v; });
   add("--theta", quantity_kind::angle, "Contact angle", "0deg", [](T& c, double v) { c.liquid.contact_angle = v; });
   add("--rho-w", quantity_kind::mass_density, "Liquid density", "1000kg/m3", [](T& c, double v) { c.liquid.rho_w = v; });
-  add("--settle-max", quantity_kind::number, "Cap on the dry settle [s]", "0.8",
+  add("--settle-max", quantity_kind::number, "Cap on the dry settle [s]", "2.5",
       [](T& c, double v) { c.settle_max_time = v; });
   add("--wet-settle", quantity_kind::number, "Wet settle before the lift [s]", "0.1",
       [](T& c, double v) { c.wet_settle_time = v; });
@@ -529,6 +619,19 @@ cli::run_callback setup(CLI::App& sub) {
       capillary::dem::system<double, L, C> probe(card.contact, card.liquid, card.run, configured, crit);
       (void)probe;
       sc::hollow_cylinder<L, C> h(card, configured, crit);
+      if (!o->from_packing.empty()) {
+        std::ifstream is(o->from_packing, std::ios::binary);
+        if (!is) cli::fail("cannot open --from-packing " + o->from_packing);
+        std::stringstream blob;
+        blob << is.rdbuf();
+        try {
+          h.start_from_packing(blob, card);
+        } catch (const sc::checkpoint_error& e) {
+          cli::fail(o->from_packing + ": " + e.what());
+        }
+        rc = run_test(*o, h, false, o->preset, true);
+        return;
+      }
       rc = run_test(*o, h, false, o->preset);
     });
     return rc;

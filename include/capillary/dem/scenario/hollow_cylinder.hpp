@@ -36,6 +36,7 @@
 /// state (system::serialize) as one binary blob; the CLI writes it atomically.
 #pragma once
 
+#include <capillary/dem/analysis/packing.hpp>
 #include <capillary/dem/analysis/repose_angle.hpp>
 #include <capillary/dem/io/particles.hpp>
 #include <capillary/dem/params.hpp>
@@ -80,7 +81,12 @@ struct cylinder_test {
   /// (about a third of the small preset's simulated time).
   bool remove_when_clear = true;
   double settle_damping = 0.7;    ///< local damping during settle and wet settle only
-  double settle_max_time = 0.8;   ///< cap on the dry settle [s]
+  /// Sliding and rolling friction while the fill settles (step 2). Lower than the test's mu and
+  /// mu_r so that the beads pack to Table 2's porosity instead of freezing where they land;
+  /// the card's own mu and mu_r hold from the end of the settle on (docs/dem.md, "Packing").
+  double settle_fric = 0.075;
+  double settle_rr_fric = 0.24;
+  double settle_max_time = 2.5;   ///< cap on the dry settle [s] (the rest criterion ends it first)
   double wet_settle_time = 0.1;   ///< wet settle before the lift [s]
   double rest_max_time = 2.0;     ///< cap after the cylinder is removed [s]
   double rest_ke_factor = 1e-6;   ///< at rest: KE < factor * N m_mean g d_mean
@@ -127,6 +133,8 @@ inline void validate(const cylinder_test& c) {
   check::positive("lift_speed", c.lift_speed, "m/s");
   check::non_negative("clearance", c.clearance);
   check::in_range("settle_damping", c.settle_damping, 0.0, 1.0, false);
+  check::non_negative("settle_fric", c.settle_fric);
+  check::non_negative("settle_rr_fric", c.settle_rr_fric);
   check::positive("settle_max_time", c.settle_max_time, "s");
   check::non_negative("wet_settle_time", c.wet_settle_time, "s");
   check::positive("rest_max_time", c.rest_max_time, "s");
@@ -166,6 +174,10 @@ struct cylinder_state {
   double fill_top = 0;                 ///< max z_top after the dry settle [m]
   double t_settled = 0, t_lift = 0, t_removed = 0, t_end = 0;  ///< simulated times [s]
   std::uint8_t settle_capped = 0, rest_capped = 0;
+  /// 1 between the end of the settle and the switch to the test's friction and liquid: a
+  /// checkpoint taken then (the packing, save_packing) can start any card with the same packing.
+  std::uint8_t post_settle_pending = 0;
+  double porosity_core = 0, porosity_bulk = 0, fill_height = 0;  ///< of the settled fill
   std::size_t cylinder = 0, base = 0;  ///< wall indices
   double wall_seconds = 0;             ///< accumulated wall-clock time of earlier invocations
 };
@@ -185,6 +197,7 @@ struct cylinder_result {
   analysis::repose_options angle_options;
   std::size_t particles_initial = 0, deposit = 0, stuck_to_wall = 0, runaway = 0;
   double packed_mass = 0, fill_top = 0;
+  double porosity_core = 0, porosity_bulk = 0, fill_height = 0;  ///< settled fill (analysis/packing.hpp)
   std::uint64_t steps = 0;
   double simulated_s = 0, t_settled = 0, t_lift = 0, t_removed = 0;
   bool settle_capped = false, rest_capped = false;
@@ -270,7 +283,8 @@ class hollow_cylinder {
   using vec = typename system_type::vec;
 
   explicit hollow_cylinder(const cylinder_test& card = {}, const Law& law = {}, const Rupture& rupture = {})
-      : card_(validated(card)), sys_(dry_contact(card), liquid_params{}, card.run, law, rupture) {}
+      : card_(validated(card)), sys_(dry_contact(card), liquid_params{}, card.run, law, rupture), law_(law),
+        rupture_(rupture) {}
 
   const cylinder_test& card() const noexcept { return card_; }
   const cylinder_state& state() const noexcept { return st_; }
@@ -393,6 +407,64 @@ class hollow_cylinder {
 
   /// Called at every phase transition with the phase just entered (frames for output).
   void set_phase_callback(std::function<void(phase)> f) { on_phase_ = std::move(f); }
+  /// Called once when the fill has settled, before the card's friction and liquid are switched
+  /// on: save() there writes a packing that start_from_packing() can continue with another card.
+  void set_settled_callback(std::function<void()> f) { on_settled_ = std::move(f); }
+
+  /// Continues a packing written by save() in the settled callback with `card`, which may differ
+  /// from the packing's card only in what acts after the settle (friction mu and mu_r, liquid,
+  /// lift, removal, rest cap, lift damping): the run is then bitwise the one `card` gives from
+  /// scratch. Throws checkpoint_error when the file is not such a packing or a field of the
+  /// packing part differs (the message names it).
+  void start_from_packing(std::istream& is, const cylinder_test& card) {
+    validate(card);
+    load(is);
+    if (st_.post_settle_pending != 1 || st_.ph != phase::settle)
+      throw checkpoint_error("checkpoint: not a settled packing (write one with the settled callback)");
+    const char* field = packing_mismatch(card_, card);
+    if (field)
+      throw checkpoint_error(std::string("packing: the card's ") + field +
+                             " differs from the packing's; only what acts after the settle may differ (mu, mu_r, "
+                             "liquid, lift, removal, rest cap, lift damping, law parameters)");
+    card_ = card;
+    // this object's law and criterion, not the packing's (the same type, maybe other parameters)
+    const auto differ = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) != 0; };
+    if (differ(sys_.law(), law_)) sys_.set_law(law_);
+    if (differ(sys_.rupture(), rupture_)) sys_.set_rupture(rupture_);
+    apply_post_settle();
+  }
+
+  /// The first card field that the generation and settle read and that differs between a and b
+  /// (nullptr: the same packing).
+  static const char* packing_mismatch(const cylinder_test& a, const cylinder_test& b) {
+    const auto ne = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) != 0; };
+    if (ne(a.diameter, b.diameter)) return "diameter";
+    if (ne(a.mass_target(), b.mass_target())) return "target mass";
+    if (ne(a.r_min, b.r_min)) return "r_min";
+    if (ne(a.r_max, b.r_max)) return "r_max";
+    if (ne(a.rho_s, b.rho_s)) return "rho_s";
+    if (a.seed != b.seed) return "seed";
+    if (ne(a.settle_damping, b.settle_damping)) return "settle_damping";
+    if (ne(a.settle_max_time, b.settle_max_time)) return "settle_max_time";
+    if (ne(a.settle_fric, b.settle_fric)) return "settle_fric";
+    if (ne(a.settle_rr_fric, b.settle_rr_fric)) return "settle_rr_fric";
+    if (ne(a.rest_ke_factor, b.rest_ke_factor)) return "rest_ke_factor";
+    if (ne(a.rest_vmax, b.rest_vmax)) return "rest_vmax";
+    if (ne(a.rest_hold, b.rest_hold)) return "rest_hold";
+    if (ne(a.check_interval, b.check_interval)) return "check_interval";
+    if (ne(a.generate_fraction, b.generate_fraction)) return "generate_fraction";
+    const contact_params &p = a.contact, &q = b.contact;
+    if (ne(p.emod, q.emod)) return "emod";
+    if (ne(p.kratio, q.kratio)) return "kratio";
+    if (ne(p.dp_nratio, q.dp_nratio)) return "beta_n";
+    if (ne(p.dp_sratio, q.dp_sratio)) return "beta_s";
+    if (p.dp_mode != q.dp_mode) return "dp_mode";
+    if (ne(p.rr_kr_factor, q.rr_kr_factor)) return "rr_kr_factor";
+    if (ne(a.run.dt, b.run.dt)) return "dt";
+    if (ne(a.run.gx, b.run.gx) || ne(a.run.gy, b.run.gy) || ne(a.run.gz, b.run.gz)) return "gravity";
+    if (ne(a.run.skin, b.run.skin)) return "skin";
+    return nullptr;
+  }
 
   /// The particles now: deposit beads tag 0, then (once removed) the stuck beads tag 1.
   io::particle_frame frame() const {
@@ -439,6 +511,9 @@ class hollow_cylinder {
     r.runaway = std::size_t(st_.runaway);
     r.packed_mass = st_.packed_mass;
     r.fill_top = st_.fill_top;
+    r.porosity_core = st_.porosity_core;
+    r.porosity_bulk = st_.porosity_bulk;
+    r.fill_height = st_.fill_height;
     r.steps = sys_.steps();
     r.simulated_s = sys_.time();
     r.t_settled = st_.t_settled;
@@ -507,6 +582,8 @@ class hollow_cylinder {
   static contact_params dry_contact(const cylinder_test& c) {
     contact_params p = c.contact;
     p.local_damping = c.settle_damping;
+    p.fric = c.settle_fric;
+    p.rr_fric = c.settle_rr_fric;
     return p;
   }
   std::uint64_t steps_for(double t) const {
@@ -613,17 +690,7 @@ class hollow_cylinder {
         const bool rest = rest_held();
         if (rest || t_phase >= card_.settle_max_time - 1e-12) {
           st_.settle_capped = rest ? 0 : 1;
-          st_.t_settled = sys_.time();
-          double top = 0;
-          for (std::size_t i = 0; i < sys_.size(); ++i)
-            top = std::max(top, double(sys_.position(2)[i]) + double(sys_.radius()[i]));
-          st_.fill_top = top;
-          if (card_.liquid.w > 0) {
-            sys_.set_liquid(card_.liquid);
-            begin_phase(phase::wet);
-          } else {
-            start_lift();
-          }
+          finish_settle();
         }
         break;
       }
@@ -662,6 +729,43 @@ class hollow_cylinder {
     }
   }
 
+  /// The fill has settled: measure it, offer the packing (on_settled_), then switch to the
+  /// card's friction and liquid.
+  void finish_settle() {
+    st_.t_settled = sys_.time();
+    double top = 0;
+    for (std::size_t i = 0; i < sys_.size(); ++i)
+      top = std::max(top, double(sys_.position(2)[i]) + double(sys_.radius()[i]));
+    st_.fill_top = top;
+    analysis::packing_options po;
+    po.bore_radius = 0.5 * card_.diameter;
+    try {
+      const analysis::packing_result pk = analysis::measure_packing(sys_.position(0), sys_.position(1),
+                                                                    sys_.position(2), sys_.radius(), po);
+      st_.porosity_core = pk.porosity_core;
+      st_.porosity_bulk = pk.porosity_bulk;
+      st_.fill_height = pk.fill_height;
+    } catch (const invalid_argument&) {  // a fill too shallow for a core: no porosity figures
+      st_.porosity_core = st_.porosity_bulk = st_.fill_height = 0;
+    }
+    st_.post_settle_pending = 1;
+    if (on_settled_) on_settled_();
+    apply_post_settle();
+  }
+  /// From the settle's friction to the card's (still damped until the lift), liquid on.
+  void apply_post_settle() {
+    st_.post_settle_pending = 0;
+    contact_params c = card_.contact;
+    c.local_damping = card_.settle_damping;
+    sys_.set_contact(c);
+    if (card_.liquid.w > 0) {
+      sys_.set_liquid(card_.liquid);
+      begin_phase(phase::wet);
+    } else {
+      start_lift();
+    }
+  }
+
   void start_lift() {
     contact_params c = card_.contact;  // local damping 0 (or the card's value) from here on
     sys_.set_contact(c);
@@ -672,10 +776,13 @@ class hollow_cylinder {
 
   cylinder_test card_;
   system_type sys_;
+  Law law_;
+  Rupture rupture_;
   cylinder_state st_{};
   io::particle_frame stuck_;
   std::function<void(const progress_info&)> on_check_;
   std::function<void(phase)> on_phase_;
+  std::function<void()> on_settled_;
 };
 
 }  // namespace capillary::dem::scenario

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// One settled packing, many tests: a packing written in the settled callback and continued
+// with another card (other water content, surface tension, contact angle, friction, lift
+// speed, law parameter) ends bitwise where that card's run from scratch ends; a card that
+// differs in what the settle reads is refused with the field named. Also: the settle's own
+// friction gives a denser fill than the test's friction (the reason it exists).
+#include <capillary/dem/scenario/hollow_cylinder.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <string>
+
+namespace sc = capillary::dem::scenario;
+
+namespace {
+
+// The tiny card of hollow_cylinder.test.cpp: D = 14 mm, H = 12 mm, about 180 beads, a
+// shortened procedure (the plumbing is the point, not the physics).
+sc::cylinder_test tiny(double w) {
+  sc::cylinder_test c;
+  c.diameter = 14e-3;
+  c.fill_height = 12e-3;
+  c.lift_speed = 0.10;
+  c.settle_max_time = 0.25;
+  c.wet_settle_time = 0.02;
+  c.rest_max_time = 0.25;
+  c.rest_hold = 0.02;
+  c.rest_ke_factor = 1e-5;
+  c.rest_vmax = 5e-3;
+  c.check_interval = 2e-3;
+  c.run.dt = 2e-5;
+  c.liquid.w = w;
+  c.seed = 5;
+  return c;
+}
+
+using cyl = sc::hollow_cylinder<>;
+
+/// Runs `card` from scratch; when `packing` is given, writes the settled packing into it.
+cyl from_scratch(const sc::cylinder_test& card, std::string* packing = nullptr,
+                 const capillary::laws::toroidal& law = {}) {
+  cyl h(card, law);
+  if (packing)
+    h.set_settled_callback([&h, packing] {
+      std::ostringstream os;
+      h.save(os);
+      *packing = os.str();
+    });
+  REQUIRE(h.run());
+  return h;
+}
+
+void require_same(const cyl& a, const cyl& b) {
+  REQUIRE(a.steps() == b.steps());
+  const auto fa = a.frame(), fb = b.frame();
+  REQUIRE(fa.size() == fb.size());
+  for (std::size_t i = 0; i < fa.size(); ++i) {
+    REQUIRE(fa.x[i] == fb.x[i]);
+    REQUIRE(fa.z[i] == fb.z[i]);
+    REQUIRE(fa.vx[i] == fb.vx[i]);
+    REQUIRE(fa.tag[i] == fb.tag[i]);
+  }
+  const sc::cylinder_result ra = a.result(), rb = b.result();
+  REQUIRE(ra.angle.alpha_deg == rb.angle.alpha_deg);
+  REQUIRE(ra.bridges == rb.bridges);
+  REQUIRE(ra.porosity_core == rb.porosity_core);
+}
+
+}  // namespace
+
+TEST_CASE("a packing continued with another card equals that card's run from scratch", "[dem][scenario][packing]") {
+  std::string packing;
+  const cyl base = from_scratch(tiny(0.0), &packing);
+  REQUIRE(!packing.empty());
+  REQUIRE(base.result().porosity_core > 0.2);
+  REQUIRE(base.result().porosity_core < 0.6);
+
+  sc::cylinder_test wet = tiny(0.01);
+  wet.liquid.surface_tension = 0.04;
+  wet.liquid.contact_angle = 0.5;
+  sc::cylinder_test other_friction = tiny(0.0);
+  other_friction.contact.fric = 0.4;
+  other_friction.contact.rr_fric = 0.1;
+  other_friction.lift_speed = 0.07;
+  for (const sc::cylinder_test& card : {tiny(0.0), tiny(0.02), wet, other_friction}) {
+    CAPTURE(card.liquid.w, card.contact.fric);
+    const cyl scratch = from_scratch(card);
+    cyl branched(card);
+    std::istringstream is(packing);
+    branched.start_from_packing(is, card);
+    REQUIRE(branched.run());
+    require_same(branched, scratch);
+  }
+  // A law parameter that acts only when wet: the branched run takes this object's law.
+  capillary::laws::toroidal law;
+  law.lambda = 0.3;
+  const cyl scratch = from_scratch(tiny(0.01), nullptr, law);
+  cyl branched(tiny(0.01), law);
+  std::istringstream is(packing);
+  branched.start_from_packing(is, tiny(0.01));
+  REQUIRE(branched.run());
+  require_same(branched, scratch);
+  CHECK(branched.engine().law().lambda == 0.3);
+}
+
+TEST_CASE("a packing is refused for a card that settles differently", "[dem][scenario][packing]") {
+  std::string packing;
+  (void)from_scratch(tiny(0.0), &packing);
+  const auto refused = [&](sc::cylinder_test card, const std::string& field) {
+    cyl h(card);
+    std::istringstream is(packing);
+    CHECK_THROWS_WITH(h.start_from_packing(is, card), Catch::Contains(field));
+  };
+  sc::cylinder_test c = tiny(0.0);
+  c.seed = 6;
+  refused(c, "seed");
+  c = tiny(0.0);
+  c.settle_fric = 0.2;
+  refused(c, "settle_fric");
+  c = tiny(0.0);
+  c.diameter = 15e-3;
+  refused(c, "diameter");
+  c = tiny(0.0);
+  c.run.dt = 1e-5;
+  refused(c, "dt");
+  c = tiny(0.0);
+  c.contact.emod = 2e6;
+  refused(c, "emod");
+  // A checkpoint taken at any other moment is not a packing.
+  cyl mid(tiny(0.0));
+  for (int k = 0; k < 50; ++k) mid.advance();
+  std::ostringstream os;
+  mid.save(os);
+  cyl h(tiny(0.0));
+  std::istringstream is(os.str());
+  CHECK_THROWS_WITH(h.start_from_packing(is, tiny(0.0)), Catch::Contains("not a settled packing"));
+}
+
+TEST_CASE("the settle's low friction packs the fill denser than the test's friction", "[dem][scenario][packing]") {
+  // Same beads, same seed: with the test's mu = 0.25 during the settle the fill freezes looser.
+  sc::cylinder_test low = tiny(0.0), high = tiny(0.0);
+  high.settle_fric = high.contact.fric;
+  cyl a(low), b(high);
+  a.generate();
+  b.generate();
+  while (a.current_phase() == sc::phase::settle) a.advance();
+  while (b.current_phase() == sc::phase::settle) b.advance();
+  CAPTURE(a.state().porosity_bulk, b.state().porosity_bulk);
+  CHECK(a.state().porosity_bulk < b.state().porosity_bulk);
+  CHECK(a.state().fill_height < b.state().fill_height);
+}
