@@ -1,3 +1,4 @@
 # Tests of the `capillary` CLI binary: cli_test.py runs the built executable; one ctest entry
 # per case of the script (cli:<case>).
 capillary_add_cli_script_tests(cli SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py TIMEOUT 120)
+capillary_add_cli_script_tests(cli_study SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/study_test.py TIMEOUT 180)

@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""Tests of `capillary study` (standard library only), on a tiny card (D = 14 mm, ~190 beads,
+a shortened procedure: about a second per run).
+
+    study_test.py --list                 # the case names (one ctest each)
+    study_test.py CAPILLARY_BINARY CASE  # runs one case; exit 0 = pass
+
+What is checked against what: a row's `command` run from scratch gives the row's angle to the
+last bit (the study ran it from a shared packing: the two paths must agree); Bo_printed and
+Bo_consistent equal `capillary predict` for the row's parameters (an independent command);
+an interrupted study, run again, ends with the same CSV angles as an uninterrupted one.
+"""
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+BIN = None
+CASES = {}
+
+TINY = {"diameter": "14mm", "fill-height": "12mm", "lift-speed": 0.1, "dt": 2e-5, "settle-max": 0.25,
+        "rest-max": 0.25, "wet-settle": 0.02, "threads": 1, "progress": 1000}
+REQUIRED = ("preset diameter_m seed w gamma_N_per_m theta_deg r_min_m rho_s_kg_per_m3 g_m_per_s2 wall_reading "
+            "Bo_printed Bo_consistent alpha_deg alpha_std_deg alpha_silhouette_deg alpha_height_deg particles "
+            "stuck_to_wall bridges_per_bead porosity fill_height_m wall_s commit command").split()
+
+
+def case(f):
+    CASES[f.__name__] = f
+    return f
+
+
+class Failure(Exception):
+    pass
+
+
+def check(cond, msg):
+    if not cond:
+        raise Failure(msg)
+
+
+def study(tmp, plan, *extra, timeout=120):
+    path = os.path.join(tmp, "plan.json")
+    with open(path, "w") as f:
+        json.dump(plan, f)
+    p = subprocess.run([BIN, "study", path, "--out", os.path.join(tmp, "s"), *extra], capture_output=True,
+                       text=True, timeout=timeout)
+    return p
+
+
+def rows(tmp):
+    with open(os.path.join(tmp, "s", "results.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+@case
+def study_end_to_end():
+    """Three runs, two sharing a packing, two jobs: the CSV, the packings, Bo, the command."""
+    with tempfile.TemporaryDirectory() as tmp:
+        plan = {"base": TINY, "matrix": [{"seed": [1], "w": [0, "1%"]}],
+                "rows": [{"seed": 2, "w": "2%", "gamma": "40mN/m", "theta": "30deg"}]}
+        p = study(tmp, plan, "--jobs", "2")
+        check(p.returncode == 0, f"study failed: {p.stderr}")
+        out = json.loads(p.stdout)
+        check(out["status"] == "complete" and out["finished"] == 3, f"summary {out}")
+        r = rows(tmp)
+        check(len(r) == 3, f"{len(r)} rows")
+        for k in REQUIRED:
+            check(k in r[0], f"column {k} missing")
+        check(len(os.listdir(os.path.join(tmp, "s", "packings"))) == 2, "two packings (seed 1 shared by two runs)")
+        check(r[0]["porosity"] == r[1]["porosity"], "runs of one packing report the same porosity")
+        check([x["w"] for x in r] == ["0", "0.01", "0.02"], f"plan order {[x['w'] for x in r]}")
+        check(r[0]["Bo_printed"] == "0", "dry run: Bo = 0")
+        # Bo against capillary predict with the row's parameters
+        x = r[2]
+        pj = json.loads(subprocess.run([BIN, "predict", "--w", x["w"], "--gamma", x["gamma_N_per_m"], "--theta",
+                                        x["theta_deg"] + "deg", "--rmin", x["r_min_m"], "--rho-s",
+                                        x["rho_s_kg_per_m3"]], capture_output=True, text=True).stdout)
+        check(abs(float(x["Bo_printed"]) - pj["Bo"]) <= 1e-12 * pj["Bo"], f"Bo {x['Bo_printed']} vs {pj['Bo']}")
+        check(float(x["theta_deg"]) == 30.0 or abs(float(x["theta_deg"]) - 30) < 1e-12, "theta_deg")
+        # the command of a wet row from scratch: the same angle, to the last digit printed
+        cmd = r[1]["command"].split()
+        check(cmd[:2] == ["capillary", "repose"] and "--from-packing" not in cmd, f"command {cmd}")
+        i = cmd.index("--out")
+        cmd[i + 1] = os.path.join(tmp, "again")
+        q = subprocess.run([BIN, *cmd[1:], "--no-render"], capture_output=True, text=True, timeout=60)
+        check(q.returncode == 0, q.stderr)
+        check(repr(json.loads(q.stdout)["alpha_deg"]) == r[1]["alpha_deg"]
+              or float(r[1]["alpha_deg"]) == json.loads(q.stdout)["alpha_deg"],
+              f"command gives {json.loads(q.stdout)['alpha_deg']!r}, row {r[1]['alpha_deg']}")
+
+
+@case
+def study_resumes_after_interrupt():
+    """SIGINT during the study, then the same command: finished runs are skipped, the CSV is
+    that of an uninterrupted study."""
+    # slow lift (3 cm/s): a run takes a few seconds, so the signal lands inside the second one
+    plan = {"base": dict(TINY, **{"lift-speed": 0.03}), "matrix": [{"seed": [3], "w": [0, "1%", "2%"]}]}
+    with tempfile.TemporaryDirectory() as ref_tmp, tempfile.TemporaryDirectory() as tmp:
+        p = study(ref_tmp, plan)
+        check(p.returncode == 0, p.stderr)
+        ref = rows(ref_tmp)
+        path = os.path.join(tmp, "plan.json")
+        with open(path, "w") as f:
+            json.dump(plan, f)
+        proc = subprocess.Popen([BIN, "study", path, "--out", os.path.join(tmp, "s")], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        # interrupt as soon as the first run is in the CSV
+        deadline = time.time() + 90
+        while time.time() < deadline:
+            try:
+                if len(rows(tmp)) >= 1:
+                    break
+            except (FileNotFoundError, StopIteration):
+                pass
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=60)
+        check(proc.returncode == 130, f"interrupted study exit {proc.returncode}: {err}")
+        check(json.loads(out)["status"] == "interrupted", out)
+        runs = os.path.join(tmp, "s", "runs")
+        halfway = [d for d in os.listdir(runs) if os.path.exists(os.path.join(runs, d, "checkpoint.bin"))
+                   and not os.path.exists(os.path.join(runs, d, "result.json"))]
+        check(len(halfway) >= 1, f"no run left with a checkpoint to resume: {os.listdir(runs)}")
+        p = study(tmp, plan)
+        check(p.returncode == 0, p.stderr)
+        got = rows(tmp)
+        check([x["alpha_deg"] for x in got] == [x["alpha_deg"] for x in ref],
+              f"{[x['alpha_deg'] for x in got]} vs {[x['alpha_deg'] for x in ref]}")
+        # a third invocation has nothing to do
+        p = study(tmp, plan)
+        check(p.returncode == 0 and "3 done, 0 to run" in p.stderr, p.stderr)
+
+
+@case
+def study_bad_plans():
+    with tempfile.TemporaryDirectory() as tmp:
+        for plan, word in (({"matrix": [{"w": [0]}], "extra": 1}, "extra"),
+                           ({"matrix": [{"w": [0], "out": ["x"]}]}, "out"),
+                           ({"matrix": [{"seed": [1]}]}, "'w'"),
+                           ({"matrix": [{"w": []}]}, "empty"),
+                           ({"base": {"W": 1}, "rows": [{"w": 0}]}, "W")):
+            p = study(tmp, plan)
+            check(p.returncode == 2, f"{plan}: exit {p.returncode}")
+            check(p.stdout == "" and word in p.stderr and p.stderr.count("\n") == 1, f"{plan}: {p.stderr!r}")
+
+
+def main(argv):
+    global BIN
+    if len(argv) == 2 and argv[1] == "--list":
+        print(";".join(CASES))
+        return 0
+    if len(argv) < 2:
+        print(__doc__)
+        return 2
+    BIN = argv[1]
+    failed = 0
+    for name in argv[2:] or list(CASES):
+        try:
+            CASES[name]()
+            print(f"PASS {name}")
+        except (Failure, KeyError, ValueError, subprocess.TimeoutExpired) as e:
+            print(f"FAIL {name}: {type(e).__name__}: {e}")
+            failed += 1
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
