@@ -284,6 +284,7 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
                     {"settle_capped", st.settle_capped != 0}};
     if (have_dir) write_packing_profiles(d, h);
     if (!o.save_packing.empty()) {
+      h.state().wall_seconds = wall_before + elapsed();  // the packing's own cost, for wall_s_packing
       dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os); }, true);
       std::cerr << "capillary repose: packing written to " << o.save_packing << '\n';
     }
