@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  catch2 libbenchmark-dev libeigen3-dev libboost-dev libgsl-dev
+  catch2 libbenchmark-dev libeigen3-dev libboost-dev libgsl-dev libxxhash-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-numpy
 )

@@ -1,13 +1,19 @@
 # capillary::dem — the small DEM integrator of include/capillary/dem/ (header-only).
-# Needs Eigen (public API vectors); uses OpenMP when found (results are bitwise identical
-# for any thread count either way).
+# Needs Eigen (public API vectors) and the xxHash header (checkpoint checksums, compiled
+# inline: nothing to link; Debian libxxhash-dev); uses OpenMP when found (results are bitwise
+# identical for any thread count either way).
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.3 QUIET CONFIG)
 endif()
-if(TARGET Eigen3::Eigen)
+find_path(CAPILLARY_XXHASH_INCLUDE_DIR xxhash.h DOC "Directory of xxhash.h (xxHash >= 0.8)")
+if(TARGET Eigen3::Eigen AND CAPILLARY_XXHASH_INCLUDE_DIR)
   find_package(OpenMP QUIET COMPONENTS CXX)
   add_library(capillary_dem INTERFACE)
   target_link_libraries(capillary_dem INTERFACE capillary Eigen3::Eigen)
+  # xxhash.h is normally in a system directory; a custom one is recorded for the install
+  if(NOT CAPILLARY_XXHASH_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
+    target_include_directories(capillary_dem SYSTEM INTERFACE ${CAPILLARY_XXHASH_INCLUDE_DIR})
+  endif()
   if(TARGET OpenMP::OpenMP_CXX)
     target_link_libraries(capillary_dem INTERFACE OpenMP::OpenMP_CXX)
     set(CAPILLARY_DEM_OPENMP ON)
@@ -17,6 +23,8 @@ if(TARGET Eigen3::Eigen)
   set_target_properties(capillary_dem PROPERTIES EXPORT_NAME dem)
   add_library(capillary::dem ALIAS capillary_dem)
   list(APPEND _capillary_components dem)
-else()
+elseif(NOT TARGET Eigen3::Eigen)
   message(STATUS "capillary: Eigen3 not found, component dem skipped")
+else()
+  message(STATUS "capillary: xxhash.h not found (Debian: libxxhash-dev), component dem skipped")
 endif()

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief `capillary repose`: the hollow-cylinder repose-angle test (SPEC section 8,
-///        DEM_NOTES section 3) with capillary::dem, one JSON object on stdout.
+/// \brief `capillary repose`: the hollow-cylinder repose-angle test (docs/test-procedure.md)
+///        with capillary::dem, one JSON object on stdout.
 ///
 /// Run directory (`--out DIR`):
 ///   checkpoint.bin                 engine + scenario state (written atomically: temp + rename)
@@ -395,7 +395,7 @@ cli::run_callback setup(CLI::App& sub) {
   o->lambda_opt =
       cli::add_quantity(sub, "--lambda", o->lambda, quantity_kind::number, "Law parameter lambda (Eq. 4)", "0.1");
   sub.add_option("--wall-reading", o->wall_reading, "Particle-wall reading of Eq. 3: harmonic or printed");
-  sub.add_option("--convention", o->convention, "Eq. 6 liquid convention (SPEC 3)")
+  sub.add_option("--convention", o->convention, "Eq. 6 liquid convention (docs/theory.md E2)")
       ->check(CLI::IsMember({"corrected", "printed"}))
       ->default_str("corrected");
   sub.add_flag("--no-wall-bridges", o->no_wall_bridges, "No particle-wall bridges");

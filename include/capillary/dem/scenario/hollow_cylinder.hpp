@@ -37,6 +37,7 @@
 #pragma once
 
 #include <capillary/dem/analysis/repose_angle.hpp>
+#include <capillary/dem/io/checksum.hpp>
 #include <capillary/dem/io/particles.hpp>
 #include <capillary/dem/params.hpp>
 #include <capillary/dem/system.hpp>
@@ -51,11 +52,14 @@
 #include <cstring>
 #include <functional>
 #include <istream>
+#include <iterator>
 #include <limits>
 #include <ostream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -206,19 +210,24 @@ struct checkpoint_header {
 
 namespace detail {
 inline constexpr std::uint64_t checkpoint_magic = 0x314c594348504143ull;  // "CAPHCYL1"
-inline constexpr std::uint32_t checkpoint_version = 2;  // 2: remove_when_clear, clear_checks
+/// 2: remove_when_clear, clear_checks; 3: XXH64 checksum trailer over the whole file.
+inline constexpr std::uint32_t checkpoint_version = 3;
+/// Trailer: the magic again, then the XXH64 of every byte before the checksum itself.
+inline constexpr std::size_t checkpoint_trailer_bytes = 2 * sizeof(std::uint64_t);
 
 template <class T>
 void put(std::ostream& os, const T& v) {
   static_assert(std::is_trivially_copyable_v<T>);
   os.write(reinterpret_cast<const char*>(&v), sizeof(T));
 }
+/// Reads one record. The checksum has been verified before any record is read, so a short read
+/// means a file whose records do not add up (written by a faulty build), not a damaged one.
 template <class T>
 T get(std::istream& is) {
   static_assert(std::is_trivially_copyable_v<T>);
   T v;
   is.read(reinterpret_cast<char*>(&v), sizeof(T));
-  if (!is) throw checkpoint_error("checkpoint: truncated file");
+  if (!is) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
   return v;
 }
 inline void put_string(std::ostream& os, const std::string& s) {
@@ -227,10 +236,10 @@ inline void put_string(std::ostream& os, const std::string& s) {
 }
 inline std::string get_string(std::istream& is) {
   const std::uint32_t n = get<std::uint32_t>(is);
-  if (n > 4096) throw checkpoint_error("checkpoint: corrupt header");
+  if (n > 4096) throw checkpoint_error("checkpoint is corrupt: a name of " + std::to_string(n) + " bytes");
   std::string s(n, '\0');
   is.read(s.data(), std::streamsize(n));
-  if (!is) throw checkpoint_error("checkpoint: truncated file");
+  if (!is) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
   return s;
 }
 inline void put_doubles(std::ostream& os, const std::vector<double>& v) {
@@ -239,26 +248,64 @@ inline void put_doubles(std::ostream& os, const std::vector<double>& v) {
 }
 inline void get_doubles(std::istream& is, std::vector<double>& v) {
   const std::uint64_t n = get<std::uint64_t>(is);
-  if (n > (std::uint64_t(1) << 32)) throw checkpoint_error("checkpoint: corrupt array");
+  if (n > (std::uint64_t(1) << 32)) throw checkpoint_error("checkpoint is corrupt: an array of " + std::to_string(n) + " values");
   v.resize(std::size_t(n));
   is.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(double)));
-  if (!is) throw checkpoint_error("checkpoint: truncated file");
+  if (!is) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
+}
+template <class T>
+T peek_at(const std::string& bytes, std::size_t offset) {
+  T v;
+  std::memcpy(&v, bytes.data() + offset, sizeof(T));
+  return v;
+}
+/// Reads the rest of `is` and returns it without the trailer, after checking the trailer's
+/// checksum over the whole file. Refuses, naming the reason: an empty or too short file, a
+/// checksum mismatch (any changed, lost or added byte: "checkpoint is corrupt"), a file of an
+/// older format (no checksum), or something that is no checkpoint at all.
+inline std::string verified_checkpoint_payload(std::istream& is) {
+  std::string bytes{std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
+  const std::size_t head = sizeof(std::uint64_t) + sizeof(std::uint32_t);
+  if (bytes.empty()) throw checkpoint_error("checkpoint is corrupt: the file is empty");
+  if (bytes.size() < head + checkpoint_trailer_bytes)
+    throw checkpoint_error("checkpoint is corrupt: only " + std::to_string(bytes.size()) + " bytes (truncated)");
+  const std::size_t n = bytes.size();
+  const bool magic_first = peek_at<std::uint64_t>(bytes, 0) == checkpoint_magic;
+  const std::uint32_t version = peek_at<std::uint32_t>(bytes, sizeof(std::uint64_t));
+  const std::string_view covered(bytes.data(), n - sizeof(std::uint64_t));
+  if (io::checksum64(covered) != peek_at<std::uint64_t>(bytes, n - sizeof(std::uint64_t))) {
+    const bool magic_trailer = peek_at<std::uint64_t>(bytes, n - checkpoint_trailer_bytes) == checkpoint_magic;
+    // formats 1 and 2 had no checksum and ended with the magic
+    if (magic_first && version < 3 && version >= 1 && peek_at<std::uint64_t>(bytes, n - 8) == checkpoint_magic)
+      throw checkpoint_error("checkpoint: written by an older capillary (format " + std::to_string(version) +
+                             ", this build reads " + std::to_string(checkpoint_version) + "); rerun from the start");
+    if (!magic_first && !magic_trailer)
+      throw checkpoint_error("checkpoint: not a capillary hollow-cylinder checkpoint");
+    throw checkpoint_error("checkpoint is corrupt: checksum mismatch (the file was changed or cut short after it "
+                           "was written)");
+  }
+  if (!magic_first) throw checkpoint_error("checkpoint: not a capillary hollow-cylinder checkpoint");
+  if (version != checkpoint_version)
+    throw checkpoint_error("checkpoint: written by another version of capillary (format " + std::to_string(version) +
+                           ", this build reads " + std::to_string(checkpoint_version) + ")");
+  bytes.resize(n - checkpoint_trailer_bytes);
+  return bytes;
 }
 /// u in [0, 1) from the top 53 bits of one draw (bit-exact across standard libraries).
 inline double unit(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
 }  // namespace detail
 
-/// Reads the law names from a checkpoint and leaves the stream at its start.
+/// Reads the law names from a checkpoint (after checking its checksum) and leaves the stream
+/// at its start.
 inline checkpoint_header read_checkpoint_header(std::istream& is) {
   const auto pos = is.tellg();
-  if (detail::get<std::uint64_t>(is) != detail::checkpoint_magic)
-    throw checkpoint_error("checkpoint: not a capillary hollow-cylinder checkpoint");
-  if (detail::get<std::uint32_t>(is) != detail::checkpoint_version)
-    throw checkpoint_error("checkpoint: written by another version of capillary");
-  checkpoint_header h;
-  h.law = detail::get_string(is);
-  h.rupture = detail::get_string(is);
+  std::istringstream payload(detail::verified_checkpoint_payload(is));
+  is.clear();
   is.seekg(pos);
+  payload.seekg(std::streamoff(sizeof(std::uint64_t) + sizeof(std::uint32_t)));
+  checkpoint_header h;
+  h.law = detail::get_string(payload);
+  h.rupture = detail::get_string(payload);
   return h;
 }
 
@@ -454,45 +501,55 @@ class hollow_cylinder {
   }
 
   /// Writes the complete state (see the file comment). `law_name`/`rupture_name` go into the
-  /// header so that a reader can pick the types before loading.
+  /// header so that a reader can pick the types before loading. Layout (native byte order):
+  /// magic u64, format version u32, law and rupture names (u32 length + bytes), the card and
+  /// the scenario state (verbatim), the stuck beads (7 arrays: u64 count + doubles), the
+  /// engine blob (system::serialize), then the trailer: the magic and the XXH64 (seed 0) of
+  /// every byte before it. load() and read_checkpoint_header() check the checksum first.
   void save(std::ostream& os, const std::string& law_name = Law::name,
             const std::string& rupture_name = Rupture::name) const {
     using namespace detail;
-    put(os, checkpoint_magic);
-    put(os, checkpoint_version);
-    put_string(os, law_name);
-    put_string(os, rupture_name);
-    put(os, card_);
-    put(os, st_);
+    std::ostringstream body(std::ios::binary);
+    put(body, checkpoint_magic);
+    put(body, checkpoint_version);
+    put_string(body, law_name);
+    put_string(body, rupture_name);
+    put(body, card_);
+    put(body, st_);
     for (const auto* v : {&stuck_.x, &stuck_.y, &stuck_.z, &stuck_.r, &stuck_.vx, &stuck_.vy, &stuck_.vz})
-      put_doubles(os, *v);
-    sys_.serialize(os);
-    put(os, checkpoint_magic);
+      put_doubles(body, *v);
+    sys_.serialize(body);
+    put(body, checkpoint_magic);
+    if (!body) throw checkpoint_error("checkpoint: write failed");
+    const std::string bytes = std::move(body).str();
+    os.write(bytes.data(), std::streamsize(bytes.size()));
+    put(os, io::checksum64(bytes));
     if (!os) throw checkpoint_error("checkpoint: write failed");
   }
 
-  /// Restores a state written by save() (card, scenario state and engine state).
+  /// Restores a state written by save() (card, scenario state and engine state). Reads `is` to
+  /// its end; refuses a file whose checksum does not match (checkpoint_error "checkpoint is
+  /// corrupt: ...") before it reads any record.
   void load(std::istream& is) {
     using namespace detail;
-    if (get<std::uint64_t>(is) != checkpoint_magic)
-      throw checkpoint_error("checkpoint: not a capillary hollow-cylinder checkpoint");
-    if (get<std::uint32_t>(is) != checkpoint_version)
-      throw checkpoint_error("checkpoint: written by another version of capillary");
-    const std::string law = get_string(is), rup = get_string(is);
+    std::istringstream in(verified_checkpoint_payload(is));
+    in.seekg(std::streamoff(sizeof(std::uint64_t) + sizeof(std::uint32_t)));
+    const std::string law = get_string(in), rup = get_string(in);
     if (law != Law::name || rup != Rupture::name)
       throw checkpoint_error("checkpoint: written for law '" + law + "' with rupture '" + rup + "', not '" +
                              Law::name + "' / '" + Rupture::name + "'");
-    card_ = get<cylinder_test>(is);
-    st_ = get<cylinder_state>(is);
+    card_ = get<cylinder_test>(in);
+    st_ = get<cylinder_state>(in);
     for (auto* v : {&stuck_.x, &stuck_.y, &stuck_.z, &stuck_.r, &stuck_.vx, &stuck_.vy, &stuck_.vz})
-      get_doubles(is, *v);
+      get_doubles(in, *v);
     stuck_.tag.assign(stuck_.r.size(), 1);
     try {
-      sys_.deserialize(is);
+      sys_.deserialize(in);
     } catch (const std::runtime_error& e) {
-      throw checkpoint_error(std::string("checkpoint: engine state: ") + e.what());
+      throw checkpoint_error(std::string("checkpoint is corrupt: engine state: ") + e.what());
     }
-    if (get<std::uint64_t>(is) != checkpoint_magic) throw checkpoint_error("checkpoint: truncated file");
+    if (in.peek() != std::char_traits<char>::eof())
+      throw checkpoint_error("checkpoint is corrupt: data after the engine state");
     validate(card_);
     // Recomputes the per-particle liquid (not part of the engine blob) so that result() of a
     // finished run reads the right total; forces are restored, so the continuation is unchanged.
