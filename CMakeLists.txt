@@ -1,4 +1,5 @@
-cmake_minimum_required(VERSION 3.25)
+# 3.21: PROJECT_IS_TOP_LEVEL is the newest feature used; policies as of 3.25 where available.
+cmake_minimum_required(VERSION 3.21...3.25)
 
 # Single version source: include/capillary/version.hpp.
 file(READ "${CMAKE_CURRENT_SOURCE_DIR}/include/capillary/version.hpp" _capillary_version_hpp)
@@ -83,10 +84,12 @@ if(CAPILLARY_INSTALL)
   endforeach()
   configure_package_config_file(cmake/capillaryConfig.cmake.in
     ${PROJECT_BINARY_DIR}/capillaryConfig.cmake INSTALL_DESTINATION ${_cfgdir})
+  # 0.x: a new minor version may break the API, so only the same major.minor is compatible.
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/capillaryConfigVersion.cmake
-    COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
   install(FILES ${PROJECT_BINARY_DIR}/capillaryConfig.cmake
                 ${PROJECT_BINARY_DIR}/capillaryConfigVersion.cmake DESTINATION ${_cfgdir})
+  include(cmake/pkgconfig.cmake)
 endif()
 
 if(CAPILLARY_BUILD_EXAMPLES AND EXISTS ${PROJECT_SOURCE_DIR}/examples/CMakeLists.txt)

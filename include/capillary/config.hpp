@@ -3,6 +3,8 @@
 /// \brief Function-attribute and assertion macros (overridable, no global state).
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cassert>
 
 /// Attribute for every kernel: inline, host/device under CUDA/HIP.

@@ -3,6 +3,8 @@
 /// \brief Per-scalar constants (Sophus/manif style); specialise for other element types.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <limits>
 
 namespace capillary {

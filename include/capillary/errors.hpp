@@ -8,6 +8,8 @@
 /// `invalid volume = -1e-09 m^3: valid range is [0, inf) m^3`.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cmath>
 #include <limits>
 #include <sstream>

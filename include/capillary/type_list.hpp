@@ -3,6 +3,8 @@
 /// \brief A minimal compile-time list of types, and a for-each over it.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cstddef>
 #include <utility>
 

@@ -3,6 +3,8 @@
 /// \brief Library version; the single source CMake parses.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #define CAPILLARY_VERSION_MAJOR 0
 #define CAPILLARY_VERSION_MINOR 1
 #define CAPILLARY_VERSION_PATCH 0

@@ -4,6 +4,8 @@
 ///        surprises, no expression templates); the public API speaks Eigen::Matrix<S,3,1>.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cmath>
 
 namespace capillary::dem {

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief Walls: an infinite plane and the inner surface of a finite vertical cylinder,
-///        each moving rigidly with a prescribed velocity (DEM_NOTES section 1.4).
+///        each moving rigidly with a prescribed velocity (docs/dem-model.md §5).
 ///
 /// A wall is a body of infinite mass and radius that does not rotate. Contacts use the same
-/// model as particle pairs with L = rbar = Rbar = r_i and m_c = m_i (DEM_NOTES 1.2, 1.4); the
+/// model as particle pairs with L = rbar = Rbar = r_i and m_c = m_i (docs/dem-model.md §2, §5); the
 /// relative velocity at the contact includes the wall velocity, so a lifted cylinder drags
 /// the particles touching it.
 #pragma once
+
+#include <capillary/require_cxx17.hpp>
 
 #include <cmath>
 

@@ -6,6 +6,8 @@
 /// keep full precision. Standard library only.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cmath>
 #include <cstddef>
 

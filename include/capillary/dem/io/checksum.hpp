@@ -11,6 +11,8 @@
 /// any other (and by Python's `xxhash.xxh64(data).intdigest()`).
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

@@ -18,6 +18,8 @@
 /// scale array `radius`, scale factor 2 (the glyph's default diameter is 1).
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
