@@ -7,7 +7,7 @@ particle-steps/s and, against the first configuration (the anchor), the median o
 per-round ratios (both measured within minutes of each other, so slow drifts of the host
 cancel). Timings are never asserted anywhere: this only prints.
 
-  bench/dem_compare.py --config dry=BIN:--w,0 --config wet=BIN:--w,0.01 [--rounds 8]
+  bench/dem_compare.py --bed FILE --config dry=BIN:--w,0 --config wet=BIN:--w,0.01 [--rounds 8]
                        [--steps 1500] [--warmup 300] [--threads 1] [--lammps] [--json OUT] [--markdown]
 
 --cpu N pins every run (LAMMPS too) to CPU N with taskset. On the project's 2-vCPU VM the
@@ -16,7 +16,7 @@ particle-steps/s (session 4), so unpinned runs also sample which vCPU the schedu
 
 A configuration is NAME=BINARY[:EXTRA,ARGS] (extra bench-dem arguments, comma-separated; a
 --threads there overrides the common one);
---lammps adds the anchor `lammps` (shared/bench/lammps/run.sh 1 with STEPS/WARM set alike)
+--lammps adds the anchor `lammps` (bench/lammps/run.sh 1 with BED, STEPS, WARM set alike)
 as the first configuration.
 """
 import argparse
@@ -29,7 +29,7 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SHARED = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "bench", "lammps"))
+LAMMPS_DIR = os.path.join(HERE, "lammps")  # our LAMMPS inputs and run.sh
 
 
 def parse_config(text):
@@ -53,8 +53,8 @@ def run_capillary(binary, extra, args):
 
 
 def run_lammps(args):
-    env = dict(os.environ, STEPS=str(args.steps), WARM=str(args.warmup))
-    out = subprocess.run(pin(args) + [os.path.join(SHARED, "run.sh"), "1"], check=True, capture_output=True,
+    env = dict(os.environ, STEPS=str(args.steps), WARM=str(args.warmup), BED=args.bed)
+    out = subprocess.run(pin(args) + [os.path.join(LAMMPS_DIR, "run.sh"), "1"], check=True, capture_output=True,
                          text=True, env=env).stdout
     fields = dict(kv.split("=") for kv in out.split())
     return float(fields["particle_steps_per_s"]), fields
@@ -63,7 +63,7 @@ def run_lammps(args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--config", action="append", type=parse_config, default=[], required=True)
-    ap.add_argument("--bed", default=os.path.join(SHARED, "bed.data.gz"))
+    ap.add_argument("--bed", required=True, help="the settled bed (bench/lammps/make_bed.sh FILE makes it)")
     ap.add_argument("--rounds", type=int, default=8)
     ap.add_argument("--steps", type=int, default=1500)
     ap.add_argument("--warmup", type=int, default=300)

@@ -584,7 +584,7 @@ def main():
         w("")
 
     # wall reading
-    w("## Particle–wall reading of SPEC §1")
+    w("## Particle–wall reading of Eq. 3 (theory.md E5)")
     w("")
     plate = g.geometry == "plate"
     wr = [("toroidal", "harmonic (R = 2 r1 throughout)"), ("toroidal_printed", "printed (4π r1 γ cos θ prefactor, R = r1 in the root)"),

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief `capillary bench-dem`: the LAMMPS packed-bed workload (shared/bench/lammps) run
+/// \brief `capillary bench-dem`: the LAMMPS packed-bed workload (bench/lammps/) run
 ///        with capillary::dem, timed the same way (warm-up, then a timed loop), one JSON object.
 ///
 /// Model mapping (docs/dem.md, "Benchmark setup"): LAMMPS' hooke / linear_history /
@@ -48,7 +48,7 @@ namespace cli = capillary_cli;
 using sys_t = capillary::dem::system<double>;
 
 struct options {
-  std::string bed = "/work/shared/bench/lammps/bed.data.gz";
+  std::string bed;  // required: bench/lammps/make_bed.sh FILE makes it
   long steps = 20000;
   long warmup = 2000;
   std::vector<int> threads{0};
@@ -299,7 +299,10 @@ int run_paired(const options& o, const std::vector<bead>& beads) {
 
 cli::run_callback setup(CLI::App& sub) {
   auto o = std::make_shared<options>();
-  sub.add_option("--bed", o->bed, "LAMMPS data file of the settled bed (.gz read through gzip)")->capture_default_str();
+  sub.add_option("--bed", o->bed,
+                 "LAMMPS data file of the settled bed (.gz read through gzip); make it with "
+                 "bench/lammps/make_bed.sh FILE")
+      ->required();
   sub.add_option("--steps", o->steps, "timed steps (per configuration)")->capture_default_str();
   sub.add_option("--warmup", o->warmup, "untimed steps before the timed ones")->capture_default_str();
   sub.add_option("--threads", o->threads, "OpenMP threads (0: the OpenMP default); a list (1,2) times each in turn")
@@ -316,7 +319,8 @@ cli::run_callback setup(CLI::App& sub) {
       ->capture_default_str();
   sub.footer("Prints {particle_steps_per_s, particles, steps, warmup, threads, pairs_per_particle, ...};\n"
              "with several --w or --threads values {configs: [...]} with the per-segment rates and ratios.\n"
-             "Workload and model mapping: shared/bench/lammps/README.md, docs/dem.md.");
+             "Make the bed with bench/lammps/make_bed.sh FILE (LAMMPS); workload and model mapping:\n"
+             "bench/lammps/README.md, docs/dem.md.");
   return [o]() -> int {
     capillary::check::in_range("steps", double(o->steps), 1, 1e12, true);
     capillary::check::in_range("warmup", double(o->warmup), 0, 1e12, true);

@@ -24,7 +24,7 @@ using policy = capillary::raw<double>;
 /// Eq. 9 is the toroidal law at R = R_min).
 constexpr double toroidal_max_volume_ratio = 0.1;
 
-// Defaults: SPEC.md section 6 worked numbers (water on glass beads).
+// Defaults: the worked inputs of docs/theory.md (water on glass beads).
 struct predict_options {
   double w = 0;
   double gamma = 0.072, theta = 0, r_min = 1e-3, rho_s = 2500, rho_w = 1000, g = 9.81, lambda = 0.1, n_avg = 6;

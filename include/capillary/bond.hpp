@@ -2,7 +2,7 @@
 /// \file
 /// \brief Granular Bond number of the paper, Eqs. 8-12, in two conventions.
 ///
-/// Reference: the paper in shared/paper, Eqs. 8-12; SPEC.md section 5.
+/// Reference: the paper (docs/bibliography.md), Eqs. 8-12; docs/theory.md section 1 and erratum E3.
 ///
 ///     Bo    = F_max / W                                           (Eq. 8)
 ///     F_max = 2 pi R_min gamma cos(theta) / (1 + 1/(sqrt(1 + X) - 1))  (Eq. 9, X = 2V/(pi lambda^2 R_min^3))
@@ -35,7 +35,7 @@
 
 namespace capillary {
 
-/// Which X enters Eq. 12 (SPEC.md section 5).
+/// Which X enters Eq. 12 (docs/theory.md, erratum E3).
 enum class bond_convention {
   printed,     ///< Eq. 12 exactly as printed: X = 16 rho_s w / (3 pi lambda^2 rho_w N_avg)
   consistent,  ///< Eq. 11 substituted into Eq. 10: X = 16 rho_s w / (3 lambda^2 rho_w N_avg)

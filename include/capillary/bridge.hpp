@@ -2,10 +2,10 @@
 /// \file
 /// \brief Per-pair liquid-bridge state with formation on contact and rupture hysteresis.
 ///
-/// Reference: the paper in shared/paper, Section 4.1 (bridge breakage and formation) and
-///            Eq. 7 (Lian et al. 1993); SPEC.md section 4.
+/// Reference: the paper (docs/bibliography.md), Section 4.1 (bridge breakage and formation)
+///            and Eq. 7 (Lian et al. 1993); docs/theory.md section 4.
 ///
-/// Rule (SPEC.md section 4): a bridge forms when the two surfaces touch (gap h <= 0) and
+/// Rule (docs/theory.md section 4): a bridge forms when the two surfaces touch (gap h <= 0) and
 /// persists, also when the surfaces separate again, until h > L_r (the rupture distance,
 /// e.g. laws::lian_rupture); then it is gone until the next contact. A pair that has never
 /// touched, or that ruptured and approaches again without touching, has no bridge and no

@@ -44,7 +44,7 @@ CAPILLARY_FN L reduced_radius(const L& r1, const L& r2) noexcept {
 }
 
 /// The paper's R of a pair geometry (Eq. 3): the harmonic mean 2 r1 r2 / (r1 + r2) of two
-/// spheres, and its limit r2 -> inf, R = 2 r1, for a flat wall (SPEC 1, "harmonic" reading).
+/// spheres, and its limit r2 -> inf, R = 2 r1, for a flat wall (docs/theory.md erratum E5, "harmonic" reading).
 template <class U>
 CAPILLARY_FN typename U::length harmonic_mean_radius(const pair_geometry<U>& g) noexcept {
   using L = typename U::length;

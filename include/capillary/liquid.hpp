@@ -2,7 +2,8 @@
 /// \file
 /// \brief Liquid carried by a particle (paper Eq. 6) and its partition into bridges (Eq. 5).
 ///
-/// Reference: the paper in shared/paper, Eqs. 5-6; SPEC.md section 3 fixes the readings.
+/// Reference: the paper (docs/bibliography.md), Eqs. 5-6; docs/theory.md (section 1,
+///            erratum E2) gives the readings.
 ///
 /// Eq. 6 as printed, `V_i = 4 pi r_i^3 rho_s w / (3 N_i rho_w)`, already divides by the
 /// liquid-bridge coordination number N_i, and Eq. 5 divides by N_i again. Eq. 11 of the
@@ -24,7 +25,7 @@
 
 namespace capillary {
 
-/// Which form of the paper's Eq. 6 to use (SPEC.md section 3).
+/// Which form of the paper's Eq. 6 to use (docs/theory.md, erratum E2).
 enum class liquid_convention {
   corrected,  ///< V_i = (4/3) pi r^3 (rho_s/rho_w) w; consistent with Eqs. 5 and 11 (default)
   printed,    ///< V_i = 4 pi r^3 rho_s w / (3 N_i rho_w), Eq. 6 exactly as printed
@@ -70,7 +71,7 @@ CAPILLARY_FN typename U::volume bridge_volume(const typename U::volume& Vi, cons
   return V(Vi / Ni + Vj / Nj);
 }
 
-/// Particle-wall bridge volume (SPEC.md section 3): the wall carries no liquid, V = V_i/N_i.
+/// Particle-wall bridge volume (docs/theory.md section 1, Eq. 5): the wall carries no liquid, V = V_i/N_i.
 template <class U>
 CAPILLARY_FN typename U::volume wall_bridge_volume(const typename U::volume& Vi, const typename U::number& Ni) noexcept {
   using V = typename U::volume;

@@ -2,7 +2,7 @@
 /// \file
 /// \brief Empirical angle of repose of the paper, Eqs. 13-14.
 ///
-/// Reference: the paper in shared/paper, Eqs. 13-14; SPEC.md section 6.
+/// Reference: the paper (docs/bibliography.md), Eqs. 13-14; docs/theory.md sections 1-3.
 ///
 ///     alpha = 13.5 + 14.6 Bo^0.32   [deg]                         (Eq. 13, fit to the paper's DEM runs)
 ///

@@ -6,8 +6,8 @@
     cli_test.py CAPILLARY_BINARY CASE  # runs one case; exit 0 = pass
 
 Reference values are computed here, independently of the C++ code, from the formulas of
-shared/SPEC.md (each case says which); the SPEC's own worked numbers (section 6) are checked
-to the digits the SPEC prints. Every run of the binary also checks that nothing it printed
+docs/theory.md (each case says which); the worked numbers of docs/theory.md section 3 are
+checked to the digits printed there. Every run of the binary also checks that nothing it printed
 contains NaN/inf/null, that a successful run prints exactly one JSON object (or a CSV) and
 nothing on stderr unless a warning is expected, and that a failed run prints nothing on
 stdout and exactly one line on stderr.
@@ -106,10 +106,10 @@ def expect_bad_input(args, parameter, value=None, range_text=None):
         check(range_text in err, f"{args}: message does not show the range {range_text!r}: {err!r}")
 
 
-# ---- independent references (SPEC.md) ------------------------------------------------------
+# ---- independent references (docs/theory.md) ------------------------------------------------------
 
 def toroidal_force(r1, r2, gap, V, gamma, theta, lam=0.1, wall=None):
-    """SPEC 1-2: F = F0 (1 - h / sqrt(h^2 + 2V/(pi R))), h = max(gap, lambda R), F0 = 2 pi R gamma cos(theta).
+    """Eqs. 3-4 (theory.md section 1): F = F0 (1 - h / sqrt(h^2 + 2V/(pi R))), h = max(gap, lambda R), F0 = 2 pi R gamma cos(theta).
     wall='harmonic': R = 2 r1 throughout; wall='printed': prefactor 4 pi r1 gamma cos(theta), R = r1 inside."""
     if wall is None:
         R = R_in = 2 * r1 * r2 / (r1 + r2)
@@ -122,13 +122,13 @@ def toroidal_force(r1, r2, gap, V, gamma, theta, lam=0.1, wall=None):
 
 
 def lian_rupture(V, theta):
-    """SPEC 4 / paper Eq. 7: L_r = (1 + 0.5 theta) V^(1/3)."""
+    """Paper Eq. 7 (theory.md section 4): L_r = (1 + 0.5 theta) V^(1/3)."""
     return (1 + 0.5 * theta) * V ** (1.0 / 3.0)
 
 
 def bond(w, gamma=0.072, theta=0.0, R=1e-3, rho_s=2500.0, rho_w=1000.0, g=9.81, lam=0.1, n=6.0, printed=True):
-    """SPEC 5: Bo = 3 gamma cos(theta)/(2 R^2 rho_s g) / (1 + 1/(sqrt(1+X) - 1)),
-    X = 16 rho_s w / (3 [pi] lambda^2 rho_w N_avg); SPEC 6: alpha = 13.5 + 14.6 Bo^0.32."""
+    """Eqs. 10-12 (theory.md section 1): Bo = 3 gamma cos(theta)/(2 R^2 rho_s g) / (1 + 1/(sqrt(1+X) - 1)),
+    X = 16 rho_s w / (3 [pi] lambda^2 rho_w N_avg); Eq. 13: alpha = 13.5 + 14.6 Bo^0.32."""
     X = 16 * rho_s * w / (3 * lam ** 2 * rho_w * n) / (math.pi if printed else 1.0)
     bo = 3 * gamma * math.cos(theta) / (2 * R ** 2 * rho_s * g) / (1 + 1 / (math.sqrt(1 + X) - 1))
     return bo, 13.5 + 14.6 * bo ** 0.32, X
@@ -152,18 +152,18 @@ def with_opt(args, flag, value):
 
 @case
 def predict_done_when_printed():
-    # SPEC 6 worked numbers: Bo = 1.0335, alpha = 28.25 deg (as printed), printed to 5 and 4 digits.
+    # theory.md worked numbers: Bo = 1.0335, alpha = 28.25 deg (as printed), printed to 5 and 4 digits.
     j = run_json("predict", "--w", "1%")
     check(j["convention"] == "printed", j["convention"])
     check(round(j["Bo"], 4) == 1.0335, f"Bo = {j['Bo']}")
     check(round(j["alpha_deg"], 2) == 28.25, f"alpha = {j['alpha_deg']}")
-    # Independent evaluation of SPEC 5-6 (bond() above); 1e-13: a few ulp of double, which
+    # Independent evaluation of Eqs. 10-13 (bond() above); 1e-13: a few ulp of double, which
     # also shows the JSON keeps >= 12 significant digits.
     bo, alpha, X = bond(0.01)
     close(j["Bo"], bo, 1e-13, "Bo")
     close(j["alpha_deg"], alpha, 1e-13, "alpha_deg")
     close(j["X"], X, 1e-13, "X")
-    # Bo = F_max / W, W = (4/3) pi R^3 rho_s g (SPEC 5).
+    # Bo = F_max / W, W = (4/3) pi R^3 rho_s g (Eq. 8).
     close(j["weight_N"], 4.0 / 3.0 * math.pi * 1e-9 * 2500 * 9.81, 1e-13, "weight_N")
     close(j["f_max_N"] / j["weight_N"], j["Bo"], 1e-13, "f_max/weight")
     # Eq. 11 volume: 8 pi R^3 rho_s w / (3 N rho_w); the printed X implies Eq. 11 / pi (bond.hpp).
@@ -174,7 +174,7 @@ def predict_done_when_printed():
 
 @case
 def predict_done_when_consistent():
-    # SPEC 6: Bo = 1.9504, alpha = 31.58 deg (consistent).
+    # theory.md worked numbers: Bo = 1.9504, alpha = 31.58 deg (consistent).
     j = run_json("predict", "--w", "1%", "--convention", "consistent")
     check(j["convention"] == "consistent", j["convention"])
     check(round(j["Bo"], 4) == 1.9504, f"Bo = {j['Bo']}")
@@ -186,7 +186,7 @@ def predict_done_when_consistent():
 
 @case
 def predict_options_and_units():
-    # Non-default inputs in units, against bond() (SPEC 5-6) with the SI values.
+    # Non-default inputs in units, against bond() (Eqs. 10-13) with the SI values.
     j = run_json("predict", "--w", "0.01", "--gamma", "60mN/m", "--theta", "30deg", "--rmin", "1.2mm",
                  "--rho-s", "2.6g/cm3", "--rho-w", "998kg/m3", "--g", "9.8m/s2", "--lambda", "0.05",
                  "--n-avg", "4", "--convention", "consistent")
@@ -249,7 +249,7 @@ def units_other_kinds():
 
 @case
 def force_toroidal_reference():
-    # Sphere-sphere, both wall readings, the minimum gap active and not, against SPEC 1-2 / Eq. 7
+    # Sphere-sphere, both wall readings, the minimum gap active and not, against Eqs. 3-4 / Eq. 7
     # evaluated above (toroidal_force, lian_rupture); rel 1e-13 (a few ulp).
     th = math.radians(20)
     for r2 in ["1mm", "2mm", "0.5mm"]:

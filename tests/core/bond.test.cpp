@@ -1,4 +1,4 @@
-// Bond number (paper Eqs. 8-12) and empirical repose angle (Eqs. 13-14), SPEC.md sections 5-6.
+// Bond number (paper Eqs. 8-12) and empirical repose angle (Eqs. 13-14), docs/theory.md sections 1-3.
 #include <capillary/bond.hpp>
 #include <capillary/laws/toroidal.hpp>
 #include <capillary/liquid.hpp>
@@ -18,18 +18,19 @@ using capillary::raw;
 namespace {
 constexpr double pi = 3.141592653589793;
 
-// SPEC.md section 6 worked example: water on 1 mm glass beads.
+// The worked example of docs/theory.md: water on 1 mm glass beads.
 bond_inputs<raw<double>> spec_example(double w) {
   return bond_inputs<raw<double>>{0.072, 0.0, 1.0e-3, 2500.0, 1000.0, 9.81, w};
 }
 }  // namespace
 
-// Provenance: SPEC.md section 6 prints 5 significant digits (4.4037, 1.0335, 1.9504) and
+// Provenance: the worked numbers of docs/theory.md section 3, computed by hand from the
+// formulas independently of this code, printed to 5 significant digits (4.4037, 1.0335, 1.9504) and
 // angles to 0.01 deg. A value rounded to 5 significant digits is within half a unit of the
 // last digit, so the relative tolerance is 0.5e-4 / 1.0 = 5e-5 for Bo ~ 1-4.4 (Bo = 1.0335
 // is the tightest: 0.00005 / 1.0335 = 4.8e-5, use 5e-5 relative with that in mind) and
 // 0.005 deg absolute for the angles.
-TEST_CASE("bond: SPEC section 6 worked numbers", "[core][bond][reference]") {
+TEST_CASE("bond: the worked numbers of docs/theory.md", "[core][bond][reference]") {
   const auto in = spec_example(0.01);
   // prefactor 3 gamma cos(theta) / (2 R^2 rho_s g) = 4.4037: Bo as X -> infinity (w -> inf).
   const double prefactor = 3 * in.gamma * std::cos(in.theta) / (2 * in.r_min * in.r_min * in.rho_s * in.g);

@@ -1,4 +1,4 @@
-// Bridge state: formation on contact, rupture with hysteresis (SPEC.md section 4, paper Eq. 7).
+// Bridge state: formation on contact, rupture with hysteresis (docs/theory.md section 4, paper Eq. 7).
 #include <capillary/bridge.hpp>
 #include <capillary/laws/lian_rupture.hpp>
 #include <capillary/laws/toroidal.hpp>

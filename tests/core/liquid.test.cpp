@@ -1,5 +1,5 @@
 // Liquid per particle (paper Eq. 6, corrected and as printed) and its partition into bridges
-// (Eq. 5, particle-particle and particle-wall), SPEC.md section 3.
+// (Eq. 5, particle-particle and particle-wall), docs/theory.md section 1 and erratum E2.
 #include <capillary/bond.hpp>
 #include <capillary/liquid.hpp>
 #include <capillary/units/boost_units.hpp>

@@ -2,7 +2,7 @@
 //
 //   cmake --build <build> --target core_tests && <build>/tests/core/core_tests "[.theory_table]"
 //
-// prints Markdown tables to stdout; paste them into docs/theory.md. Inputs: SPEC.md section 6
+// prints Markdown tables to stdout; paste them into docs/theory.md. Inputs: the worked inputs of docs/theory.md
 // (water, gamma = 0.072 N/m, theta = 0, rho_s = 2500, rho_w = 1000 kg/m^3, g = 9.81 m/s^2,
 // R_min = 1 mm, lambda = 0.1, N_avg = 6).
 #include <capillary/bond.hpp>

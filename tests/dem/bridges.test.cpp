@@ -25,11 +25,11 @@ constexpr double R = 1.0e-3;
 constexpr double heavy = 1.0e9;
 constexpr double gamma_w = 0.072, w = 0.01, rho_s_ref = 2500.0;
 
-/// Liquid per particle: (4/3) pi r^3 (rho_s/rho_w) w (SPEC 3, Eq. 6 corrected); rho_s is set
+/// Liquid per particle: (4/3) pi r^3 (rho_s/rho_w) w (Eq. 6 corrected, docs/theory.md E2); rho_s is set
 /// explicitly (liquid_params::rho_s) because the test particles are artificially heavy.
 double Vi(double r) { return 4.0 / 3.0 * pi * r * r * r * rho_s_ref / 1000.0 * w; }
 
-/// Toroidal law (SPEC 1-2), written out independently of laws::toroidal:
+/// Toroidal law (Eqs. 3-4, docs/theory.md section 1), written out independently of laws::toroidal:
 /// F = 2 pi Rh gamma (1 - h_e / sqrt(h_e^2 + 2V/(pi Rh))), h_e = max(h, 0.1 Rh).
 double toroidal_F(double Rh, double h, double V) {
   const double he = std::max(h, 0.1 * Rh);

@@ -54,7 +54,7 @@ double restitution(double beta, dashpot_mode mode, double dt) {
 
 TEST_CASE("normal impact: restitution from the damping ratio", "[dem][contact]") {
   // Linear spring-dashpot (dp_mode 0, full dashpot): e = exp(-pi beta / sqrt(1 - beta^2))
-  // (closed form of the damped oscillator, DEM_NOTES 1.3; beta = 0.2 gives 0.527).
+  // (closed form of the damped oscillator, docs/dem-model.md §4; beta = 0.2 gives 0.527).
   // dt = 1e-6 s is ~1/190 of the contact time; the velocity-Verlet error in e is O(dt/t_c),
   // so 1 % relative tolerance.
   for (const double beta : {0.05, 0.2, 0.5}) {
@@ -103,7 +103,7 @@ incline_result incline(double slope_deg, double mu, double mu_r, double t) {
 }  // namespace
 
 TEST_CASE("shear slip threshold on an incline (rolling blocked)", "[dem][contact]") {
-  // mu_r = 1 > tan(slope) blocks rolling (DEM_NOTES 1.8 argument), so the sphere behaves as
+  // mu_r = 1 > tan(slope) blocks rolling (docs/dem-model.md §3, rolling threshold), so the sphere behaves as
   // a block: it sticks for tan(slope) < mu and slides with a = g (sin - mu cos) above.
   // mu = 0.25: threshold atan(0.25) = 14.04 deg.
   const incline_result below = incline(13.5, 0.25, 1.0, 0.2);
@@ -120,7 +120,7 @@ TEST_CASE("shear slip threshold on an incline (rolling blocked)", "[dem][contact
 
 TEST_CASE("a sphere on an incline starts rolling at tan(slope) = mu_r", "[dem][contact][rolling]") {
   // rrlinear: a ball on a plane (Rbar = R) starts to roll when tan(slope) > mu_r
-  // (DEM_NOTES 1.8, 5.1 A8): 13.50 deg for mu_r = 0.24. mu = 1 prevents sliding.
+  // (docs/dem-model.md §3, rolling threshold): 13.50 deg for mu_r = 0.24. mu = 1 prevents sliding.
   const incline_result below = incline(13.3, 1.0, 0.24, 0.3);
   CHECK(std::abs(below.v) < 1e-5);
   CHECK(below.omega < 1e-2);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Repose-angle metrics A, B, C and the mean profile (DEM_NOTES §3.5) on synthetic deposits whose
+// Repose-angle metrics A, B, C and the mean profile (docs/test-procedure.md §5) on synthetic deposits whose
 // surface is known in closed form. Expected angles come from the construction (atan of the cone
 // slope) or from an independent continuous least-squares integral; every tolerance is derived
 // below from the bin width d and the surface-grid pitch s (see synthetic_heaps.hpp).
@@ -18,7 +18,7 @@ using synth::pi;
 
 namespace {
 
-constexpr double rad = 1.125e-3;  // bead radius [m] -> mean diameter d = 2.25 mm (DEM_NOTES d-bar)
+constexpr double rad = 1.125e-3;  // bead radius [m] -> mean diameter d = 2.25 mm (docs/test-procedure.md §5, d-bar)
 constexpr double d = 2 * rad;
 constexpr double s = 0.23e-3;     // surface-grid pitch; 23/450 keeps rings off the bin edges
 constexpr double R = 40e-3;       // cone base radius [m]

@@ -1,4 +1,4 @@
-// Reference and limit tests of the toroidal law (paper Eqs. 3-4, SPEC.md sections 1-2).
+// Reference and limit tests of the toroidal law (paper Eqs. 3-4, docs/theory.md section 1 and errata E1, E5).
 #include <capillary/laws/toroidal.hpp>
 #include <capillary/units/boost_units.hpp>
 
@@ -34,7 +34,7 @@ TEST_CASE("toroidal: Eq. 3 reference values (pairs)", "[laws][toroidal][referenc
   CHECK_THAT(force(law, 1.1e-3, 1e-3, 0.0, 2e-11, 0.05, 40 * deg), test::within_rel(7.844590623135398e-05, 1e-12));
 }
 
-TEST_CASE("toroidal: particle-wall readings (SPEC 1)", "[laws][toroidal][reference][wall]") {
+TEST_CASE("toroidal: particle-wall readings (theory.md E5)", "[laws][toroidal][reference][wall]") {
   const auto g = pair_geometry<raw<double>>::sphere_wall(1e-3, 0.3e-3);
   const fluid<raw<double>> f{0.072, 20 * deg};
   // Same Python evaluation as above with R = 2 r1 (harmonic) / R = r1 inside (printed).

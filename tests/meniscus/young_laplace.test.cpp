@@ -215,7 +215,7 @@ TEST_CASE("meniscus: invalid input and gaps beyond rupture", "[meniscus]") {
 
 TEST_CASE("meniscus: toroidal law (lambda = 0) against the exact bridge (recorded)", "[meniscus][toroidal]") {
   // Not an accuracy claim of the toroidal law: prints the relative difference at a few points
-  // (sphere-sphere equal radii and sphere-plate, both SPEC 1 wall readings) and checks only that
+  // (sphere-sphere equal radii and sphere-plate, both wall readings of docs/theory.md E5) and checks only that
   // it stays below 50 %. The numbers are quoted in docs/meniscus.md.
   m::young_laplace_solver solver;
   const double R = 1e-3, gamma = 0.072;

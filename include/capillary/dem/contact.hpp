@@ -3,14 +3,14 @@
 /// \brief The dry contact kernel: PFC "rolling resistance linear" (rrlinear) for one
 ///        touching pair (particle-particle or particle-wall).
 ///
-/// Reference: DEM_NOTES.md section 1.2-1.3 (after Itasca PFC rrlinear; same law as LIGGGHTS
-///            rolling_friction epsd2); SPEC.md section 7; paper Eqs. 1-2.
+/// Reference: docs/dem-model.md §1-§4 (after Itasca PFC rrlinear; same law as LIGGGHTS
+///            rolling_friction epsd2); paper Eqs. 1-2 and Table 2.
 /// Conventions: bodies 1 and 2, unit normal n from 1 to 2, overlap delta = -h > 0,
 ///            lever arms a1, a2 from the centres to the contact point (r - delta/2; a2 = 0 for
 ///            a wall), vc = velocity of 2 minus velocity of 1 at the contact point,
 ///            dw = w2 - w1. The kernel returns the force on body 2 (body 1 gets the opposite)
 ///            and the tangential force on 2; torques are then
-///            T1 = -a1 n x St - Mr,  T2 = -a2 n x St + Mr   (DEM_NOTES 1.2 and 1.7 item 4).
+///            T1 = -a1 n x St - Mr,  T2 = -a2 n x St + Mr   (docs/dem-model.md §3).
 #pragma once
 
 #include <capillary/dem/vec3.hpp>
@@ -51,7 +51,7 @@ struct contact_history {
 };
 
 /// Removes the n component of a stored vector and rescales it to keep its length
-/// (DEM_NOTES 1.2 "rotate stored Fs into the new tangent plane"; pitfall 3).
+/// (docs/dem-model.md §3 "rotated into the current tangent plane"; §8 pitfall 3).
 template <class S>
 CAPILLARY_DEM_INLINE void rotate_into_plane(v3<S>& a, const v3<S>& n) noexcept {
   const S l0 = norm2(a);

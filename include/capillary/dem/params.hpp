@@ -3,10 +3,10 @@
 /// \brief Parameters of the DEM: the dry contact model (PFC "rolling resistance linear"),
 ///        the liquid (capillary bridges) and the run (time step, gravity, neighbour skin).
 ///
-/// Reference: DEM_NOTES.md section 1 (rrlinear: deformability stiffness, incremental shear
+/// Reference: docs/dem-model.md §1-§6 (rrlinear: deformability stiffness, incremental shear
 ///            spring with Coulomb limit, rolling moment kr = ks Rbar^2 with limit
-///            mu_r Rbar Fn, dashpots by critical-damping ratio and dp_mode); SPEC.md section 7
-///            (paper Table 2: mu = 0.25, mu_r = 0.24, E* = 1e6 Pa, kappa* = 2).
+///            mu_r Rbar Fn, dashpots by critical-damping ratio and dp_mode); paper Table 2
+///            (mu = 0.25, mu_r = 0.24, E* = 1e6 Pa, kappa* = 2).
 /// All values are SI. Every struct is trivially copyable (it is written verbatim into the
 /// state blob by system::serialize()).
 #pragma once
@@ -15,7 +15,7 @@
 
 namespace capillary::dem {
 
-/// PFC dp_mode: which dashpot components are active (DEM_NOTES section 1.3).
+/// PFC dp_mode: which dashpot components are active (docs/dem-model.md §4).
 enum class dashpot_mode : int {
   full = 0,                ///< full normal, full shear
   no_tension = 1,          ///< normal spring + dashpot force not allowed below 0; full shear
@@ -29,9 +29,9 @@ struct contact_params {
   double kratio = 2.0;      ///< normal-to-shear stiffness ratio kappa* = kn/ks (Table 2)
   double fric = 0.25;       ///< sliding friction mu (Table 2)
   double rr_fric = 0.24;    ///< rolling-resistance coefficient mu_r (Table 2)
-  double dp_nratio = 0.2;   ///< normal critical-damping ratio beta_n (DEM_NOTES 1.3)
-  double dp_sratio = 0.2;   ///< shear critical-damping ratio beta_s (DEM_NOTES 1.3)
-  dashpot_mode dp_mode = dashpot_mode::no_tension_slip_cut;  ///< DEM_NOTES 1.3
+  double dp_nratio = 0.2;   ///< normal critical-damping ratio beta_n (docs/dem-model.md §4)
+  double dp_sratio = 0.2;   ///< shear critical-damping ratio beta_s (docs/dem-model.md §4)
+  dashpot_mode dp_mode = dashpot_mode::no_tension_slip_cut;  ///< docs/dem-model.md §4
   double local_damping = 0.0;  ///< PFC local damping alpha (0 during lift and deposition)
   /// Multiplies the rrlinear rolling stiffness kr = ks Rbar^2 (1 = rrlinear; other values
   /// only to reproduce another code's rolling spring, e.g. the LAMMPS benchmark).
@@ -46,7 +46,7 @@ struct liquid_params {
   double rho_s = 0.0;
   double surface_tension = 0.072;  ///< gamma [N/m] (water)
   double contact_angle = 0.0;    ///< theta [rad]
-  liquid_convention convention = liquid_convention::corrected;  ///< SPEC.md section 3
+  liquid_convention convention = liquid_convention::corrected;  ///< docs/theory.md erratum E2
   bool wall_bridges = true;      ///< particle-wall bridges (the wall carries no liquid)
 };
 
@@ -57,9 +57,9 @@ struct run_params {
   double skin = 0.45e-3;     ///< Verlet skin [m]; list cutoff = r_i + r_j + max rupture distance + skin
 };
 
-/// Largest accepted dt / sqrt(m_min / kn_max) (DEM_NOTES 1.6: use <= 0.2, refuse > 0.5).
+/// Largest accepted dt / sqrt(m_min / kn_max) (docs/dem-model.md §6: use <= 0.2, refuse > 0.5).
 inline constexpr double dt_max_fraction = 0.5;
-/// Recommended dt / sqrt(m_min / kn_max) (DEM_NOTES 1.6: 1e-5 s is 0.17 for the paper's beads).
+/// Recommended dt / sqrt(m_min / kn_max) (docs/dem-model.md §6: 1e-5 s is 0.17 for the paper's beads).
 inline constexpr double dt_recommended_fraction = 0.17;
 
 }  // namespace capillary::dem

@@ -2,9 +2,9 @@
 /// \file
 /// \brief Toroidal-approximation bridge force with a minimum gap (paper Eqs. 3-4).
 ///
-/// Reference: the paper in shared/paper ("Effect of the capillary force on the repose angle
+/// Reference: the paper (docs/bibliography.md) ("Effect of the capillary force on the repose angle
 ///            of granular materials"), Eq. 3 after Tsunazawa et al. and Rabinovich et al.
-///            (2005); Eq. 4 minimum gap. SPEC.md section 1-2 fixes the readings used here.
+///            (2005); Eq. 4 minimum gap. docs/theory.md (section 1, errata E1 and E5) gives the readings used here.
 /// Geometry:  h is the full surface-to-surface gap; R = 2 r1 r2 / (r1 + r2).
 /// Validity:  pendular bridges, V/R^3 up to about 0.1, theta < 90 deg.
 /// Rupture:   not part of the law; pick a criterion (laws/lian_rupture.hpp by default).
@@ -20,7 +20,7 @@
 
 namespace capillary::laws {
 
-/// How Eq. 3's particle-wall branch is read (SPEC.md section 1).
+/// How Eq. 3's particle-wall branch is read (docs/theory.md, erratum E5).
 enum class wall_reading {
   harmonic,  ///< R = 2 r1 throughout: the harmonic mean with r2 -> inf (default)
   printed,   ///< prefactor 4 pi r1 gamma cos(theta), but R = r1 inside the root and Eq. 4
@@ -65,7 +65,7 @@ struct toroidal {
     constexpr E pi = constants<E>::pi;
     // Eq. 3: R = 2 r_i r_j / (r_i + r_j); a flat wall is r_j -> inf, R = 2 r_i.
     const L R = harmonic_mean_radius(g);
-    // SPEC 1, "printed" wall reading: R = r_i inside the root (and in Eq. 4).
+    // docs/theory.md E5, "printed" wall reading: R = r_i inside the root (and in Eq. 4).
     const L R_in = (g.wall && wall == wall_reading::printed) ? L(g.r1) : R;
     // Eq. 4: h_eff = max(h, lambda R); also covers overlap (h < 0).
     const L h = math::max(g.separation, L(E(lambda) * R_in));

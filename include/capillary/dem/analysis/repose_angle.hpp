@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief Angle of repose of a deposit from particle positions (DEM_NOTES §3.5, metrics A, B, C)
+/// \brief Angle of repose of a deposit from particle positions (docs/test-procedure.md §5, metrics A, B, C)
 ///        and the mean surface profile z(rho).
 ///
 /// Pure functions over plain arrays x, y, z, r (SI metres) and the heap axis (x0, y0); standard
@@ -26,7 +26,7 @@
 /// - **Profile.** For every radial bin: mean, standard deviation (population), min and max over
 ///   sectors of the per-sector highest z_top, and the number of sectors and beads in the bin.
 ///
-/// Clarification of "drop bins past the first empty bin" (DEM_NOTES §3.5 step 2): near the axis a
+/// Clarification of "drop bins past the first empty bin" (docs/test-procedure.md §5, metric A): near the axis a
 /// 30 deg sector bin is only pi d^2 / 12 in area and may hold no bead centre although the heap is
 /// there. An empty bin therefore ends the scan only after an occupied bin at or below the top of the
 /// window has been seen; empty bins inside the cap are skipped. Runaway beads beyond a gap are
@@ -62,7 +62,7 @@ class heap_error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Parameters of the measurement (SI units; defaults are DEM_NOTES §3.5).
+/// Parameters of the measurement (SI units; defaults are those of docs/test-procedure.md §5).
 struct repose_options {
   double axis_x = 0;            ///< heap axis x0 [m]
   double axis_y = 0;            ///< heap axis y0 [m]
