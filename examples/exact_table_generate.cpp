@@ -364,6 +364,7 @@ int main(int argc, char** argv) {
      << "\n";
   for (const std::string& n : nonmonotone) os << "///              " << n << "\n";
   os << "#pragma once\n\n"
+        "#include <capillary/require_cxx17.hpp>\n\n"
         "namespace capillary::laws::exact_table_data {\n\n";
   char buf[1024];
   std::snprintf(buf, sizeof buf,

@@ -16,6 +16,6 @@
 #endif
 
 #if CAPILLARY_CPLUSPLUS < 201703L
-#  error "capillary needs C++17 or later: compile with -std=c++17 (CMake: target_compile_features(<target> PRIVATE cxx_std_17); linking capillary::capillary does this)"
+#  error "capillary needs C++17 or later: compile with -std=c++17 (with CMake, linking capillary::capillary adds it)"
 #  include <capillary/stop_here_because_cxx17_is_required>
 #endif

@@ -85,6 +85,8 @@
 ///              g=8 ix=14 itheta=16 iv=3: ln F/(2 pi R_h gamma) -1.37354 >= -1.39464 at iv-1
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 namespace capillary::laws::exact_table_data {
 
 inline constexpr int n_ratio = 9;  ///< sphere-sphere nodes g = 0 .. n_ratio - 1; g = n_ratio: the plate

@@ -267,8 +267,11 @@ inline std::string verified_checkpoint_payload(std::istream& is) {
   std::string bytes{std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
   const std::size_t head = sizeof(std::uint64_t) + sizeof(std::uint32_t);
   if (bytes.empty()) throw checkpoint_error("checkpoint is corrupt: the file is empty");
-  if (bytes.size() < head + checkpoint_trailer_bytes)
+  if (bytes.size() < head + checkpoint_trailer_bytes) {
+    if (bytes.size() >= sizeof(std::uint64_t) && peek_at<std::uint64_t>(bytes, 0) != checkpoint_magic)
+      throw checkpoint_error("checkpoint: not a capillary hollow-cylinder checkpoint");
     throw checkpoint_error("checkpoint is corrupt: only " + std::to_string(bytes.size()) + " bytes (truncated)");
+  }
   const std::size_t n = bytes.size();
   const bool magic_first = peek_at<std::uint64_t>(bytes, 0) == checkpoint_magic;
   const std::uint32_t version = peek_at<std::uint32_t>(bytes, sizeof(std::uint64_t));
