@@ -593,6 +593,17 @@ def bench_dem_paired_mode():
         expect_bad_input(common + ["--steps", "3", "--w", "0,0.01", "--segments", "4"], "segments")
 
 
+@case
+def bench_dem_needs_a_bed():
+    # No default bed (it would be a path outside the repository): --bed is required, and the
+    # help says how to make one.
+    rc, out, err = run("bench-dem", "--steps", "1")
+    check(rc == 2, f"bench-dem without --bed: exit {rc}, stderr {err!r}")
+    check("--bed" in err, f"bench-dem without --bed: message does not name --bed: {err!r}")
+    rc, out, err = run("bench-dem", "--help")
+    check(rc == 0 and "make_bed.sh" in out, "bench-dem --help does not say how to make the bed")
+
+
 def main(argv):
     global BIN
     if len(argv) == 2 and argv[1] == "--list":

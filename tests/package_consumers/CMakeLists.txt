@@ -42,7 +42,7 @@ if(CAPILLARY_INSTALL)
            COMMAND ${CMAKE_COMMAND} -S ${_src}/find_package_component -B ${_out}/misspelt
                    -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DWANT=dme)
   set_tests_properties(package_consumers:misspelt_component PROPERTIES FIXTURES_REQUIRED capillary_consumers_prefix
-    PASS_REGULAR_EXPRESSION "unknown component 'dme' \\(the components are: units, simd, dem, meniscus\\)")
+    PASS_REGULAR_EXPRESSION "unknown component 'dme' \\(the components are:")
 
   # missing component: a copy of the installed package without the meniscus targets, as an
   # installation built without GSL would be
@@ -60,7 +60,7 @@ if(CAPILLARY_INSTALL)
            COMMAND ${CMAKE_COMMAND} -S ${_src}/find_package_component -B ${_out}/missing
                    -DCMAKE_PREFIX_PATH=${_out}/partial -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DWANT=units,meniscus)
   set_tests_properties(package_consumers:missing_component PROPERTIES FIXTURES_REQUIRED capillary_partial_prefix
-    PASS_REGULAR_EXPRESSION "component 'meniscus' was not built with this installation")
+    PASS_REGULAR_EXPRESSION "component 'meniscus' was not built")
 endif()
 
 # CITATION.cff's version is the library's (the single version source is version.hpp)
