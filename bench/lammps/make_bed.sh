@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Makes the settled packed bed of the DEM benchmark with LAMMPS (in.settle.lmp, one MPI rank,
-# deterministic): 27,000 spheres, 30,000 steps, a few minutes of one core.
+# deterministic): 27,000 spheres, 30,000 steps, about 5 CPU-minutes.
 #
 # Usage: bench/lammps/make_bed.sh FILE        FILE ending in .gz is gzip-compressed
 # Environment: LMP (LAMMPS binary, default lmp), MPIRUN (default mpirun), NSETTLE (30000).
