@@ -1,5 +1,6 @@
 # cmake -DROOT=<source dir> -P check_citation.cmake: CITATION.cff names the version of
 # include/capillary/version.hpp and declares CFF 1.2.0 and the MIT license.
+cmake_minimum_required(VERSION 3.21)
 file(READ ${ROOT}/include/capillary/version.hpp _v)
 string(REGEX MATCH "CAPILLARY_VERSION_STRING \"([0-9]+\\.[0-9]+\\.[0-9]+)\"" _ "${_v}")
 set(_version ${CMAKE_MATCH_1})

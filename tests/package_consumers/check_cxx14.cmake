@@ -1,6 +1,7 @@
 # cmake -DCXX=<compiler> -DSRC=<cxx14.cpp> -DHEADER=<capillary/x.hpp> -DINCLUDES=<dir|dir> -P check_cxx14.cmake
 # Compiles SRC including HEADER with -std=c++14 (syntax only). Must fail; the output must
 # contain the library's "needs C++17" #error and no other error than the fatal stop after it.
+cmake_minimum_required(VERSION 3.21)
 set(_inc "")
 string(REPLACE "|" ";" INCLUDES "${INCLUDES}")
 foreach(_d IN LISTS INCLUDES)
