@@ -4,10 +4,10 @@
 ///        Verlet list with contact and bridge history, the rrlinear contact model,
 ///        capillary bridges through any law of the library, velocity Verlet, OpenMP.
 ///
-/// Reference: DEM_NOTES.md sections 1-2 (contact model, bridges), SPEC.md sections 3-4 and 7
-///            (paper Eqs. 1-7), docs/dem.md (defaults, deviations, determinism).
+/// Reference: docs/dem-model.md (contact model, bridges), docs/theory.md (paper Eqs. 1-7,
+///            conventions), docs/dem.md (defaults, deviations, determinism).
 ///
-/// Step (velocity Verlet, the half-kick scheme of LAMMPS fix nve/sphere, DEM_NOTES 1.5):
+/// Step (velocity Verlet, the half-kick scheme of LAMMPS fix nve/sphere, docs/dem-model.md section 6):
 ///     v += dt/2 F/m, w += dt/2 T/I, x += dt v, walls += dt v_wall
 ///     rebuild the pair list if a particle moved more than skin/2 since the last build
 ///     F, T = contacts (using the half-step velocities) + bridges + walls + gravity
@@ -17,7 +17,7 @@
 /// Every particle's force is summed in one canonical order (its pairs' reactions in pair
 /// order, its own pairs in order, walls, gravity) whatever the thread chunks are (see
 /// compute_forces()), so results are bitwise identical for any number of threads.
-/// Liquid: bridge volumes use the bridge counts N_i of the previous step (DEM_NOTES pitfall 6),
+/// Liquid: bridge volumes use the bridge counts N_i of the previous step (docs/dem-model.md section 8),
 /// so nothing depends on the order in which pairs are visited.
 #pragma once
 
@@ -221,7 +221,7 @@ class system {
   const Rupture& rupture() const noexcept { return rupture_; }
 
   /// Critical time step sqrt(m_min / kn_max), kn_max = pi E* r_max (the particle-wall
-  /// stiffness of the largest particle, twice any particle-particle kn; DEM_NOTES 1.6).
+  /// stiffness of the largest particle, twice any particle-particle kn; docs/dem-model.md section 6).
   S critical_dt() const {
     if (size() == 0) return std::numeric_limits<S>::infinity();
     const S m_min = *std::min_element(m_.begin(), m_.end());
@@ -423,7 +423,7 @@ class system {
   bool wall_contact(std::size_t k, index i) const { return wall_hist_[k][i].touching != 0; }
   bool wall_bridge(std::size_t k, index i) const { return wall_hist_[k][i].bridged != 0; }
   /// Total liquid held in bridges (particle-particle and particle-wall) [m^3]. Not conserved
-  /// under Eq. 5 (DEM_NOTES section 2): compare with total_liquid().
+  /// under Eq. 5 (docs/dem-model.md section 7): compare with total_liquid().
   double liquid_in_bridges() const {
     double v = 0;
     for (const auto& h : hist_)
@@ -836,7 +836,7 @@ class system {
 
   /// share_[i] for particles lo..hi-1: what each bridge of particle i receives from it,
   /// the term V_i/N_i of Eq. 5 with the previous step's bridge count (a new bridge counts
-  /// itself: N >= 1; the printed convention's V_i is itself divided by N_i, SPEC 3). Once
+  /// itself: N >= 1; the printed convention's V_i is itself divided by N_i, docs/theory.md erratum E2). Once
   /// per particle and step instead of twice per bridge.
   void update_shares(std::ptrdiff_t lo, std::ptrdiff_t hi) noexcept {
     if (!wet()) return;
@@ -926,7 +926,7 @@ class system {
   }
 
   /// The body-pair contact constants of list pair (i, j) (deformability kn = pi E* min(r)^2
-  /// / (r_i + r_j), DEM_NOTES 1.2; m_c = m_i m_j / (m_i + m_j); Rbar = r_i r_j / (r_i + r_j)).
+  /// / (r_i + r_j), docs/dem-model.md section 2; m_c = m_i m_j / (m_i + m_j); Rbar = r_i r_j / (r_i + r_j)).
   contact_pair_base<S> pair_base(const contact_coeffs<S>& cc, index i, index j) const noexcept {
     const S ri = r_[i], rj = r_[j], rsum = ri + rj;
     const S rmin = ri < rj ? ri : rj;
