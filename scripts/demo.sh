@@ -29,10 +29,13 @@ echo "\$ capillary repose --w 0  --out $out/w0    # dry"
 echo "\$ capillary repose --w 1% --out $out/w1    # wet, 1 % water"
 echo "(small preset: settle, lift the cylinder at 2 cm/s, rest; a few minutes, progress every 30 s)"
 start=$(date +%s)
-run() {  # run NAME W
+run() {  # run NAME W; its wall time in seconds goes to $out/NAME.seconds
+  local t0
+  t0=$(date +%s)
   # shellcheck disable=SC2086  # word splitting of the extra options is wanted
   "$capillary" repose --w "$2" --threads 1 --progress 30 --out "$out/$1" ${CAPILLARY_DEMO_ARGS:-} \
     >"$out/$1.json" 2>"$out/$1.log"
+  echo $(( $(date +%s) - t0 )) >"$out/$1.seconds"
 }
 if [ "$(nproc)" -ge 2 ]; then
   run w0 0 & p0=$!
@@ -53,9 +56,10 @@ else
   run w0 0
   run w1 1%
 fi
-/usr/bin/env python3 - "$out" "$(( $(date +%s) - start ))" <<'EOF'
+cpu=$(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -n 1)
+/usr/bin/env python3 - "$out" "$(( $(date +%s) - start ))" "${cpu:-unknown CPU}" "$(nproc)" <<'EOF'
 import json, sys
-out, wall = sys.argv[1], sys.argv[2]
+out, wall, cpu, ncpu = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 def fmt(x, f="{:.1f}"):
     return "-" if x is None else f.format(x)
 card = json.load(open(f"{out}/w0.json")).get("card", {})
@@ -66,5 +70,7 @@ for k, w in (("w0", "0"), ("w1", "1 %")):
     a = f"{r['alpha_deg']:.1f} +- {r['alpha_std_deg']:.1f}"
     print(f"{w:>5} {a:>15} {fmt(r.get('alpha_silhouette_deg')):>13} {fmt(r.get('alpha_height_deg')):>9}"
           f" {r['particles']:>6} {r['stuck_to_wall']:>6}  {out}/{k}/deposit.png")
+secs = {k: open(f"{out}/{k}.seconds").read().strip() for k in ("w0", "w1")}
+print(f"Run time: dry {secs['w0']} s, wet {secs['w1']} s, {wall} s for both, on {cpu} ({ncpu} CPUs).")
 print("Dry: a cone; wet: the steeper 'inverted bowl' of the paper's Figs. 3 and 5 (docs/dem.md).")
 EOF
