@@ -89,6 +89,11 @@ if(CAPILLARY_INSTALL)
                 ${PROJECT_BINARY_DIR}/capillaryConfigVersion.cmake DESTINATION ${_cfgdir})
 endif()
 
+# Before the subdirectories: examples/ registers tests of its own (the README examples);
+# without this first, CMake writes no CTestTestfile there and those tests never run.
+if(CAPILLARY_BUILD_TESTS)
+  enable_testing()
+endif()
 if(CAPILLARY_BUILD_EXAMPLES AND EXISTS ${PROJECT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
 endif()
@@ -101,6 +106,5 @@ if(CAPILLARY_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   endif()
 endif()
 if(CAPILLARY_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
