@@ -18,8 +18,12 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 
 if [ "$sanitize" = 1 ]; then
   echo "== ASan + UBSan build"
-  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAPILLARY_SANITIZE=ON -DCAPILLARY_WERROR=ON \
-        -DCAPILLARY_BUILD_BENCH=OFF >/dev/null
+  # -O1 -g1 instead of RelWithDebInfo's -O2 -g: -O1 is what AddressSanitizer's documentation
+  # asks for (the checks are the same at every level), -g1 keeps the line tables that the
+  # stack traces need. It compiles in less time (docs/performance.md, "Build and test time").
+  # Every test runs here too except the packaging and must-not-compile cases (below).
+  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+        -DCAPILLARY_SANITIZE=ON -DCAPILLARY_WERROR=ON -DCAPILLARY_BUILD_BENCH=OFF >/dev/null
   cmake --build build-sanitize -j"$jobs"
   # Packaging and must-not-compile cases test the build system, not code: run them once above.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
