@@ -5,9 +5,6 @@ include(Catch)
 
 add_library(capillary_catch_main OBJECT support/catch_main.cpp)
 target_link_libraries(capillary_catch_main PUBLIC Catch2::Catch2 capillary_project_flags)
-# Catch2's runner and reporters are not under test and cost nothing at run time: -O1 compiles
-# them in less time than the build type's -O3 (docs/performance.md, "Build and test time").
-target_compile_options(capillary_catch_main PRIVATE -O1)
 
 # capillary_add_catch_test(<name> SOURCES a.test.cpp ... LIBS target ...)
 # One executable per call; every TEST_CASE becomes its own ctest entry.
