@@ -1,0 +1,349 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief Implementation of the LIGGGHTS fix style `capillary` (fix_capillary.hpp).
+#include "fix_capillary.hpp"
+
+#include "law_table.hpp"  // examples/cli: the run-time table built from capillary::all_laws
+
+#include <capillary/constants.hpp>
+#include <capillary/geometry.hpp>
+#include <capillary/liquid.hpp>
+
+#include <liggghts/atom.h>
+#include <liggghts/comm.h>
+#include <liggghts/error.h>
+#include <liggghts/force.h>
+#include <liggghts/memory.h>
+#include <liggghts/neigh_list.h>
+#include <liggghts/neigh_request.h>
+#include <liggghts/neighbor.h>
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::FixConst;
+
+namespace capillary_liggghts {
+
+namespace {
+
+/// Neighbour entries carry special-bond bits in their top two bits (LAMMPS convention).
+constexpr int neighbour_mask = 0x3FFFFFFF;
+
+/// Full-string conversion of a keyword's value; false when the text is not a finite number.
+bool parse_number(const char* text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(value);
+}
+
+}  // namespace
+
+FixCapillary::FixCapillary(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "fix capillary needs per-particle radius and mass (atom_style granular/sphere)");
+  parse(narg, arg);
+
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+  peratom_freq = 1;
+  comm_forward = 1;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  register_contact_distance();
+  for (int i = 0; i < atom->nlocal; ++i) count_prev_[std::size_t(i)] = count_now_[i] = 0.0;
+}
+
+FixCapillary::~FixCapillary() {
+  atom->delete_callback(id, 0);
+  memory->destroy(count_now_);
+}
+
+void FixCapillary::parse(int narg, char** arg) {
+  auto stop = [this](const std::string& message) { error->all(FLERR, ("fix capillary: " + message).c_str()); };
+  auto number = [&](const char* keyword, const char* text) {
+    double v = 0;
+    if (!parse_number(text, v)) stop(std::string(keyword) + " = '" + text + "' is not a number");
+    return v;
+  };
+  bool have_gamma = false, have_theta = false, have_w = false;
+  bool have_lambda = false;
+  double gamma = 0, theta_deg = 0, lambda = 0;
+  for (int a = 3; a < narg; a += 2) {
+    const std::string key = arg[a];
+    if (a + 1 >= narg) stop("keyword " + key + " needs a value");
+    const char* value = arg[a + 1];
+    if (key == "law") {
+      law_name_ = value;
+    } else if (key == "gamma") {
+      gamma = number("gamma", value);
+      have_gamma = true;
+    } else if (key == "theta") {
+      theta_deg = number("theta", value);
+      have_theta = true;
+    } else if (key == "w") {
+      w_ = number("w", value);
+      have_w = true;
+    } else if (key == "rho_w") {
+      rho_w_ = number("rho_w", value);
+    } else if (key == "lambda") {
+      lambda = number("lambda", value);
+      have_lambda = true;
+    } else if (key == "rupture") {
+      rupture_name_ = value;
+    } else if (key == "wall_bridges") {
+      const std::string v = value;
+      if (v == "yes")
+        stop("wall_bridges yes is not supported yet (particle-wall bridges are not implemented); use wall_bridges no");
+      if (v != "no") stop("wall_bridges = '" + v + "': valid values are yes, no");
+    } else {
+      stop("unknown keyword '" + key +
+           "': valid keywords are law, gamma, theta, w, rho_w, lambda, rupture, wall_bridges");
+    }
+  }
+  if (law_name_.empty()) stop("keyword law is required (a law of `capillary laws`)");
+  if (!have_gamma) stop("keyword gamma is required (surface tension, N/m)");
+  if (!have_theta) stop("keyword theta is required (contact angle, degrees)");
+  if (!have_w) stop("keyword w is required (water content, mass of liquid / mass of solid)");
+  if (!(gamma > 0)) stop("gamma = " + std::to_string(gamma) + " N/m: must be > 0");
+  if (!(theta_deg >= 0 && theta_deg < 90)) stop("theta = " + std::to_string(theta_deg) + " deg: valid range is [0, 90)");
+  if (!(w_ > 0 && w_ <= 1)) stop("w = " + std::to_string(w_) + ": valid range is (0, 1]");
+  if (!(rho_w_ > 0)) stop("rho_w = " + std::to_string(rho_w_) + " kg/m^3: must be > 0");
+  if (have_lambda && !(lambda >= 0)) stop("lambda = " + std::to_string(lambda) + ": must be >= 0");
+  fluid_ = fluid{gamma, theta_deg * capillary::constants<double>::deg};
+
+  try {
+    const capillary_cli::law_entry& law = capillary_cli::find_law(law_name_);
+    capillary_cli::law_options options;
+    if (have_lambda) {
+      if (!law.default_parameters.contains("lambda")) stop("lambda: law '" + law_name_ + "' has no parameter lambda");
+      options.lambda = lambda;
+    }
+    force_ = law.configure(options).force;
+    if (rupture_name_.empty()) rupture_name_ = law.default_rupture;
+  } catch (const std::exception& e) {
+    stop(std::string("law: ") + e.what());
+  }
+  try {
+    rupture_ = capillary_cli::find_rupture(rupture_name_).distance;
+  } catch (const std::exception& e) {
+    stop(std::string("rupture: ") + e.what());
+  }
+}
+
+int FixCapillary::setmask() { return POST_FORCE; }
+
+void FixCapillary::init() {
+  if (force->newton_pair)
+    error->all(FLERR, "fix capillary requires 'newton off' (each rank evaluates the pairs of its own particles)");
+  register_contact_distance();  // takes effect at the next run (the pair cutoff is set already)
+  const int request = neighbor->request(this);
+  neighbor->requests[request]->pair = 0;
+  neighbor->requests[request]->fix = 1;
+  neighbor->requests[request]->half = 0;
+  neighbor->requests[request]->full = 1;
+}
+
+void FixCapillary::init_list(int /*id*/, NeighList* list) { list_ = list; }
+
+void FixCapillary::setup(int vflag) {
+  check_cutoff();
+  post_force(vflag);
+}
+
+double FixCapillary::liquid_of(int i) const {
+  const double r = atom->radius[i];
+  const double rho_s = atom->rmass[i] / (4.0 / 3.0 * capillary::constants<double>::pi * r * r * r);
+  // Eq. 6 (corrected reading): V_i = (4/3) pi r_i^3 (rho_s / rho_w) w
+  return capillary::liquid_per_particle<policy>(r, w_, rho_s, rho_w_);
+}
+
+double FixCapillary::max_rupture_distance() const {
+  double local[2] = {0.0, 0.0}, global[2] = {0.0, 0.0};  // largest radius, largest V_i
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    local[0] = std::max(local[0], atom->radius[i]);
+    local[1] = std::max(local[1], liquid_of(i));
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (global[0] <= 0) return 0.0;
+  // both particles' liquid, each with N = 1 (Eq. 5); the criterion may depend on the radii
+  return rupture_(geometry::spheres(global[0], global[0], 0.0), fluid_, 2.0 * global[1]);
+}
+
+void FixCapillary::register_contact_distance() {
+  double rmin_local = std::numeric_limits<double>::infinity(), rmin = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) rmin_local = std::min(rmin_local, atom->radius[i]);
+  MPI_Allreduce(&rmin_local, &rmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (!std::isfinite(rmin)) return;  // no particles yet: check_cutoff() tells at the run
+  // LIGGGHTS widens the granular pair cutoff (and so the neighbour cutoff) to radsum times this
+  // factor; r_i + r_j + L_r <= (r_i + r_j) (1 + L_r,max / (2 r_min)) for every pair. The
+  // 1e-9 keeps the check's comparison of the two products clear of rounding.
+  const double factor = (1.0 + max_rupture_distance() / (2.0 * rmin)) * (1.0 + 1e-9);
+  neighbor->register_contact_dist_factor(factor);
+}
+
+void FixCapillary::check_cutoff() const {
+  double rmax_local = 0.0, rmax = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) rmax_local = std::max(rmax_local, atom->radius[i]);
+  MPI_Allreduce(&rmax_local, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double needed = 2.0 * rmax + max_rupture_distance();
+  // A pair is in a list built with cutoff c at any step until the next rebuild if its centre
+  // distance is below c - skin (each particle moves at most skin/2 before a rebuild).
+  const double guaranteed = neighbor->cutneighmax - neighbor->skin;
+  if (needed > guaranteed) {
+    std::ostringstream m;
+    m.precision(6);
+    m << "fix capillary: neighbour cutoff too short for the bridges: a bridge reaches a centre distance of "
+      << needed << " m (2 r_max = " << 2.0 * rmax << " m + largest rupture distance " << needed - 2.0 * rmax
+      << " m), the neighbour list only guarantees pairs within " << guaranteed
+      << " m (cutoff - skin); define fix capillary after the particles exist (it widens the cutoff from their radii and "
+         "liquid when defined and at each run for the next one), or raise the pair cutoff by at least "
+      << needed - guaranteed << " m";
+    error->all(FLERR, m.str().c_str());
+  }
+  if (neighbor->every != 1 || neighbor->delay != 0)
+    error->all(FLERR, "fix capillary needs 'neigh_modify every 1 delay 0' (bridges must stay in the list)");
+}
+
+void FixCapillary::post_force(int /*vflag*/) {
+  comm->forward_comm_fix(this);  // count_prev_ of the ghosts
+
+  double** x = atom->x;
+  double** f = atom->f;
+  const double* radius = atom->radius;
+  const int* tag = atom->tag;
+  const int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  // Eq. 5 with the previous step's count: what each bridge of particle i receives from it
+  // (a new bridge counts itself, N >= 1)
+  auto share = [&](int i) { return liquid_of(i) / std::max(count_prev_[std::size_t(i)], 1.0); };
+
+  bridges_ = 0.0;
+  liquid_ = 0.0;
+  for (int i = 0; i < nlocal; ++i) count_now_[i] = 0.0;
+
+  for (int ii = 0; ii < list_->inum; ++ii) {
+    const int i = list_->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const partner_list old = partners_[std::size_t(i)];
+    partner_list& now = partners_[std::size_t(i)];
+    now.n = 0;
+    const double share_i = share(i);
+    const int* jlist = list_->firstneigh[i];
+    for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
+      const int j = jlist[jj] & neighbour_mask;
+      if (!(mask[j] & groupbit)) continue;
+      int k = 0;
+      while (k < old.n && old.tag[k] != tag[j]) ++k;
+      const bool had = k < old.n;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = radius[i] + radius[j];
+      if (!had && rsq > radsum * radsum) continue;  // apart and no bridge: the common case
+      if (rsq <= 0.0) continue;
+      const double dist = std::sqrt(rsq);
+      const double gap = dist - radsum;
+      // order the pair by tag, so that the two ranks (or the two particles) holding it
+      // evaluate exactly the same expression
+      const bool i_first = tag[i] < tag[j];
+      const int lo = i_first ? i : j, hi = i_first ? j : i;
+      const geometry g = geometry::spheres(radius[lo], radius[hi], gap);
+      const double V = (i_first ? share_i : share(j)) + (i_first ? share(j) : share_i);  // Eq. 5
+      capillary::bridge<policy> b = had ? old.bridge[k] : capillary::bridge<policy>{};
+      b.set_volume(V);
+      // touching (h <= 0): the bridge forms or holds whatever L_r is, so the criterion is
+      // evaluated only for separated surfaces (as capillary::dem)
+      b.update(gap, gap > 0.0 ? rupture_(g, fluid_, V) : 0.0);
+      if (!b.exists()) continue;
+      if (now.n == max_partners) error->one(FLERR, "fix capillary: a particle has more than 32 bridges");
+      now.tag[now.n] = tag[j];
+      now.bridge[now.n] = b;
+      ++now.n;
+      count_now_[i] += 1.0;
+      // attractive: pulls i towards j
+      const double scale = force_(g, fluid_, V) / dist;
+      f[i][0] += scale * dx;
+      f[i][1] += scale * dy;
+      f[i][2] += scale * dz;
+      if (i_first) {  // each bridge counted once, by its lower-tag particle's owner
+        bridges_ += 1.0;
+        liquid_ += V;
+      }
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) count_prev_[std::size_t(i)] = count_now_[i];
+}
+
+double FixCapillary::compute_vector(int n) {
+  double local[2] = {bridges_, liquid_}, global[2] = {0.0, 0.0};
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  return global[n == 0 ? 0 : 1];
+}
+
+void FixCapillary::grow_arrays(int nmax) {
+  partners_.resize(std::size_t(nmax));
+  count_prev_.resize(std::size_t(nmax), 0.0);
+  memory->grow(count_now_, nmax, "capillary:count_now");
+  vector_atom = count_now_;
+  nmax_ = nmax;
+}
+
+void FixCapillary::copy_arrays(int i, int j, int /*delflag*/) {
+  partners_[std::size_t(j)] = partners_[std::size_t(i)];
+  count_prev_[std::size_t(j)] = count_prev_[std::size_t(i)];
+  count_now_[j] = count_now_[i];
+}
+
+int FixCapillary::pack_exchange(int i, double* buf) {
+  const partner_list& p = partners_[std::size_t(i)];
+  int m = 0;
+  buf[m++] = count_prev_[std::size_t(i)];
+  buf[m++] = count_now_[i];
+  buf[m++] = double(p.n);
+  for (int k = 0; k < p.n; ++k) {
+    buf[m++] = double(p.tag[k]);  // tags are ints: exact in a double
+    buf[m++] = p.bridge[k].volume();
+  }
+  return m;
+}
+
+int FixCapillary::unpack_exchange(int nlocal, double* buf) {
+  partner_list& p = partners_[std::size_t(nlocal)];
+  int m = 0;
+  count_prev_[std::size_t(nlocal)] = buf[m++];
+  count_now_[nlocal] = buf[m++];
+  p.n = int(buf[m++]);
+  for (int k = 0; k < p.n; ++k) {
+    p.tag[k] = int(buf[m++]);
+    p.bridge[k] = capillary::bridge<policy>(buf[m++], true);  // only existing bridges are stored
+  }
+  return m;
+}
+
+int FixCapillary::pack_comm(int n, int* list, double* buf, int /*pbc_flag*/, int* /*pbc*/) {
+  for (int k = 0; k < n; ++k) buf[k] = count_prev_[std::size_t(list[k])];
+  return 1;  // values per particle (LIGGGHTS's Comm sends n times this)
+}
+
+void FixCapillary::unpack_comm(int n, int first, double* buf) {
+  for (int k = 0; k < n; ++k) count_prev_[std::size_t(first + k)] = buf[k];
+}
+
+}  // namespace capillary_liggghts

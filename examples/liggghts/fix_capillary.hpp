@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief LIGGGHTS fix style `capillary`: liquid-bridge forces of the capillary library
+///        between the particles of a group.
+///
+///     fix ID GROUP capillary law NAME gamma G theta T w W [rho_w R] [lambda L]
+///         [rupture NAME] [wall_bridges no]
+///
+/// SI units; theta in degrees. NAME is any law of `capillary laws` (capillary::all_laws),
+/// rupture any criterion of capillary::all_rupture_criteria (default: the law's own).
+/// Every step (post_force) the fix
+///  - gives each particle the liquid V_i = (4/3) pi r_i^3 (rho_s / rho_w) w (Eq. 6, corrected
+///    reading; rho_s from the particle's mass and radius) and splits it over its bridges with
+///    the bridge count N_i of the previous step (Eq. 5: V = V_i/N_i + V_j/N_j), as capillary::dem;
+///  - advances each pair's capillary::bridge (forms on contact, h <= 0; breaks when the gap
+///    exceeds the rupture distance) and adds the law's attractive force to f.
+/// Per-pair state (the capillary::bridge value) is kept per particle, keyed by the partner's
+/// atom tag, so it survives neighbour-list rebuilds; it migrates with the particle between MPI
+/// subdomains (pack_exchange). With `newton off` and a full neighbour list each rank evaluates
+/// every pair of its own particles, ghost partners included, and adds force to its own
+/// particles only; both copies of a pair's state see the same inputs (the pair is ordered by
+/// tag) and stay equal bit for bit. The previous step's counts of ghosts come by forward
+/// communication.
+///
+/// Global vector (thermo_style custom f_ID[1] f_ID[2]): [1] number of bridges, [2] liquid held
+/// in bridges [m^3]. Per-atom vector f_ID: the particle's bridge count this step.
+///
+/// Not supported: particle-wall bridges (`wall_bridges yes` stops with an error), restart
+/// files (bridges start from none after read_restart and form again on contact).
+#pragma once
+
+#include <liggghts/fix.h>
+
+#include <capillary/bridge.hpp>
+#include <capillary/fluid.hpp>
+#include <capillary/units.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace capillary_liggghts {
+
+class FixCapillary : public LAMMPS_NS::Fix {
+ public:
+  using policy = capillary::raw<double>;
+  using geometry = capillary::pair_geometry<policy>;
+  using fluid = capillary::fluid<policy>;
+  using law_fn = std::function<double(const geometry&, const fluid&, double)>;
+
+  /// Largest number of bridges one particle can hold (the per-particle record is fixed-size
+  /// so that it travels in LIGGGHTS's exchange buffers); exceeding it stops with an error.
+  static constexpr int max_partners = 32;
+
+  FixCapillary(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+  ~FixCapillary() override;
+
+  int setmask() override;
+  void init() override;
+  void init_list(int id, LAMMPS_NS::NeighList* list) override;
+  void setup(int vflag) override;
+  void post_force(int vflag) override;
+
+  double compute_vector(int n) override;
+
+  void grow_arrays(int nmax) override;
+  void copy_arrays(int i, int j, int delflag) override;
+  int pack_exchange(int i, double* buf) override;
+  int unpack_exchange(int nlocal, double* buf) override;
+  int pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
+  void unpack_comm(int n, int first, double* buf) override;
+
+ private:
+  /// The bridges one particle holds: partner tags and their capillary::bridge values.
+  struct partner_list {
+    int n = 0;
+    int tag[max_partners];
+    capillary::bridge<policy> bridge[max_partners];
+  };
+
+  void parse(int narg, char** arg);
+  /// V_i of local or ghost particle i (Eq. 6, corrected reading).
+  double liquid_of(int i) const;
+  /// The largest rupture distance any bridge can reach (largest particle, N = 1 on both sides).
+  double max_rupture_distance() const;
+  /// Widens LIGGGHTS's contact distance factor so that every bridge stays in the lists.
+  void register_contact_distance();
+  /// Stops with an error when the neighbour list cannot hold the longest bridge.
+  void check_cutoff() const;
+
+  std::string law_name_, rupture_name_;
+  law_fn force_, rupture_;
+  fluid fluid_{0.0, 0.0};
+  double w_ = 0, rho_w_ = 1000.0;
+
+  LAMMPS_NS::NeighList* list_ = nullptr;
+  std::vector<partner_list> partners_;  // per local particle
+  std::vector<double> count_prev_;      // N_i of the previous step (local + ghost, forward comm)
+  double* count_now_ = nullptr;         // N_i of this step (per-atom output vector)
+  int nmax_ = 0;
+  double bridges_ = 0, liquid_ = 0;     // this rank's share of the global vector
+};
+
+}  // namespace capillary_liggghts

@@ -1,0 +1,35 @@
+# capillary-liggghts (examples/liggghts) in LIGGGHTS runs, checked by check.cpp against the
+# library's kernels called directly. Cases: run_cases.py --list. Without the executable
+# (LIGGGHTS or MPI not found) one test reports the reason and is skipped.
+if(NOT TARGET capillary_liggghts)
+  add_test(NAME liggghts:skipped
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: capillary-liggghts not built (LIGGGHTS or MPI not found at configure time; Debian: liggghts libliggghts-dev libopenmpi-dev)")
+  set_tests_properties(liggghts:skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+  return()
+endif()
+find_program(CAPILLARY_PYTHON3 NAMES python3 HINTS /usr/bin)
+if(NOT CAPILLARY_PYTHON3)
+  message(STATUS "capillary: python3 not found, liggghts tests skipped")
+  return()
+endif()
+
+add_executable(liggghts_check check.cpp)
+target_link_libraries(liggghts_check PRIVATE capillary::capillary capillary_project_flags)
+target_compile_features(liggghts_check PRIVATE cxx_std_17)
+
+set(_script ${CMAKE_CURRENT_SOURCE_DIR}/run_cases.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_script})
+execute_process(COMMAND ${CAPILLARY_PYTHON3} ${_script} --list
+                OUTPUT_VARIABLE _cases OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc)
+if(NOT _rc EQUAL 0 OR _cases STREQUAL "")
+  message(FATAL_ERROR "capillary: ${_script} --list failed")
+endif()
+foreach(_case IN LISTS _cases)
+  add_test(NAME liggghts:${_case}
+           COMMAND ${CAPILLARY_PYTHON3} ${_script} ${_case} $<TARGET_FILE:capillary_liggghts>
+                   $<TARGET_FILE:liggghts_check> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/liggghts
+                   ${CMAKE_CURRENT_BINARY_DIR}/${_case})
+  # OpenMPI refuses root without these (CI containers run as root)
+  set_tests_properties(liggghts:${_case} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()

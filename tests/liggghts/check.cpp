@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief Checks LIGGGHTS runs of the fix `capillary` against the library, called directly.
+///
+///   check two_spheres DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W
+///       Dump of the two-sphere pull (atoms 1 and 2, nothing else acting on them while
+///       separated). The expected force is computed here from the dumped positions with the law
+///       type of capillary::all_laws named LAW and its default rupture criterion, called directly
+///       (not through the fix's run-time law table): V = V_1 + V_2 (Eq. 5, each sphere has only
+///       this bridge, N = 1), V_i from Eq. 6 with RHO_S. The bridge exists from the first step
+///       (contact) until the first step with gap > L_r(V), and is gone from then on. Tolerance
+///       1e-12 relative: the fix evaluates the same double expressions, the dump prints 17 digits.
+///   check same DUMP_A DUMP_B
+///       Same steps, atoms and forces (1e-12 relative): a 1-rank run against a 2-rank run.
+///   check liquid DUMP PRINTFILE W RHO_S RHO_W
+///       Liquid bookkeeping of a packing: with N_i(t) from the per-atom output (column f_cap),
+///       the liquid in bridges the fix reports (PRINTFILE: "step bridges liquid" per line) must be
+///       sum_i N_i(t) V_i / max(N_i(t-1), 1) (each bridge holds V_i/N_i + V_j/N_j, Eq. 5, with the
+///       previous step's counts), and bridges = sum_i N_i / 2. Tolerance 1e-12 relative (sums of
+///       a few hundred terms in a different order; printed with 15 digits).
+/// Exit 0 when every check holds, 1 otherwise (with a FAIL line).
+#include "dump_reader.hpp"
+
+#include <capillary/bridge.hpp>
+#include <capillary/constants.hpp>
+#include <capillary/laws.hpp>
+#include <capillary/liquid.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+
+namespace {
+
+using policy = capillary::raw<double>;
+using geometry = capillary::pair_geometry<policy>;
+using fluid = capillary::fluid<policy>;
+using namespace liggghts_test;
+
+int failures = 0;
+
+bool close(double a, double b, double rel) {
+  const double scale = std::max(std::abs(a), std::abs(b));
+  return std::abs(a - b) <= rel * scale;
+}
+
+void expect_close(const std::string& what, double got, double want, double rel) {
+  if (close(got, want, rel)) return;
+  ++failures;
+  if (failures <= 20)
+    std::printf("FAIL %s: got %.17g, expected %.17g (relative difference %.3g, tolerance %.0e)\n", what.c_str(), got,
+                want, std::abs(got - want) / std::max(std::abs(want), 1e-300), rel);
+}
+
+void expect(bool ok, const std::string& what) {
+  if (ok) return;
+  ++failures;
+  std::printf("FAIL %s\n", what.c_str());
+}
+
+/// Force and rupture distance of law `name` (the kernel types themselves, not the CLI table).
+struct kernel {
+  std::function<double(const geometry&, const fluid&, double)> force, rupture;
+};
+
+kernel kernel_named(const std::string& name) {
+  kernel k;
+  capillary::for_each_type(capillary::all_laws{}, [&](auto law) {
+    using L = decltype(law);
+    if (name != L::name) return;
+    k.force = [law](const geometry& g, const fluid& f, double V) { return double(law.template force<policy>(g, f, V)); };
+    capillary::for_each_type(capillary::all_rupture_criteria{}, [&](auto crit) {
+      using C = decltype(crit);
+      if (std::string(C::name) != L::default_rupture) return;
+      k.rupture = [crit](const geometry& g, const fluid& f, double V) {
+        return double(crit.template distance<policy>(g, f, V));
+      };
+    });
+  });
+  if (!k.force || !k.rupture) {
+    std::printf("FAIL unknown law %s\n", name.c_str());
+    std::exit(1);
+  }
+  return k;
+}
+
+int two_spheres(char** a) {
+  const auto frames = read_dump(a[0]);
+  const kernel k = kernel_named(a[1]);
+  const fluid fl{std::atof(a[2]), std::atof(a[3]) * capillary::constants<double>::deg};
+  const double w = std::atof(a[4]), rho_s = std::atof(a[5]), rho_w = std::atof(a[6]);
+  capillary::bridge<policy> b;
+  int bridged_separated = 0, after_rupture = 0;
+  for (const frame& f : frames) {
+    const double dx = f.at(2, "x") - f.at(1, "x"), dy = f.at(2, "y") - f.at(1, "y"), dz = f.at(2, "z") - f.at(1, "z");
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double r1 = f.at(1, "radius"), r2 = f.at(2, "radius");
+    const double gap = dist - (r1 + r2);
+    const geometry g = geometry::spheres(r1, r2, gap);
+    // Eq. 6 (corrected reading) and Eq. 5 with N = 1 on both sides
+    const double V = capillary::liquid_per_particle<policy>(r1, w, rho_s, rho_w) +
+                     capillary::liquid_per_particle<policy>(r2, w, rho_s, rho_w);
+    b.set_volume(V);
+    b.update(gap, gap > 0 ? k.rupture(g, fl, V) : 0.0);
+    const double F = b.exists() ? k.force(g, fl, V) : 0.0;
+    if (b.exists() && gap > 0) ++bridged_separated;
+    if (!b.exists()) ++after_rupture;
+    const std::string at = "step " + std::to_string(f.step) + " (gap " + std::to_string(gap) + " m)";
+    // attractive: atom 1 pulled along +d, atom 2 along -d
+    for (const char* c : {"x", "y", "z"}) {
+      const double e = (c[0] == 'x' ? dx : c[0] == 'y' ? dy : dz) / dist;
+      const std::string col = std::string("f") + c;
+      if (F == 0.0) {
+        expect(f.at(1, col) == 0.0 && f.at(2, col) == 0.0, at + ": " + col + " not zero after the rupture");
+      } else {
+        expect_close(at + ": atom 1 " + col, f.at(1, col), F * e, 1e-12);
+        expect_close(at + ": atom 2 " + col, f.at(2, col), -F * e, 1e-12);
+      }
+    }
+  }
+  // the pull must cover both regimes, or the test would pass vacuously
+  expect(bridged_separated >= 10, "fewer than 10 steps with a stretched bridge: " + std::to_string(bridged_separated));
+  expect(after_rupture >= 10, "fewer than 10 steps after the rupture: " + std::to_string(after_rupture));
+  std::printf("%zu steps, %d with a stretched bridge, %d after the rupture, %d failures\n", frames.size(),
+              bridged_separated, after_rupture, failures);
+  return failures ? 1 : 0;
+}
+
+int same(char** a) {
+  const auto fa = read_dump(a[0]), fb = read_dump(a[1]);
+  expect(fa.size() == fb.size(), "different numbers of frames");
+  std::size_t compared = 0;
+  for (std::size_t t = 0; t < std::min(fa.size(), fb.size()); ++t) {
+    expect(fa[t].step == fb[t].step, "different steps");
+    for (const auto& [id, row] : fa[t].atoms)
+      for (const char* c : {"fx", "fy", "fz"}) {
+        const double x = row.at(c), y = fb[t].at(id, c);
+        if (x == y) { ++compared; continue; }
+        expect_close("step " + std::to_string(fa[t].step) + " atom " + std::to_string(id) + " " + c, x, y, 1e-12);
+        ++compared;
+      }
+  }
+  std::printf("%zu force components compared, %d failures\n", compared, failures);
+  return failures ? 1 : 0;
+}
+
+int liquid(char** a) {
+  const auto frames = read_dump(a[0]);
+  std::map<long, std::pair<double, double>> printed;  // step -> (bridges, liquid)
+  {
+    std::ifstream in(a[1]);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;  // fix print's header line
+      std::istringstream row(line);
+      long step = 0;
+      double n = 0, v = 0;
+      if (row >> step >> n >> v) printed[step] = {n, v};
+    }
+  }
+  const double w = std::atof(a[2]), rho_s = std::atof(a[3]), rho_w = std::atof(a[4]);
+  std::size_t checked = 0;
+  int changed = 0;
+  for (std::size_t t = 1; t < frames.size(); ++t) {
+    const frame &prev = frames[t - 1], &now = frames[t];
+    expect(now.step == prev.step + 1, "dump every step needed");
+    const auto p = printed.find(now.step);
+    if (p == printed.end()) continue;
+    double expected = 0, count = 0;
+    for (const auto& [id, row] : now.atoms) {
+      const double Vi = capillary::liquid_per_particle<policy>(row.at("radius"), w, rho_s, rho_w);
+      const double n_now = row.at("f_cap"), n_prev = prev.at(id, "f_cap");
+      if (n_now != n_prev) ++changed;
+      expected += n_now * Vi / std::max(n_prev, 1.0);  // Eq. 5 summed over i's bridges
+      count += n_now;
+    }
+    expect(p->second.first == count / 2, "step " + std::to_string(now.step) + ": bridges " +
+                                             std::to_string(p->second.first) + " != sum N_i / 2 = " +
+                                             std::to_string(count / 2));
+    expect_close("step " + std::to_string(now.step) + ": liquid in bridges", p->second.second, expected, 1e-12);
+    ++checked;
+  }
+  expect(checked >= 10, "fewer than 10 steps checked");
+  expect(changed > 0, "no bridge count changed during the run (the bookkeeping under change was not exercised)");
+  std::printf("%zu steps checked, %d count changes, %d failures\n", checked, changed, failures);
+  return failures ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::string mode = argc > 1 ? argv[1] : "";
+    if (mode == "two_spheres" && argc == 9) return two_spheres(argv + 2);
+    if (mode == "same" && argc == 4) return same(argv + 2);
+    if (mode == "liquid" && argc == 7) return liquid(argv + 2);
+  } catch (const std::exception& e) {
+    std::printf("FAIL %s\n", e.what());
+    return 1;
+  }
+  std::fprintf(stderr, "usage: see the comment at the top of check.cpp\n");
+  return 2;
+}

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""LIGGGHTS runs of the fix `capillary`, each checked by the checker program (check.cpp).
+
+Usage: run_cases.py --list
+       run_cases.py CASE ENGINE CHECKER MPIEXEC INPUT_DIR WORK_DIR
+Exit 0 pass, 1 fail, 77 skip (with the reason printed)."""
+import os
+import shutil
+import subprocess
+import sys
+
+# the two-sphere input's fluid and particles (examples/liggghts/in.two_spheres)
+TWO = ["0.072", "20", "0.01", "2500", "1000"]  # gamma, theta_deg, w, rho_s, rho_w
+
+# both spheres move right; on 2 ranks the pair straddles x = 0.002, then both particles migrate
+MIGRATE = {"vleft": "3.0", "vright": "3.4", "steps": "2000", "xhi": "0.008"}
+
+CASES = {
+    # name: list of (ranks, input, variables) runs, then the checks
+    "two_spheres_toroidal": ([(1, "in.two_spheres", {})], [("two_spheres", 0, "toroidal")]),
+    "two_spheres_soulie": ([(1, "in.two_spheres", {"law": "soulie"})], [("two_spheres", 0, "soulie")]),
+    "two_spheres_2_ranks": ([(1, "in.two_spheres", {}), (2, "in.two_spheres", {})],
+                            [("two_spheres", 1, "toroidal"), ("same", 0, 1)]),
+    # both spheres move, the bridged pair crosses the rank boundary (particle migration)
+    "two_spheres_migrate": ([(1, "in.two_spheres", MIGRATE),
+                             (2, "in.two_spheres", MIGRATE)],
+                            [("two_spheres", 1, "toroidal"), ("same", 0, 1)]),
+    "wet_packing_2_ranks": ([(2, "in.wet_packing", {})], [("liquid", 0)]),
+}
+
+
+def run(engine, mpiexec, ranks, input_path, variables, dump, printfile, log):
+    cmd = [engine, "-in", input_path, "-log", log, "-screen", "none",
+           "-var", "dump", "1", "-var", "dumpfile", dump, "-var", "printfile", printfile]
+    for k, v in variables.items():
+        cmd += ["-var", k, v]
+    if ranks > 1:
+        cmd = [mpiexec, "--oversubscribe", "-np", str(ranks)] + cmd
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        print("FAIL run:", " ".join(cmd))
+        print(r.stdout[-3000:], r.stderr[-3000:])
+        if os.path.exists(log):
+            print(open(log).read()[-3000:])
+        sys.exit(1)
+
+
+def main():
+    if sys.argv[1:] == ["--list"]:
+        print(";".join(CASES))
+        return 0
+    case, engine, checker, mpiexec, input_dir, work = sys.argv[1:7]
+    runs, checks = CASES[case]
+    if any(r > 1 for r, _, _ in runs) and (not mpiexec or shutil.which(mpiexec) is None):
+        print("skipped: no mpiexec found for a multi-rank case")
+        return 77
+    os.makedirs(work, exist_ok=True)
+    os.chdir(work)
+    dumps, prints = [], []
+    for n, (ranks, name, variables) in enumerate(runs):
+        dump, printfile, log = f"run{n}.dump", f"run{n}.liquid", f"run{n}.log"
+        for f in (dump, printfile):
+            if os.path.exists(f):
+                os.remove(f)
+        run(engine, mpiexec, ranks, os.path.join(input_dir, name), variables, dump, printfile, log)
+        dumps.append(dump)
+        prints.append(printfile)
+    ok = True
+    for check in checks:
+        if check[0] == "two_spheres":
+            args = ["two_spheres", dumps[check[1]], check[2]] + TWO
+        elif check[0] == "same":
+            args = ["same", dumps[check[1]], dumps[check[2]]]
+        else:  # liquid: the packing's w, rho_s, rho_w (examples/liggghts/in.wet_packing)
+            args = ["liquid", dumps[check[1]], prints[check[1]], "0.0001", "2500", "1000"]
+        r = subprocess.run([checker] + args, capture_output=True, text=True)
+        print(" ".join(args[:1]), ":", r.stdout.strip())
+        ok = ok and r.returncode == 0
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
