@@ -5,6 +5,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 add_subdirectory(liggghts)
+add_subdirectory(coupling)
 
 file(GLOB _capillary_example_fragments CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cmake")
 foreach(_f IN LISTS _capillary_example_fragments)

@@ -29,7 +29,11 @@ foreach(_case IN LISTS _cases)
            COMMAND ${CAPILLARY_PYTHON3} ${_script} ${_case} $<TARGET_FILE:capillary_liggghts>
                    $<TARGET_FILE:liggghts_check> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/liggghts
                    ${CMAKE_CURRENT_BINARY_DIR}/${_case})
-  # OpenMPI refuses root without these (CI containers run as root)
-  set_tests_properties(liggghts:${_case} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
-                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # OpenMPI refuses root without these (CI containers run as root). Under ASan the leak check is
+  # off for these runs: OpenMPI and libliggghts do not free everything at exit.
+  set(_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if(CAPILLARY_SANITIZE)
+    list(APPEND _env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  set_tests_properties(liggghts:${_case} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${_env}")
 endforeach()

@@ -27,6 +27,11 @@ CASES = {
                             [("two_spheres", 1, "toroidal"), ("same", 0, 1)]),
     "wet_packing_2_ranks": ([(2, "in.wet_packing", {})], [("liquid", 0)]),
 }
+# bad input: the run must stop with a LIGGGHTS error naming the keyword
+ERRORS = {
+    "error_law": ({"law": "no_such_law"}, "fix capillary: law: invalid law = 'no_such_law': valid values are toroidal"),
+    "error_theta": ({"theta": "95"}, "fix capillary: theta = 95.000000 deg: valid range is [0, 90)"),
+}
 
 
 def run(engine, mpiexec, ranks, input_path, variables, dump, printfile, log):
@@ -47,9 +52,22 @@ def run(engine, mpiexec, ranks, input_path, variables, dump, printfile, log):
 
 def main():
     if sys.argv[1:] == ["--list"]:
-        print(";".join(CASES))
+        print(";".join(list(CASES) + list(ERRORS)))
         return 0
     case, engine, checker, mpiexec, input_dir, work = sys.argv[1:7]
+    if case in ERRORS:
+        variables, message = ERRORS[case]
+        cmd = [engine, "-in", os.path.join(input_dir, "in.two_spheres"), "-log", "none"]
+        for k, v in variables.items():
+            cmd += ["-var", k, v]
+        os.makedirs(work, exist_ok=True)
+        r = subprocess.run(cmd, capture_output=True, text=True, cwd=work)
+        if r.returncode != 0 and "ERROR: " + message in r.stdout + r.stderr:
+            print("stopped with:", message)
+            return 0
+        print("FAIL expected a LIGGGHTS error containing:", message)
+        print("exit code", r.returncode, r.stdout[-2000:], r.stderr[-2000:])
+        return 1
     runs, checks = CASES[case]
     if any(r > 1 for r, _, _ in runs) and (not mpiexec or shutil.which(mpiexec) is None):
         print("skipped: no mpiexec found for a multi-rank case")
