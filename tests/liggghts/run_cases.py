@@ -13,7 +13,7 @@ import sys
 TWO = ["0.072", "20", "0.01", "2500", "1000"]  # gamma, theta_deg, w, rho_s, rho_w
 
 # both spheres move right; on 2 ranks the pair straddles x = 0.002, then both particles migrate
-MIGRATE = {"vleft": "3.0", "vright": "3.4", "steps": "2000", "xhi": "0.008"}
+MIGRATE = {"vleft": "3.0", "vright": "3.6", "steps": "1300", "xhi": "0.008"}
 
 CASES = {
     # name: list of (ranks, input, variables) runs, then the checks
@@ -41,7 +41,7 @@ def run(engine, mpiexec, ranks, input_path, variables, dump, printfile, log):
         cmd += ["-var", k, v]
     if ranks > 1:
         cmd = [mpiexec, "--oversubscribe", "-np", str(ranks)] + cmd
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = subprocess.run(cmd, capture_output=True, text=True, errors="replace")
     if r.returncode != 0:
         print("FAIL run:", " ".join(cmd))
         print(r.stdout[-3000:], r.stderr[-3000:])
@@ -61,7 +61,7 @@ def main():
         for k, v in variables.items():
             cmd += ["-var", k, v]
         os.makedirs(work, exist_ok=True)
-        r = subprocess.run(cmd, capture_output=True, text=True, cwd=work)
+        r = subprocess.run(cmd, capture_output=True, text=True, errors="replace", cwd=work)
         if r.returncode != 0 and "ERROR: " + message in r.stdout + r.stderr:
             print("stopped with:", message)
             return 0
@@ -91,7 +91,7 @@ def main():
             args = ["same", dumps[check[1]], dumps[check[2]]]
         else:  # liquid: the packing's w, rho_s, rho_w (examples/liggghts/in.wet_packing)
             args = ["liquid", dumps[check[1]], prints[check[1]], "0.0001", "2500", "1000"]
-        r = subprocess.run([checker] + args, capture_output=True, text=True)
+        r = subprocess.run([checker] + args, capture_output=True, text=True, errors="replace")
         print(" ".join(args[:1]), ":", r.stdout.strip())
         ok = ok and r.returncode == 0
     return 0 if ok else 1
