@@ -13,6 +13,8 @@ option(CAPILLARY_INSTALL "Generate install rules" ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_BUILD_EXAMPLES "Build the capillary CLI and examples" ${PROJECT_IS_TOP_LEVEL})
+option(CAPILLARY_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 and Python are found"
+       ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_WERROR "Treat warnings as errors in the project's own targets" OFF)
 option(CAPILLARY_SANITIZE "Build tests and tools with ASan + UBSan" OFF)
 
@@ -91,6 +93,9 @@ endif()
 
 if(CAPILLARY_BUILD_EXAMPLES AND EXISTS ${PROJECT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
+endif()
+if(CAPILLARY_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
 endif()
 if(CAPILLARY_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   find_package(benchmark CONFIG)

@@ -51,3 +51,4 @@ if(CAPILLARY_HAVE_MAVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64
   set_target_properties(capillary_bench_avx2 PROPERTIES EXCLUDE_FROM_ALL TRUE)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/meniscus.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/python_force.cmake OPTIONAL)

@@ -7,6 +7,7 @@ packages=(
   catch2 libbenchmark-dev libeigen3-dev libboost-dev libgsl-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-numpy
+  python3-dev pybind11-dev python3-pybind11 python3-pytest
 )
 # Optional extras, requested by name: ./scripts/install-deps.sh lammps
 packages+=("$@")

@@ -18,6 +18,8 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 
 if [ "$sanitize" = 1 ]; then
   echo "== ASan + UBSan build"
+  echo "   (the Python module and tests/python are not part of it: an ASan extension needs libasan"
+  echo "    preloaded into python3, whose own allocations then swamp LeakSanitizer; see python/CMakeLists.txt)"
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAPILLARY_SANITIZE=ON -DCAPILLARY_WERROR=ON \
         -DCAPILLARY_BUILD_BENCH=OFF >/dev/null
   cmake --build build-sanitize -j"$jobs"

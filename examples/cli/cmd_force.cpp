@@ -36,14 +36,7 @@ struct force_options {
               *wall_reading_opt = nullptr, *rupture_opt = nullptr, *csv_opt = nullptr;
 };
 
-/// The CLI's extra rule on top of validate(): the gap is >= 0. The library accepts overlap
-/// (h < 0, Eq. 4 then uses h_eff = lambda R), but the CLI evaluates a bridge between
-/// separated surfaces, as the CLI issue asks; the force at h < 0 equals the force at h = 0
-/// for the toroidal law anyway.
-void validate_inputs(const cli::geometry& g, const cli::fluid& f, double V) {
-  capillary::validate(g, f, V);
-  capillary::check::non_negative("gap", g.separation, "m");
-}
+using cli::validate_force_inputs;
 
 struct evaluation {
   double force, rupture_distance;
@@ -78,7 +71,7 @@ int run_csv(const force_options& o, const cli::configured_law& law, const cli::r
         cli::parse_quantity(c[5], quantity_kind::angle, "theta_deg", capillary::constants<double>::deg);
     const cli::geometry g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, r2, gap);
     const cli::fluid f{gamma, theta};
-    validate_inputs(g, f, V);
+    validate_force_inputs(g, f, V);
     const evaluation e = evaluate(law, rupture, g, f, V);
     return number_text("force_N", e.force) + "," + number_text("rupture_distance_m", e.rupture_distance);
   });
@@ -97,7 +90,7 @@ int run_single(const force_options& o, const cli::configured_law& law, const cli
   const bool wall = o.wall || (has_r2 && std::isinf(o.r2) && o.r2 > 0);  // --r2 inf: a flat wall
   const cli::geometry g = wall ? cli::geometry::sphere_wall(o.r1, o.gap) : cli::geometry::spheres(o.r1, o.r2, o.gap);
   const cli::fluid f{o.gamma, o.theta};
-  validate_inputs(g, f, o.volume);
+  validate_force_inputs(g, f, o.volume);
   const evaluation e = evaluate(law, rupture, g, f, o.volume);
   const bool bridge = o.gap <= e.rupture_distance;
 

@@ -100,8 +100,9 @@ json parameters_of(const L& law) {
   return p;
 }
 
+/// The law L with the given options applied (warns about those it has not) and validated.
 template <class L>
-configured_law configure(const law_options& o) {
+L make_law(const law_options& o) {
   L law{};
   if (o.lambda) {
     if constexpr (has_lambda<L>::value) {
@@ -115,6 +116,12 @@ configured_law configure(const law_options& o) {
     if constexpr (has_wall_reading<L>::value) law.wall = *o.wall;
     else warn(std::string("law '") + L::name + "' has no wall reading; --wall-reading ignored");
   }
+  return law;
+}
+
+template <class L>
+configured_law configure(const law_options& o) {
+  const L law = make_law<L>(o);
   configured_law c;
   c.name = L::name;
   c.parameters = parameters_of(law);
@@ -125,6 +132,15 @@ configured_law configure(const law_options& o) {
 }
 
 }  // namespace detail
+
+/// The inputs of one force evaluation, as `capillary force` accepts them: the library's
+/// validate() plus the CLI's extra rule, gap >= 0. The library accepts overlap (h < 0, Eq. 4
+/// then uses h_eff = lambda R), but the CLI evaluates a bridge between separated surfaces, as
+/// the CLI issue asks; the force at h < 0 equals the force at h = 0 for the toroidal law anyway.
+inline void validate_force_inputs(const geometry& g, const fluid& f, double V) {
+  capillary::validate(g, f, V);
+  capillary::check::non_negative("gap", g.separation, "m");
+}
 
 /// Every law of capillary::all_laws, in list order.
 inline const std::vector<law_entry>& law_table() {
