@@ -7,7 +7,6 @@ rounding, measured below 1e-15); broadcasting, scalar in -> scalar out, and erro
 CLI's own message text."""
 import itertools
 import math
-import warnings
 
 import numpy as np
 import pytest
@@ -78,8 +77,8 @@ def test_force_equals_cli_on_a_grid(law):
         assert max_rel(got, expected) <= TOL, (law, wall, max_rel(got, expected))
         # One pair at a time (scalar path, float in -> float out) agrees too.
         for k in (0, len(rows) // 2, len(rows) - 1):
-            one = capillary.force(law, *(float(x[k]) for x in (r1,)), None if wall else float(r2[k]), float(gap[k]),
-                                  float(v[k]), float(gamma[k]), float(th[k]), wall=wall)
+            one = capillary.force(law, float(r1[k]), None if wall else float(r2[k]), float(gap[k]), float(v[k]),
+                                  float(gamma[k]), float(th[k]), wall=wall)
             assert isinstance(one, float)
             assert rel_diff(one, expected[k]) <= TOL
 
