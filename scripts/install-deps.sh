@@ -8,6 +8,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-numpy
   liggghts libliggghts-dev libopenmpi-dev
+  python3-dev pybind11-dev python3-pybind11 python3-pytest
 )
 # Optional extras, requested by name: ./scripts/install-deps.sh lammps
 packages+=("$@")

@@ -18,6 +18,8 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 
 if [ "$sanitize" = 1 ]; then
   echo "== ASan + UBSan build"
+  echo "   (the Python module and tests/python are not part of it: an ASan extension needs libasan"
+  echo "    preloaded into python3, whose own allocations then swamp LeakSanitizer; see python/CMakeLists.txt)"
   # -O1 -g1 instead of RelWithDebInfo's -O2 -g: -O1 is what AddressSanitizer's documentation
   # asks for (the checks are the same at every level), -g1 keeps the line tables that the
   # stack traces need. It compiles in less time (docs/performance.md, "Build and test time").
