@@ -27,6 +27,7 @@
 // A node whose direct solve fails is retried at h (1 - 1e-9); if it still fails, the last
 // node (v = 1, the rupture point) is extrapolated from the four before it (cubic in v) and an
 // interior node is interpolated from its neighbours; every such node is listed in the output.
+#include <capillary/constants.hpp>
 #include <capillary/meniscus/solver.hpp>
 
 #include <algorithm>
@@ -51,7 +52,7 @@
 namespace {
 
 namespace m = capillary::meniscus;
-constexpr double pi = 3.141592653589793238462643383279502884;
+constexpr double pi = capillary::constants<double>::pi;
 
 struct grid {
   double x_min = -4.25, x_max = -0.75;  // log10 V*
@@ -345,8 +346,7 @@ int main(int argc, char** argv) {
         "///   commit:    " << commit << (dirty.empty() ? "" : " (include/capillary/meniscus modified in the working tree)") << "\n"
         "///   solver:    capillary::meniscus::young_laplace_solver, default options except keep_profile = false\n"
         "///              and max_integrations = 2000\n"
-        "///              (rk8pd, ode_eps_rel " << opt.ode_eps_rel << ", ode_eps_abs " << opt.ode_eps_abs
-     << ", angle_eps_rel " << opt.angle_eps_rel << ",\n"
+        "///              (rk8pd, ode_eps_rel " << opt.ode_eps_rel << ", ode_eps_abs " << opt.ode_eps_abs << ",\n"
         "///              max_integrations " << opt.max_integrations << "); force = neck force; rupture = rupture_distance\n"
         "///   grid:      q = r_small/r_large: " << G.n_q << " nodes uniform in sqrt(1 - q), q in [" << G.q_min << ", 1], then the plate;\n"
         "///              log10 V*: " << G.n_x << " nodes in [" << G.x_min << ", " << G.x_max << "]; theta: " << G.n_theta

@@ -1,6 +1,7 @@
 // Tests of the exact pendular-bridge solver (include/capillary/meniscus/). Reference values
 // are closed-form limits (zero-gap small-volume force, the catenoid), independent
 // computations (GSL quadrature of the profile), or invariants (scaling, r1 <-> r2 symmetry).
+#include <capillary/constants.hpp>
 #include <capillary/laws/toroidal.hpp>
 #include <capillary/meniscus/solver.hpp>
 
@@ -12,7 +13,7 @@
 namespace m = capillary::meniscus;
 
 namespace {
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double deg = pi / 180;
 
 m::problem spheres(double ratio, double gap, double V, double t1, double t2) {
@@ -154,40 +155,55 @@ TEST_CASE("meniscus: zero-gap small-volume limits 2 pi R gamma cos(theta) and 4 
 }
 
 TEST_CASE("meniscus: zero pressure gives the catenoid r = c cosh((z - z0)/c)", "[meniscus]") {
-  // With H = 0 the Young-Laplace equation has the closed-form solution r = c cosh((z-z0)/c);
-  // c and z0 follow from the start point: c = r sin(alpha), z0 = z - c asinh(cot alpha).
-  // Every integrator node must lie on it (1e-9 relative), and the force is 2 pi c exactly.
+  // With H = 0 the Young-Laplace equation has the closed-form solution r = c cosh(u),
+  // u = (z - z0)/c; c and z0 follow from the start point on sphere 1 (r = sin psi1,
+  // z = -(1 - cos psi1), alpha = pi - psi1 - theta1): c = r sin(alpha), z0 = z - c asinh(cot alpha).
+  const auto catenoid_start = [](double psi, double theta1, double& c, double& z0, double& u0) {
+    const double r = std::sin(psi), z = -(1 - std::cos(psi)), alpha = pi - psi - theta1;
+    c = r * std::sin(alpha);
+    u0 = std::asinh(std::cos(alpha) / std::sin(alpha));
+    z0 = z - c * u0;
+  };
+  // The profile integrated with H = 0 to the arc length of u = 0.5 (past the neck at u = 0;
+  // along the catenoid s = c (sinh u - sinh u0)): every integrator node on the catenoid
+  // (1e-9 relative, the ODE tolerance 1e-11 per step), the force 2 pi c and the neck radius c.
   m::young_laplace_solver solver;
   for (double psi : {0.2, 0.4}) {
     const m::problem p = spheres(1, 0.05, 0.01, 20 * deg, 20 * deg);
-    m::solution s;
-    REQUIRE(solver.shoot_profile(p, psi, 0.0, s));
-    const m::profile_point& q0 = s.profile.front();
-    const double c = q0.r * std::sin(q0.alpha);
-    const double z0 = q0.z - c * std::asinh(std::cos(q0.alpha) / std::sin(q0.alpha));
+    double c, z0, u0;
+    catenoid_start(psi, p.theta1, c, z0, u0);
+    const m::solution s = solver.profile_at(p, psi, 0.0, c * (std::sinh(0.5) - std::sinh(u0)));
+    REQUIRE(s.state == m::status::success);
+    REQUIRE(s.profile.size() > 10);
     for (const m::profile_point& q : s.profile) {
       CAPTURE(psi, q.s, q.r, q.z);
       CHECK_THAT(q.r, test::within_rel(c * std::cosh((q.z - z0) / c), 1e-9));
     }
+    CHECK(s.has_neck);
     CHECK_THAT(s.force, test::within_rel(2 * pi * c, 1e-9));
     CHECK_THAT(s.neck_radius, test::within_rel(c, 1e-9));
   }
-  // Full solve: the catenoid from psi1 meets a plate at angle theta2 where alpha = theta2;
-  // put the plate there, take the catenoid's volume, solve that problem and recover H = 0 and
-  // psi1 (these catenoids are on the stable branch; 1e-7 on H, 1e-8 on psi1).
+  // Full solve against a bridge known in closed form: the catenoid from psi1 meets a plate at
+  // angle theta2 where alpha = theta2, i.e. sinh u2 = cot theta2; put the plate there
+  // (h = z0 + c u2) and give the catenoid's volume, pi c^3 [u/2 + sinh(2u)/4] from u0 to u2
+  // minus the cap of sphere 1 above the contact line, pi a^2 (3 - a)/3 with a = 1 - cos psi1.
+  // Solving that problem must recover H = 0 and psi1 (these catenoids are on the stable
+  // branch; 1e-7 on H, 1e-8 on psi1 and on the force 2 pi c: the solver's tolerances).
   for (double psi : {0.2, 0.3, 0.45}) {
-    m::problem p = plate(2.0, 0.01, 20 * deg, 20 * deg);  // the event alpha = theta2 ignores the gap
-    m::solution cat;
-    REQUIRE(solver.shoot_profile(p, psi, 0.0, cat));
-    p.gap = cat.profile.back().z;
-    m::solution at;
-    REQUIRE(solver.shoot_profile(p, psi, 0.0, at));
-    p.volume = at.volume;
+    m::problem p = plate(0, 0, 20 * deg, 20 * deg);
+    double c, z0, u0;
+    catenoid_start(psi, p.theta1, c, z0, u0);
+    const double u2 = std::asinh(std::cos(p.theta2) / std::sin(p.theta2));
+    const auto prim = [](double u) { return u / 2 + std::sinh(2 * u) / 4; };
+    const double a = 1 - std::cos(psi);
+    p.gap = z0 + c * u2;
+    p.volume = pi * c * c * c * (prim(u2) - prim(u0)) - pi * a * a * (3 - a) / 3;
     const m::solution s = solver.solve(p);
-    CAPTURE(psi, p.gap, p.volume);
+    CAPTURE(psi, p.gap, p.volume, s.message);
     REQUIRE(s.state == m::status::success);
     CHECK(std::abs(s.pressure) < 1e-7);
     CHECK_THAT(s.psi1, test::within_rel(psi, 1e-8));
+    CHECK_THAT(s.force, test::within_rel(2 * pi * c, 1e-8));
   }
 }
 
@@ -215,7 +231,7 @@ TEST_CASE("meniscus: invalid input and gaps beyond rupture", "[meniscus]") {
 
 TEST_CASE("meniscus: toroidal law (lambda = 0) against the exact bridge (recorded)", "[meniscus][toroidal]") {
   // Not an accuracy claim of the toroidal law: prints the relative difference at a few points
-  // (sphere-sphere equal radii and sphere-plate, both SPEC 1 wall readings) and checks only that
+  // (sphere-sphere equal radii and sphere-plate, both readings of the sphere-plate formula) and checks only that
   // it stays below 50 %. The numbers are quoted in docs/meniscus.md.
   m::young_laplace_solver solver;
   const double R = 1e-3, gamma = 0.072;

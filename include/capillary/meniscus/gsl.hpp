@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief Thin RAII wrappers of the GSL objects the meniscus solver uses, captureless
-///        callback thunks, a scoped error-handler guard and the solver status.
+///        callback thunks, a bracketed Brent root find and a scoped error-handler guard.
 ///
 /// GSL is a C library: its callbacks are a function pointer plus a `void*`. Every callback
 /// here is a captureless thunk `thunk<F>` instantiated for the functor type, and the `void*`
@@ -9,7 +9,7 @@
 ///
 /// GSL's error handler is process-global and aborts by default. Nothing in capillary changes
 /// it: the solver avoids the calls that raise GSL errors it can foresee (e.g. it brackets a
-/// root before `gsl_root_fsolver_set`) and maps every GSL return code to `status`. A program
+/// root before `gsl_root_fsolver_set`) and treats every GSL error return as a failed step. A program
 /// that wants a GSL error reported as a status rather than an abort installs a
 /// `gsl_handler_guard` for a scope (not thread-safe: the handler is global, GSL manual
 /// "Error Handling"). CMake component: `capillary::meniscus` (links GSL::gsl).
@@ -17,46 +17,14 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
-#include <gsl/gsl_min.h>
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_roots.h>
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 
 namespace capillary::meniscus {
-
-/// Outcome of a solver call (Eigen ComputationInfo style).
-enum class status {
-  success,         ///< converged within the stated tolerances
-  no_solution,     ///< no (stable) bridge exists: gap beyond rupture, or volume too large
-  no_convergence,  ///< an iteration budget was exhausted or the integrator failed
-  invalid_input,   ///< an input is outside its valid range (message says which)
-};
-
-/// Human-readable status name (`"success"`, `"no_solution"`, ...), as used in the CLI JSON.
-inline const char* to_string(status s) noexcept {
-  switch (s) {
-    case status::success: return "success";
-    case status::no_solution: return "no_solution";
-    case status::no_convergence: return "no_convergence";
-    case status::invalid_input: return "invalid_input";
-  }
-  return "unknown";
-}
-
-/// Map a GSL return code to a status: GSL_SUCCESS -> success; GSL_EMAXITER, GSL_ENOPROG,
-/// GSL_ETOL, GSL_EROUND, GSL_ESING, GSL_EFAILED, GSL_EBADFUNC -> no_convergence;
-/// GSL_EDOM, GSL_EINVAL, GSL_EBADTOL -> invalid_input.
-inline status from_gsl(int code) noexcept {
-  switch (code) {
-    case GSL_SUCCESS: return status::success;
-    case GSL_EDOM:
-    case GSL_EINVAL:
-    case GSL_EBADTOL: return status::invalid_input;
-    default: return status::no_convergence;
-  }
-}
 
 /// Scoped replacement of GSL's process-wide error handler; the destructor restores the
 /// previous handler (whatever it was). Default: `gsl_set_error_handler_off` semantics (GSL
@@ -84,7 +52,6 @@ struct deleter {
   void operator()(gsl_odeiv2_control* p) const noexcept { gsl_odeiv2_control_free(p); }
   void operator()(gsl_odeiv2_evolve* p) const noexcept { gsl_odeiv2_evolve_free(p); }
   void operator()(gsl_root_fsolver* p) const noexcept { gsl_root_fsolver_free(p); }
-  void operator()(gsl_min_fminimizer* p) const noexcept { gsl_min_fminimizer_free(p); }
   void operator()(gsl_integration_workspace* p) const noexcept { gsl_integration_workspace_free(p); }
 };
 template <class T>
@@ -184,43 +151,6 @@ root_result brent_root(gsl_root_fsolver* solver, F& f, double lo, double hi, dou
     }
   }
   if (out.iterations > max_iter) rc = GSL_EMAXITER;
-  out.gsl_status = rc;
-  return out;
-}
-
-/// Brent minimisation of f on (lo, hi) from a point m with f(m) < f(lo), f(m) < f(hi).
-struct min_result {
-  double x = 0, f = 0;
-  int iterations = 0;
-  int gsl_status = GSL_SUCCESS;
-};
-template <class F>
-min_result brent_min(gsl_min_fminimizer* solver, F& f, double m, double fm, double lo, double flo, double hi,
-                     double fhi, double epsabs, double epsrel, int max_iter) {
-  min_result out;
-  out.x = m;
-  out.f = fm;
-  if (!(lo < m && m < hi && fm < flo && fm < fhi)) {  // GSL would call the error handler
-    out.gsl_status = GSL_EINVAL;
-    return out;
-  }
-  gsl_function g = make_function(f);
-  int rc = gsl_min_fminimizer_set_with_values(solver, &g, m, fm, lo, flo, hi, fhi);
-  if (rc != GSL_SUCCESS) {
-    out.gsl_status = rc;
-    return out;
-  }
-  rc = GSL_CONTINUE;
-  for (out.iterations = 1; out.iterations <= max_iter; ++out.iterations) {
-    rc = gsl_min_fminimizer_iterate(solver);
-    if (rc != GSL_SUCCESS) break;
-    rc = gsl_min_test_interval(gsl_min_fminimizer_x_lower(solver), gsl_min_fminimizer_x_upper(solver), epsabs,
-                               epsrel);
-    if (rc == GSL_SUCCESS) break;
-  }
-  if (out.iterations > max_iter) rc = GSL_EMAXITER;
-  out.x = gsl_min_fminimizer_x_minimum(solver);
-  out.f = gsl_min_fminimizer_f_minimum(solver);
   out.gsl_status = rc;
   return out;
 }
