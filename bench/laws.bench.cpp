@@ -12,6 +12,7 @@
 // variant on constant arguments (lambda, gamma, theta) that another does not see.
 // items_per_second = pairs evaluated per second. Run with bench/run.sh; the ratios go to
 // docs/performance.md through bench/report.py. No timing is asserted anywhere.
+#include <capillary/constants.hpp>
 #include "workload.hpp"
 
 #include <capillary/fluid.hpp>
@@ -28,6 +29,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "bench_config.hpp"  // generated: CAPILLARY_BENCH_VARIANT, CAPILLARY_BENCH_FLAGS
@@ -119,7 +121,7 @@ template <class Law>
 [[gnu::noipa, gnu::flatten]] void toroidal_handwritten(const double* r1, const double* r2, const double* gap,
                                          const double* V, double gamma, double theta,
                                          double lambda, double* out) {
-  const double pi = 3.141592653589793238;
+  const double pi = capillary::constants<double>::pi;
   for (std::size_t i = 0; i < cb::n_pairs; ++i) {
     const double R = 2 * r1[i] * r2[i] / (r1[i] + r2[i]);
     const double lR = lambda * R;
@@ -265,6 +267,7 @@ int main(int argc, char** argv) {
 
   capillary::for_each_type(capillary::all_laws{}, [&](auto tag) {
     using Law = decltype(tag);
+    static_assert(capillary::is_capillary_law_for_v<Law, raw<batch_t>>, "see capillary/laws/law_concept.hpp");
     const std::string base = std::string("force/") + Law::name + "/";
     laws += (laws.empty() ? "" : ",") + std::string(Law::name);
     benchmark::RegisterBenchmark((base + "double").c_str(), bm_scalar<Law, raw<double>>);
@@ -277,7 +280,7 @@ int main(int argc, char** argv) {
     check(Law::name + std::string("/float"), forces_scalar<raw<float>>(law), ref, 1e-4);
     check(Law::name + std::string("/units"), forces_scalar<si<double>>(law), ref, 1e-12);
     check(Law::name + std::string("/batch"), forces_batch(law), ref, 1e-12);
-    if (std::string(Law::name) == "toroidal") {
+    if constexpr (std::is_same_v<Law, capillary::laws::toroidal>) {
       const cb::workload& w = cb::the_workload();
       std::vector<double> hw(cb::n_pairs), cv(cb::n_pairs);
       toroidal_handwritten(w.r1, w.r2, w.gap, w.V, cb::gamma, cb::theta, cb::lambda, hw.data());

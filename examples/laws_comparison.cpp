@@ -21,6 +21,7 @@
 //   rupture.csv  one row per (geometry, theta, V*): exact rupture distance and every rupture
 //                criterion of all_rupture_criteria, plus timing
 //   run.csv      totals: number of solves, failures, time per exact solve and per rupture search
+#include <capillary/constants.hpp>
 #include <capillary/laws.hpp>
 #include <capillary/meniscus/solver.hpp>
 #include <capillary/units.hpp>
@@ -53,7 +54,7 @@ using U = capillary::raw<double>;
 using geom_t = capillary::pair_geometry<U>;
 using fluid_t = capillary::fluid<U>;
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double deg = pi / 180;
 
 struct geometry_case {
@@ -76,13 +77,6 @@ struct variant {
   std::function<double(const geom_t&, const fluid_t&, double)> max_gap;  // empty: none
 };
 
-template <class Law, class = void>
-struct has_max_gap : std::false_type {};
-template <class Law>
-struct has_max_gap<Law, std::void_t<decltype(std::declval<const Law&>().max_gap(
-                            std::declval<const geom_t&>(), std::declval<const fluid_t&>(), 1.0))>>
-    : std::true_type {};
-
 template <class Law>
 variant make_variant(std::string column, std::string params, Law law) {
   variant v;
@@ -92,7 +86,7 @@ variant make_variant(std::string column, std::string params, Law law) {
   v.citation = Law::citation;
   v.validity = Law::validity;
   v.force = [law](const geom_t& g, const fluid_t& f, double V) { return law.template force<U>(g, f, V); };
-  if constexpr (has_max_gap<Law>::value)
+  if constexpr (capillary::has_max_gap_v<Law, U>)
     v.max_gap = [law](const geom_t& g, const fluid_t& f, double V) { return law.template max_gap<U>(g, f, V); };
   return v;
 }

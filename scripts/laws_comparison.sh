@@ -45,8 +45,9 @@ fi
 mkdir -p "$out"
 if [[ $plot_only == 0 ]]; then
   cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$build" --target laws_comparison -j2
+  cmake --build "$build" --target laws_comparison capillary_cli -j2
   "$build/examples/laws_comparison" --out "$out" --jobs "$jobs" "${prog_args[@]}"
+  "$build/examples/cli/capillary" laws > "$out/laws.json"  # the registered laws, for the plot script
   echo "$commit" > "$out/commit.txt"
   echo "scripts/laws_comparison.sh${prog_args[*]:+ -- ${prog_args[*]}}" > "$out/command.txt"
   if [[ $bench == 1 ]]; then
@@ -62,5 +63,7 @@ command="scripts/laws_comparison.sh${prog_args[*]:+ -- ${prog_args[*]}}"
 plot_args=()
 # An interrupted run (no run.csv): use only the contact angles whose cases are all computed.
 [[ -f "$out/run.csv" ]] || plot_args+=(--complete-only)
-/usr/bin/python3 "$here/plot_laws_comparison.py" --data "$out" --bench "$bench_json" "${plot_args[@]}" \
+[[ -f "$out/laws.json" ]] || "$build/examples/cli/capillary" laws > "$out/laws.json"
+/usr/bin/python3 "$here/plot_laws_comparison.py" --data "$out" --bench "$bench_json" --laws-json "$out/laws.json" \
+  "${plot_args[@]}" \
   --figures "$src/docs/figures" --page "$src/docs/laws-comparison.md" --command "$command" --commit "$commit"

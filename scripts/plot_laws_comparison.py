@@ -2,12 +2,15 @@
 """Figures and the Markdown page of the laws-vs-exact-meniscus comparison.
 
 Usage:
-  scripts/plot_laws_comparison.py --data DIR --bench BENCH.json [--figures docs/figures]
-                                  [--page docs/laws-comparison.md] [--command CMD] [--commit SHA]
+  scripts/plot_laws_comparison.py --data DIR --bench BENCH.json --laws-json LAWS.json
+                                  [--figures docs/figures] [--page docs/laws-comparison.md]
+                                  [--command CMD] [--commit SHA]
 
 DIR holds the CSV files written by examples/laws_comparison (laws.csv, grid.csv, rupture.csv,
 run.csv); BENCH.json is a capillary_bench JSON run (bench/run.sh) with force/<law>/double and
-force/<law>/batch. Writes docs/figures/laws-*.png and the page. Needs Debian's numpy and
+force/<law>/batch; LAWS.json is the output of `capillary laws`, the list of registered laws:
+their order and names come from it, and a registered law without a column in laws.csv is an
+error (it would otherwise drop out of the comparison silently). Writes docs/figures/laws-*.png and the page. Needs Debian's numpy and
 matplotlib (/usr/bin/python3). scripts/laws_comparison.sh runs the whole chain.
 """
 
@@ -28,32 +31,39 @@ from matplotlib.colors import SymLogNorm  # noqa: E402
 
 GEOMETRIES = [("spheres_1", "spheres, r2/r1 = 1"), ("spheres_1.25", "spheres, r2/r1 = 1.25"),
               ("plate", "sphere-plate")]
-# Laws in the main comparison (CSV column, label). toroidal_printed / *_lambda0.1_printed differ
-# from their harmonic twins only at the plate: see the wall-reading section.
-MAIN = [
-    ("toroidal", "toroidal (λ=0)"),
-    ("toroidal_lambda0.1", "toroidal λ=0.1 (paper model)"),
-    ("lambert", "lambert"),
-    ("rabinovich", "rabinovich"),
-    ("willett_numeric", "willett_numeric"),
-    ("willett_analytic", "willett_analytic"),
-    ("weigert", "weigert"),
-    ("soulie", "soulie"),
-    ("mikami", "mikami (ln, as printed)"),
-    ("mikami_log10", "mikami (log10 reading)"),
-]
-BENCH_NAME = {"toroidal_lambda0.1": "toroidal", "mikami_log10": "mikami", "toroidal_printed": "toroidal",
-              "toroidal_lambda0.1_printed": "toroidal"}
-COLORS = {
-    "toroidal": "tab:blue", "toroidal_lambda0.1": "tab:cyan", "lambert": "navy", "rabinovich": "tab:orange",
-    "willett_numeric": "tab:green", "willett_analytic": "olive", "weigert": "tab:red", "soulie": "tab:purple",
-    "mikami": "tab:brown", "mikami_log10": "tab:pink", "toroidal_printed": "tab:gray", "exact_table": "black",
+# Short plot labels of the parameter variants examples/laws_comparison.cpp compares (CSV
+# column -> label); every other column is labelled by its name. The laws themselves come from
+# `capillary laws` (--laws-json). *_printed columns differ from their harmonic twins only at the
+# plate: see the wall-reading section.
+VARIANT_LABELS = {
+    "toroidal": "toroidal (λ=0)",
+    "toroidal_lambda0.1": "toroidal λ=0.1 (paper model)",
+    "mikami": "mikami (ln, as printed)",
+    "mikami_log10": "mikami (log10 reading)",
 }
-MARKERS = {
-    "toroidal": "o", "toroidal_lambda0.1": "o", "lambert": "x", "rabinovich": "s", "willett_numeric": "^",
-    "willett_analytic": "v", "weigert": "D", "soulie": "P", "mikami": "*", "mikami_log10": "*",
-    "exact_table": "h",
-}
+BENCH_NAME = {}  # CSV column -> law name (force/<law>/... in the benchmark), from laws.csv
+COLORS = {}  # CSV column -> colour, assigned in law order (set_styles)
+MARKERS = {}
+_MARKER_CYCLE = ["o", "x", "s", "^", "v", "D", "P", "*", "h", "<", ">", "p", "X", "d"]
+
+
+def registered_laws(path):
+    """Names of the laws of `capillary laws` (JSON), in registration order."""
+    with open(path) as f:
+        return [law["name"] for law in json.load(f)["laws"]]
+
+
+def set_styles(laws_csv, registered):
+    """Colour and marker per column: one tab20 pair per registered law (dark for its first
+    column, light for a parameter variant), one marker per law."""
+    cmap = plt.get_cmap("tab20")
+    for i, name in enumerate(registered):
+        cols = [r["column"] for r in laws_csv if r["law"] == name]
+        for k, col in enumerate(cols):
+            COLORS[col] = cmap((2 * i + min(k, 1)) % 20)
+            MARKERS[col] = _MARKER_CYCLE[i % len(_MARKER_CYCLE)]
+    for r in laws_csv:
+        BENCH_NAME[r["column"]] = r["law"]
 
 
 def read_csv(path):
@@ -276,6 +286,7 @@ def main():
     ap.add_argument("--data", required=True, nargs="+",
                     help="output dir(s) of laws_comparison; several are merged (first occurrence of a case wins)")
     ap.add_argument("--bench", required=True)
+    ap.add_argument("--laws-json", required=True, help="output of `capillary laws` (the registered laws)")
     ap.add_argument("--figures", default="docs/figures")
     ap.add_argument("--page", default="docs/laws-comparison.md")
     ap.add_argument("--command", default="scripts/laws_comparison.sh")
@@ -290,6 +301,14 @@ def main():
     figs.mkdir(parents=True, exist_ok=True)
     page = pathlib.Path(args.page)
     laws = read_csv(dirs[0] / "laws.csv")
+    registered = registered_laws(args.laws_json)
+    missing = [n for n in registered if n not in {r["law"] for r in laws}]
+    if missing:
+        raise SystemExit(f"plot_laws_comparison: registered law(s) {missing} have no column in "
+                         f"{dirs[0] / 'laws.csv'}: rerun examples/laws_comparison")
+    rank = {n: i for i, n in enumerate(registered)}
+    laws = sorted((r for r in laws if r["law"] in rank), key=lambda r: rank[r["law"]])  # stable within a law
+    set_styles(laws, registered)
     columns = [r["column"] for r in laws]
     law_info = {r["column"]: r for r in laws}
     grid_rows, rup, seen_g, seen_r, runs = [], [], set(), set(), []
@@ -320,8 +339,7 @@ def main():
     crits = [k for k in rup[0].keys() if k not in ("geometry", "wall", "ratio", "theta_deg", "vstar", "volume",
                                                    "status", "message", "rupture_exact", "ms", "integrations")]
 
-    main_labels = [(c, lab) for c, lab in MAIN if c in columns]
-    main_labels += [(c, c) for c in columns if c not in dict(MAIN) and not c.endswith("_printed")]
+    main_labels = [(c, VARIANT_LABELS.get(c, c)) for c in columns if not c.endswith("_printed")]
     errors = {c: g.err(c) for c in columns}
     summary = {c: stats(errors[c]) for c in columns}
     by_geo = {(c, geo): stats(errors[c], g.geometry == geo) for c in columns for geo, _ in GEOMETRIES}

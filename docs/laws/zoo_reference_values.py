@@ -2,9 +2,18 @@
 # Reference values of the law-zoo tests (tests/laws/{rabinovich,lambert,weigert,soulie,mikami}.test.cpp).
 # Each formula is written fresh from the published equation (see docs/laws/<law>.md), in its
 # PRINTED form where the kernel uses a rearranged one, and evaluated with mpmath at 30 digits.
-# Run: /usr/bin/python3 docs/laws/zoo_reference_values.py
+# Run: /usr/bin/python3 docs/laws/zoo_reference_values.py [CAPILLARY_BINARY]
+# The law list comes from `capillary laws` (JSON; the binary is build/examples/cli/capillary
+# unless given): every registered law and rupture criterion with a formula here is evaluated,
+# the registered ones without (their references are in their own tests) are listed, and a
+# formula here for a name that is not registered is an error.
 # Independent evaluations of the published formulas (written fresh from the equations, not from
 # the C++ kernels). mpmath at 30 digits so the reference itself is exact to double precision.
+import json
+import pathlib
+import subprocess
+import sys
+
 from mpmath import mp, mpf, sqrt, sin, cos, asin, log, exp, pi
 mp.dps = 30
 deg = pi/180
@@ -61,30 +70,50 @@ def toroidal_nested(R, h, V, g, th):
     return 2*pi*R*g*cos(th)/(1 + 1/(sqrt(1 + 2*V/(pi*R*h**2)) - 1))
 
 m = mpf
+# (law or criterion name as registered, case name) -> value
 cases = {
- 'rab1': rabinovich(m('1e-3'), m('0.2e-3'), m('1e-10'), m('0.072'), 0*deg),
- 'rab2': rabinovich(harm(m('1e-3'), m('1.25e-3')), m('0.3e-3'), m('5e-11'), m('0.072'), 20*deg),
- 'rab3': rabinovich(harm(m('1.1e-3'), m('1e-3')), m('0.01e-3'), m('2e-11'), m('0.05'), 40*deg),
- 'rab_wall': rabinovich(2*m('1e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
- 'wei1': weigert(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 0*deg),
- 'wei2': weigert(harm(m('1e-3'), m('1.25e-3')), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
- 'wei3': weigert(m('1e-3'), m('0'), m('1e-12'), m('0.05'), 40*deg),
- 'wei_wall': weigert(2*m('1e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
- 'sou1': soulie(m('1e-3'), m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 0*deg),
- 'sou2': soulie(m('1e-3'), m('2e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
- 'sou3': soulie(m('0.5e-3'), m('2e-3'), m('0'), m('1e-12'), m('0.05'), 40*deg),
- 'sou_wall': soulie(2*m('1e-3'), 2*m('1e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
- 'mik1': mikami(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 0*deg),
- 'mik2': mikami(harm(m('1e-3'), m('1.25e-3')), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
- 'mik3': mikami(m('1e-3'), m('0'), m('1e-12'), m('0.05'), 40*deg),
- 'mik_wall': mikami(2*m('1e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
- 'mik10_1': mikami_log10(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 20*deg),
- 'mik10_2': mikami_log10(m('1e-3'), m('0'), m('1e-13'), m('0.072'), 50*deg),
- 'mik_c2': mikami(m('1e-3'), m('0'), m('1e-13'), m('0.072'), 50*deg),
- 'mikr1': mikami_rupture(m('1e-3'), m('1e-12'), 0*deg),
- 'mikr2': mikami_rupture(harm(m('1e-3'), m('1.25e-3')), m('5e-11'), 20*deg),
- 'mikr_wall': mikami_rupture(2*m('1e-3'), m('5e-11'), 20*deg),
- 'lam1': lambert(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 20*deg),
- 'tor_l0': toroidal_nested(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 20*deg),
+ ('rabinovich', 'rab1'): rabinovich(m('1e-3'), m('0.2e-3'), m('1e-10'), m('0.072'), 0*deg),
+ ('rabinovich', 'rab2'): rabinovich(harm(m('1e-3'), m('1.25e-3')), m('0.3e-3'), m('5e-11'), m('0.072'), 20*deg),
+ ('rabinovich', 'rab3'): rabinovich(harm(m('1.1e-3'), m('1e-3')), m('0.01e-3'), m('2e-11'), m('0.05'), 40*deg),
+ ('rabinovich', 'rab_wall'): rabinovich(2*m('1e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
+ ('weigert', 'wei1'): weigert(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 0*deg),
+ ('weigert', 'wei2'): weigert(harm(m('1e-3'), m('1.25e-3')), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
+ ('weigert', 'wei3'): weigert(m('1e-3'), m('0'), m('1e-12'), m('0.05'), 40*deg),
+ ('weigert', 'wei_wall'): weigert(2*m('1e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
+ ('soulie', 'sou1'): soulie(m('1e-3'), m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 0*deg),
+ ('soulie', 'sou2'): soulie(m('1e-3'), m('2e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
+ ('soulie', 'sou3'): soulie(m('0.5e-3'), m('2e-3'), m('0'), m('1e-12'), m('0.05'), 40*deg),
+ ('soulie', 'sou_wall'): soulie(2*m('1e-3'), 2*m('1e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
+ ('mikami', 'mik1'): mikami(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 0*deg),
+ ('mikami', 'mik2'): mikami(harm(m('1e-3'), m('1.25e-3')), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
+ ('mikami', 'mik3'): mikami(m('1e-3'), m('0'), m('1e-12'), m('0.05'), 40*deg),
+ ('mikami', 'mik_wall'): mikami(2*m('1e-3'), m('0.1e-3'), m('5e-11'), m('0.072'), 20*deg),
+ ('mikami', 'mik10_1'): mikami_log10(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 20*deg),
+ ('mikami', 'mik10_2'): mikami_log10(m('1e-3'), m('0'), m('1e-13'), m('0.072'), 50*deg),
+ ('mikami', 'mik_c2'): mikami(m('1e-3'), m('0'), m('1e-13'), m('0.072'), 50*deg),
+ ('mikami', 'mikr1'): mikami_rupture(m('1e-3'), m('1e-12'), 0*deg),
+ ('mikami', 'mikr2'): mikami_rupture(harm(m('1e-3'), m('1.25e-3')), m('5e-11'), 20*deg),
+ ('mikami', 'mikr_wall'): mikami_rupture(2*m('1e-3'), m('5e-11'), 20*deg),
+ ('lambert', 'lam1'): lambert(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 20*deg),
+ ('toroidal', 'tor_l0'): toroidal_nested(m('1e-3'), m('0.05e-3'), m('1e-11'), m('0.072'), 20*deg),
 }
-for k, v in cases.items(): print(k, mp.nstr(v, 17))
+
+
+def registered(binary):
+    out = subprocess.run([str(binary), "laws"], check=True, capture_output=True, text=True).stdout
+    j = json.loads(out)
+    return [law["name"] for law in j["laws"]], [c["name"] for c in j["rupture_criteria"]]
+
+
+binary = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else
+                      pathlib.Path(__file__).resolve().parents[2] / "build/examples/cli/capillary")
+laws, criteria = registered(binary)
+names = set(laws) | set(criteria)
+stale = sorted({law for law, _ in cases} - names)
+if stale:
+    sys.exit(f"zoo_reference_values.py: formulas for names that `capillary laws` does not list: {stale}")
+for name in laws + [c for c in criteria if c not in laws]:
+    for (law, k), v in cases.items():
+        if law == name:
+            print(k, mp.nstr(v, 17))
+print("# registered, no formula here:", ", ".join(n for n in laws + criteria if n not in {law for law, _ in cases}))

@@ -84,14 +84,6 @@ struct options {
   std::deque<override_slot> overrides;
 };
 
-constexpr bool same_name(const char* a, const char* b) {
-  while (*a && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
-
 /// Calls f(law, rupture) with the law called `name` and its default rupture criterion.
 template <class F>
 void with_law(const std::string& name, F&& f) {
@@ -102,10 +94,7 @@ void with_law(const std::string& name, F&& f) {
     valid += (valid.empty() ? "" : ", ") + std::string(L::name);
     if (name != L::name) return;
     found = true;
-    capillary::for_each_type(capillary::all_rupture_criteria{}, [&](auto crit) {
-      using C = decltype(crit);
-      if constexpr (same_name(L::default_rupture, C::name)) f(law, crit);
-    });
+    f(law, typename L::default_rupture{});
   });
   if (!found) cli::fail("invalid law = '" + name + "': valid values are " + valid);
 }
@@ -172,7 +161,7 @@ template <class L>
 L configured_law(const options& o) {
   L law{};
   if (o.lambda_opt && o.lambda_opt->count()) {
-    if constexpr (cli::detail::has_lambda<L>::value) {
+    if constexpr (capillary::has_lambda_v<L>) {
       capillary::check::non_negative("lambda", o.lambda);
       law.lambda = o.lambda;
     } else {
@@ -180,7 +169,7 @@ L configured_law(const options& o) {
     }
   }
   if (!o.wall_reading.empty()) {
-    if constexpr (cli::detail::has_wall_reading<L>::value) law.wall = cli::wall_reading_from(o.wall_reading);
+    if constexpr (capillary::has_wall_reading_v<L>) law.wall = cli::wall_reading_from(o.wall_reading);
     else cli::warn(std::string("law '") + L::name + "' has no wall reading; --wall-reading ignored");
   }
   return law;

@@ -4,10 +4,11 @@
 ///        compile-time lists `capillary::all_laws` and `capillary::all_rupture_criteria`.
 ///
 /// A law added to `all_laws` shows up in `capillary force --law` and `capillary laws` with
-/// no edit here. Law parameters are found by detection: a law with a member `lambda`
-/// (Eq. 4 minimum-gap coefficient) takes `--lambda`, a law with a member
-/// `wall` of type `capillary::laws::wall_reading` takes `--wall-reading`; the parameters used
-/// are reported (configured_law::parameters). Evaluation is in `capillary::raw<double>` (SI).
+/// no edit here. Law parameters are the optional members of the law contract
+/// (capillary/laws/law_concept.hpp): a law with `lambda` (Eq. 4 minimum-gap coefficient)
+/// takes `--lambda`, a law with a `wall` of type `capillary::laws::wall_reading` takes
+/// `--wall-reading`; the parameters used are reported (configured_law::parameters).
+/// Evaluation is in `capillary::raw<double>` (SI).
 #pragma once
 
 #include "command.hpp"
@@ -21,7 +22,6 @@
 #include <functional>
 #include <optional>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -69,34 +69,12 @@ inline capillary::laws::wall_reading wall_reading_from(const std::string& s) {
 
 namespace detail {
 
-template <class L, class = void>
-struct has_lambda : std::false_type {};
-template <class L>
-struct has_lambda<L, std::void_t<decltype(std::declval<L&>().lambda = 0.1)>> : std::true_type {};
-
-template <class L, class = void>
-struct has_wall_reading : std::false_type {};
-template <class L>
-struct has_wall_reading<L, std::void_t<decltype(std::declval<L&>().wall = capillary::laws::wall_reading::harmonic)>>
-    : std::true_type {};
-
-template <class L, class = void>
-struct has_citation_key : std::false_type {};
-template <class L>
-struct has_citation_key<L, std::void_t<decltype(std::string(L::citation_key))>> : std::true_type {};
-
-template <class L>
-std::string citation_key_of() {
-  if constexpr (has_citation_key<L>::value) return L::citation_key;
-  else return {};
-}
-
 /// The parameters of a law object that the CLI knows how to name.
 template <class L>
 json parameters_of(const L& law) {
   json p = json::object();
-  if constexpr (has_lambda<L>::value) p["lambda"] = double(law.lambda);
-  if constexpr (has_wall_reading<L>::value) p["wall"] = to_string(law.wall);
+  if constexpr (capillary::has_lambda_v<L>) p["lambda"] = double(law.lambda);
+  if constexpr (capillary::has_wall_reading_v<L>) p["wall"] = to_string(law.wall);
   return p;
 }
 
@@ -104,7 +82,7 @@ template <class L>
 configured_law configure(const law_options& o) {
   L law{};
   if (o.lambda) {
-    if constexpr (has_lambda<L>::value) {
+    if constexpr (capillary::has_lambda_v<L>) {
       capillary::check::non_negative("lambda", *o.lambda);
       law.lambda = *o.lambda;
     } else {
@@ -112,7 +90,7 @@ configured_law configure(const law_options& o) {
     }
   }
   if (o.wall) {
-    if constexpr (has_wall_reading<L>::value) law.wall = *o.wall;
+    if constexpr (capillary::has_wall_reading_v<L>) law.wall = *o.wall;
     else warn(std::string("law '") + L::name + "' has no wall reading; --wall-reading ignored");
   }
   configured_law c;
@@ -132,12 +110,13 @@ inline const std::vector<law_entry>& law_table() {
     std::vector<law_entry> t;
     capillary::for_each_type(capillary::all_laws{}, [&t](auto law) {
       using L = decltype(law);
+      static_assert(capillary::is_capillary_law_v<L>, "see capillary/laws/law_concept.hpp");
       law_entry e;
       e.name = L::name;
-      e.citation_key = detail::citation_key_of<L>();
+      e.citation_key = L::citation_key;
       e.citation = L::citation;
       e.validity = L::validity;
-      e.default_rupture = L::default_rupture;
+      e.default_rupture = L::default_rupture::name;
       e.default_parameters = detail::parameters_of(L{});
       e.configure = &detail::configure<L>;
       t.push_back(std::move(e));
@@ -153,9 +132,10 @@ inline const std::vector<rupture_entry>& rupture_table() {
     std::vector<rupture_entry> t;
     capillary::for_each_type(capillary::all_rupture_criteria{}, [&t](auto crit) {
       using C = decltype(crit);
+      static_assert(capillary::is_rupture_criterion_v<C>, "see capillary/laws/law_concept.hpp");
       rupture_entry e;
       e.name = C::name;
-      e.citation_key = detail::citation_key_of<C>();
+      e.citation_key = C::citation_key;
       e.citation = C::citation;
       e.distance = [crit](const geometry& g, const fluid& f, double V) -> double {
         return crit.template distance<policy>(g, f, V);

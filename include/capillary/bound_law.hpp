@@ -4,7 +4,7 @@
 ///        same liquid (a DEM step): whatever the law can compute from the fluid alone is
 ///        computed once, at binding.
 ///
-/// A law opts in by declaring
+/// A law opts in (capillary::has_fluid_factor_v, laws/law_concept.hpp) by declaring
 ///     template <class U> U::surface_tension fluid_factor(const fluid<U>&) const;
 ///     template <class U> U::force force_given(const pair_geometry<U>&, const U::surface_tension&,
 ///                                             const U::volume&) const;
@@ -19,25 +19,9 @@
 #include <capillary/fluid.hpp>
 #include <capillary/geometry.hpp>
 #include <capillary/units.hpp>
-
-#include <type_traits>
-#include <utility>
+#include <capillary/laws/law_concept.hpp>  // has_fluid_factor_v
 
 namespace capillary {
-
-namespace detail {
-template <class Law, class U, class = void>
-struct has_fluid_factor : std::false_type {};
-template <class Law, class U>
-struct has_fluid_factor<Law, U, std::void_t<decltype(std::declval<const Law&>().force_given(
-                                    std::declval<const pair_geometry<U>&>(),
-                                    std::declval<const Law&>().fluid_factor(std::declval<const fluid<U>&>()),
-                                    std::declval<const typename U::volume&>()))>> : std::true_type {};
-}  // namespace detail
-
-/// Whether Law declares fluid_factor() / force_given() for policy U.
-template <class Law, class U>
-inline constexpr bool has_fluid_factor_v = detail::has_fluid_factor<Law, U>::value;
 
 /// Law bound to a fluid in policy U (trivially copyable if Law is).
 template <class Law, class U>

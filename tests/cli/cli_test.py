@@ -15,6 +15,7 @@ stdout and exactly one line on stderr.
 import json
 import math
 import os
+import pathlib
 import re
 import subprocess
 import sys
@@ -339,6 +340,33 @@ def laws_listing():
             check(k in l, f"{l.get('name')}: no {k}")
     rc, out, err = run("laws", "--text")
     check(rc == 0 and "toroidal" in out and "lian" in out, out)
+
+
+@case
+def laws_documented():
+    # Every law that `capillary laws` lists has its page docs/laws/NAME.md, a row "| `NAME` |" in
+    # the README's law table, and every key of its citation_key ("; "-separated, each starting
+    # with a bibliography key) an anchor <a id="KEY"> in docs/bibliography.md; so has every
+    # rupture criterion's citation_key. docs/adding-a-law.md lists these touches.
+    root = pathlib.Path(__file__).resolve().parents[2]
+    readme = (root / "README.md").read_text(encoding="utf-8")
+    bib = (root / "docs" / "bibliography.md").read_text(encoding="utf-8")
+    anchors = set(re.findall(r'<a id="([^"]+)"></a>', bib))
+    j = run_json("laws")
+    check(len(j["laws"]) >= 1 and len(j["rupture_criteria"]) >= 1, j)
+    missing = []
+    for law in j["laws"]:
+        name = law["name"]
+        if not (root / "docs" / "laws" / f"{name}.md").is_file():
+            missing.append(f"{name}: no docs/laws/{name}.md")
+        if f"| `{name}` |" not in readme:
+            missing.append(f"{name}: no row | `{name}` | in README.md")
+    for entry in j["laws"] + j["rupture_criteria"]:
+        for part in entry["citation_key"].split(";"):
+            key = part.split()[0] if part.split() else ""
+            if key not in anchors:
+                missing.append(f"{entry['name']}: citation key {key!r} has no <a id=\"{key}\"> in docs/bibliography.md")
+    check(not missing, "; ".join(missing))
 
 
 @case

@@ -7,9 +7,10 @@
 // to which its published formula holds, as a member
 //   template <class U> typename U::length max_gap(const pair_geometry<U>&, const fluid<U>&,
 //                                                 const typename U::volume&) const noexcept;
-// then [0, min(2 x Lian, max_gap)]. Only laws whose published construction is known to break
+// (capillary::has_max_gap_v, laws/law_concept.hpp) then [0, min(2 x Lian, max_gap)]. Only laws whose published construction is known to break
 // down before 2 x Lian declare it (laws::weigert: its toroidal pressure term turns the force
 // negative beyond ~1.1-1.9 Lian distances); the test is unchanged for every other law.
+#include <capillary/constants.hpp>
 #include <capillary/laws.hpp>
 
 #include "support/approx.hpp"
@@ -25,7 +26,7 @@ using capillary::pair_geometry;
 using capillary::raw;
 
 namespace {
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double deg = pi / 180;
 
 // Sample grid inside the common validity domain of the laws:
@@ -42,20 +43,11 @@ std::vector<sample> samples() {
 }
 double lian(double V, double theta) { return (1 + 0.5 * theta) * std::cbrt(V); }
 
-// Detects the optional max_gap member (see the header comment).
-template <class Law, class = void>
-struct has_max_gap : std::false_type {};
-template <class Law>
-struct has_max_gap<Law, std::void_t<decltype(std::declval<const Law&>().max_gap(
-                            std::declval<const pair_geometry<raw<double>>&>(),
-                            std::declval<const fluid<raw<double>>&>(), std::declval<const double&>()))>>
-    : std::true_type {};
-
 // Largest gap tested: 2 Lian rupture distances, or the law's own max_gap if smaller.
 template <class Law>
 double gap_limit(const Law& law, const pair_geometry<raw<double>>& g, const fluid<raw<double>>& f, double V) {
   const double two_lian = 2 * lian(V, f.contact_angle);
-  if constexpr (has_max_gap<Law>::value) {
+  if constexpr (capillary::has_max_gap_v<Law>) {  // optional member, laws/law_concept.hpp
     return std::min(two_lian, law.max_gap(g, f, V));
   } else {
     (void)law;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using capillary::fluid;
 using capillary::pair_geometry;
@@ -59,7 +60,7 @@ TEST_CASE("mikami: rupture distance reference values", "[laws][mikami][rupture]"
   // Close to Lian's (1 + theta/2) V^(1/3) = 1e-4 m at V* = 1e-3, theta = 0: within 6 %.
   CHECK_THAT(d(1e-3, 1e-3, 1e-12, 0.0, false), test::within_rel(1e-4, 0.06));
   // Registered, and the law names it as its default.
-  CHECK(std::strcmp(mikami::default_rupture, mikami_rupture::name) == 0);
+  STATIC_REQUIRE(std::is_same_v<mikami::default_rupture, mikami_rupture>);
   int found = 0;
   capillary::for_each_type(capillary::all_rupture_criteria{}, [&found](auto c) {
     if (std::strcmp(decltype(c)::name, "mikami") == 0) ++found;

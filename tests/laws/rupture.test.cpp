@@ -1,5 +1,6 @@
 // Rupture criteria: Lian et al. 1993 (paper Eq. 7) and Willett et al. 2000 (Eq. 15), each a
 // separate selectable piece listed in capillary::all_rupture_criteria.
+#include <capillary/constants.hpp>
 #include <capillary/laws.hpp>
 #include <capillary/simd/eigen.hpp>
 #include <capillary/units/boost_units.hpp>
@@ -18,7 +19,7 @@ using capillary::laws::lian_rupture;
 using capillary::laws::willett_rupture;
 
 namespace {
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double deg = pi / 180;
 
 template <class C>
@@ -83,10 +84,12 @@ TEST_CASE("rupture: every criterion is finite, > 0, increasing in V and theta", 
       }
   });
   CHECK(names.size() == capillary::all_rupture_criteria::size);  // names are unique
-  // Every law's default_rupture names a listed criterion.
+  // Every law's default_rupture is a listed criterion (also a static_assert in laws.hpp).
   capillary::for_each_type(capillary::all_laws{}, [&](auto law) {
+    using C = typename decltype(law)::default_rupture;
     CAPTURE(decltype(law)::name);
-    CHECK(names.count(decltype(law)::default_rupture) == 1);
+    STATIC_REQUIRE(capillary::is_rupture_criterion_v<C>);
+    CHECK(names.count(C::name) == 1);
   });
 }
 

@@ -4,6 +4,7 @@
 // Most checks are static_assert: this file failing to compile IS the test failure. They are
 // written over capillary::all_laws / all_rupture_criteria (TEMPLATE_LIST_TEST_CASE), so a law
 // added to laws.hpp is covered without editing this file.
+#include <capillary/constants.hpp>
 #include <capillary/capillary.hpp>
 #include <capillary/simd/eigen.hpp>
 #include <capillary/units/boost_units.hpp>
@@ -117,35 +118,69 @@ static_assert(!eq13_accepts<S::acceleration>::value);
 static_assert(!eq13_accepts<S::length>::value);
 
 // ---- result type of every law and rupture criterion, for every policy ----------------
-template <class Law, class U>
-using force_result_t = decltype(std::declval<const Law&>().force(std::declval<const pair_geometry<U>&>(),
-                                                                 std::declval<const fluid<U>&>(),
-                                                                 std::declval<const typename U::volume&>()));
-template <class Crit, class U>
-using distance_result_t = decltype(std::declval<const Crit&>().distance(std::declval<const pair_geometry<U>&>(),
-                                                                        std::declval<const fluid<U>&>(),
-                                                                        std::declval<const typename U::volume&>()));
-
+// The law contract (capillary/laws/law_concept.hpp) in every policy: force() returns exactly
+// U::force (for the batch: the batch, not an Eigen expression) and is noexcept; the law is
+// default constructible and trivially copyable; its default_rupture is a rupture criterion.
 template <class Law>
 constexpr bool law_result_types_v() {
-  static_assert(std::is_same_v<force_result_t<Law, raw<double>>, raw<double>::force>, "raw<double>: force must be double");
-  static_assert(std::is_same_v<force_result_t<Law, raw<float>>, raw<float>::force>, "raw<float>: force must be float");
-  static_assert(std::is_same_v<force_result_t<Law, S>, S::force>, "si<double>: force must be si::force");
-  static_assert(std::is_same_v<force_result_t<Law, B>, B::force>, "raw<batch<8>>: force must be the batch, not an Eigen expression");
-  static_assert(std::is_default_constructible_v<Law> && std::is_trivially_copyable_v<Law>);
-  static_assert(noexcept(std::declval<const Law&>().force(std::declval<const pair_geometry<S>&>(),
-                                                          std::declval<const fluid<S>&>(),
-                                                          std::declval<const S::volume&>())));
+  using capillary::is_capillary_law_for_v;
+  static_assert(is_capillary_law_for_v<Law, raw<double>>, "raw<double>: force must be double");
+  static_assert(is_capillary_law_for_v<Law, raw<float>>, "raw<float>: force must be float");
+  static_assert(is_capillary_law_for_v<Law, S>, "si<double>: force must be si::force");
+  static_assert(is_capillary_law_for_v<Law, B>, "raw<batch<8>>: force must be the batch, not an Eigen expression");
   return true;
 }
 template <class Crit>
 constexpr bool rupture_result_types_v() {
-  static_assert(std::is_same_v<distance_result_t<Crit, raw<double>>, raw<double>::length>);
-  static_assert(std::is_same_v<distance_result_t<Crit, raw<float>>, raw<float>::length>);
-  static_assert(std::is_same_v<distance_result_t<Crit, S>, S::length>);
-  static_assert(std::is_same_v<distance_result_t<Crit, B>, B::length>);
+  using capillary::is_rupture_criterion_for_v;
+  static_assert(is_rupture_criterion_for_v<Crit, raw<double>>);
+  static_assert(is_rupture_criterion_for_v<Crit, raw<float>>);
+  static_assert(is_rupture_criterion_for_v<Crit, S>);
+  static_assert(is_rupture_criterion_for_v<Crit, B>);
   return true;
 }
+
+// The contract rejects what it should: a type without the reference text, a force() in the
+// wrong type or not noexcept, a law whose default_rupture is not a criterion.
+namespace contract_probe {
+struct no_text {
+  template <class U>
+  typename U::force force(const pair_geometry<U>&, const fluid<U>&, const typename U::volume&) const noexcept {
+    return {};
+  }
+};
+struct texts {
+  static constexpr const char* name = "probe";
+  static constexpr const char* citation_key = "Paper";
+  static constexpr const char* citation = "none";
+  static constexpr const char* validity = "none";
+  using default_rupture = capillary::laws::lian_rupture;
+};
+struct good : texts, no_text {};
+struct throwing : texts {
+  template <class U>
+  typename U::force force(const pair_geometry<U>&, const fluid<U>&, const typename U::volume&) const {
+    return {};
+  }
+};
+struct wrong_type : texts {
+  template <class U>
+  float force(const pair_geometry<U>&, const fluid<U>&, const typename U::volume&) const noexcept { return 0; }
+};
+struct bad_default : good {
+  using default_rupture = good;  // a law, not a criterion
+};
+static_assert(capillary::is_capillary_law_v<good>);
+static_assert(!capillary::is_capillary_law_v<no_text>);
+static_assert(!capillary::is_capillary_law_v<throwing>);
+static_assert(!capillary::is_capillary_law_v<wrong_type>);
+static_assert(!capillary::is_capillary_law_v<bad_default>);
+static_assert(!capillary::is_rupture_criterion_v<good>);
+static_assert(capillary::is_rupture_criterion_v<capillary::laws::lian_rupture>);
+static_assert(capillary::has_lambda_v<capillary::laws::toroidal> && !capillary::has_lambda_v<good>);
+static_assert(capillary::has_wall_reading_v<capillary::laws::toroidal> && !capillary::has_wall_reading_v<good>);
+static_assert(capillary::has_max_gap_v<capillary::laws::weigert> && !capillary::has_max_gap_v<good>);
+}  // namespace contract_probe
 
 // Namespace-scope check over the whole list (fires at compile time even if no test runs).
 template <class... Ls>
@@ -267,7 +302,7 @@ TEMPLATE_LIST_TEST_CASE("static: every law agrees across raw<double>, si<double>
                     S::volume::from_value(in.V[k]));
       const float Ff = law.force(pair_geometry<raw<float>>{float(in.r1[k]), float(in.r2[k]), float(in.h[k]), wall},
                                  fluid<raw<float>>{float(in.gamma[k]), float(in.theta[k])}, float(in.V[k]));
-      const double F0 = 2 * 3.141592653589793 * in.r1[k] * in.gamma[k] * std::cos(in.theta[k]);
+      const double F0 = 2 * capillary::constants<double>::pi * in.r1[k] * in.gamma[k] * std::cos(in.theta[k]);
       CAPTURE(TestType::name, wall, k);
       CHECK_THAT(Fs.value(), test::within_rel(Fd, 1e-12, 1e-300));
       CHECK_THAT(double(Ff), test::within_rel(Fd, 1e-4, 1e-4 * F0));

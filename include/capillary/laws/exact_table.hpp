@@ -64,7 +64,7 @@ namespace exact_table_detail {
 
 namespace data = exact_table_data;
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+constexpr double pi = constants<double>::pi;
 constexpr double inv_ln10 = 0.434294481903251827651128918916605082;
 constexpr int n_geometries = data::n_ratio + 1;
 constexpr double x_step = (data::log10_vstar_max - data::log10_vstar_min) / (data::n_vstar - 1);
@@ -262,6 +262,8 @@ CAPILLARY_FN T per_lane(F&& f, const T& first, const A&... rest) noexcept {
 
 }  // namespace exact_table_detail
 
+struct exact_rupture;
+
 /// The exact pendular bridge force, interpolated in checked-in tables (header comment above).
 struct exact_table {
   static constexpr const char* name = "exact_table";
@@ -271,7 +273,7 @@ struct exact_table {
       "tabulated by examples/exact_table_generate.cpp in laws/exact_table_data.hpp";
   static constexpr const char* validity =
       "V*, theta, r_small/r_large inside exact_table::range (clamped outside); any gap; equal contact angles";
-  static constexpr const char* default_rupture = "exact";
+  using default_rupture = exact_rupture;  // below
 
   /// The table's range (outside it the inputs are clamped to its edge).
   struct range_t {

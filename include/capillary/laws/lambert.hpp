@@ -31,7 +31,7 @@ struct lambert : toroidal {
       "P. Lambert, A. Chau, A. Delchambre, S. Regnier, Langmuir 24 (2008) 3157, Eq. 65 "
       "(= Rabinovich et al. 2005 without the contact-line term = paper Eq. 3 with lambda = 0)";
   static constexpr const char* validity = "pendular bridges, V/R^3 <= ~0.1, 0 <= theta < 90 deg";
-  static constexpr const char* default_rupture = "lian";
+  using default_rupture = lian_rupture;
 
   constexpr lambert() noexcept : toroidal{0.0, wall_reading::harmonic} {}
 };

@@ -41,6 +41,7 @@
 #include <capillary/geometry.hpp>
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
+#include <capillary/laws/mikami_rupture.hpp>
 
 namespace capillary::laws {
 
@@ -59,7 +60,7 @@ struct mikami {
       "(F/(pi R gamma) = exp(A h/R + B) + C, A, B, C in ln(V/R^3) and theta)";
   static constexpr const char* validity =
       "pendular bridges between equal spheres, V/R^3 in ~[1e-4, 0.1], 0 <= theta <= 50 deg";
-  static constexpr const char* default_rupture = "mikami";
+  using default_rupture = mikami_rupture;
 
   log_base logarithm = log_base::natural;  ///< how "ln V*" in B and C is evaluated
 

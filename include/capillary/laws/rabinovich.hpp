@@ -32,6 +32,7 @@
 #include <capillary/geometry.hpp>
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
+#include <capillary/laws/lian_rupture.hpp>
 
 namespace capillary::laws {
 
@@ -44,7 +45,7 @@ struct rabinovich {
       "(F = 2 pi R gamma [cos(theta)/(1 + H/(2d)) + sin(alpha) sin(theta + alpha)])";
   static constexpr const char* validity =
       "pendular bridges, V/R^3 <= ~0.1, 0 <= theta < 90 deg, small half-filling angle alpha";
-  static constexpr const char* default_rupture = "lian";
+  using default_rupture = lian_rupture;
 
   /// Attractive force magnitude of a bridge of volume V at the geometry's gap.
   template <class U>

@@ -35,6 +35,7 @@
 #include <capillary/geometry.hpp>
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
+#include <capillary/laws/lian_rupture.hpp>
 
 namespace capillary::laws {
 
@@ -47,7 +48,7 @@ struct soulie {
       "(2006) 213, Eqs. 13-14 (F = pi gamma sqrt(R1 R2) [c + exp(a D/R2 + b)], ln(V/R2^3))";
   static constexpr const char* validity =
       "pendular bridges, V/R2^3 in ~[1e-4, 0.1], 0 <= theta <= 50 deg, R2/R1 <= ~4";
-  static constexpr const char* default_rupture = "lian";
+  using default_rupture = lian_rupture;
 
   /// Attractive force magnitude of a bridge of volume V at the geometry's gap.
   template <class U>

@@ -17,14 +17,10 @@
 #include <capillary/geometry.hpp>
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
+#include <capillary/laws/lian_rupture.hpp>
+#include <capillary/laws/wall_reading.hpp>
 
 namespace capillary::laws {
-
-/// How Eq. 3's particle-wall branch is read (SPEC.md section 1).
-enum class wall_reading {
-  harmonic,  ///< R = 2 r1 throughout: the harmonic mean with r2 -> inf (default)
-  printed,   ///< prefactor 4 pi r1 gamma cos(theta), but R = r1 inside the root and Eq. 4
-};
 
 /// Toroidal law of the paper. Parameters by value; the call is stateless and noexcept.
 struct toroidal {
@@ -35,7 +31,7 @@ struct toroidal {
       "(toroidal approximation after Tsunazawa et al. 2016 and Rabinovich et al. 2005, "
       "Langmuir 21, 10992)";
   static constexpr const char* validity = "pendular bridges, V/R^3 <= ~0.1, 0 <= theta < 90 deg";
-  static constexpr const char* default_rupture = "lian";
+  using default_rupture = lian_rupture;
 
   double lambda = 0.1;                         ///< Eq. 4 minimum-gap coefficient (0 disables it)
   wall_reading wall = wall_reading::harmonic;  ///< particle-wall reading of Eq. 3

@@ -52,7 +52,7 @@ struct weigert {
       "(toroidal bridge, V = 0.12 d^3 C_a C_theta sin^4 beta, force at the contact line)";
   static constexpr const char* validity =
       "pendular bridges, V/R^3 <= ~0.1, 0 <= theta < 90 deg, beta + theta < 90 deg, gap <= Lian rupture";
-  static constexpr const char* default_rupture = "lian";
+  using default_rupture = lian_rupture;
 
   /// Attractive force of a bridge of volume V at the geometry's gap.
   template <class U>

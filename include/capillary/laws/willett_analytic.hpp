@@ -25,6 +25,7 @@
 #include <capillary/geometry.hpp>
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
+#include <capillary/laws/willett_rupture.hpp>
 
 namespace capillary::laws {
 
@@ -36,7 +37,7 @@ struct willett_analytic {
       "C.D. Willett, M.J. Adams, S.A. Johnson, J.P.K. Seville, Langmuir 16 (2000) 9396, Eq. 12 "
       "(F* = cos(theta)/(1 + 2.1 S+ + 10 S+^2), S+ = (S/2) sqrt(R/V))";
   static constexpr const char* validity = "pendular bridges, V/R^3 <= 0.1, 0 <= theta <= 50 deg";
-  static constexpr const char* default_rupture = "willett";
+  using default_rupture = willett_rupture;
 
   /// Attractive force magnitude of a bridge of volume V at the geometry's gap.
   template <class U>

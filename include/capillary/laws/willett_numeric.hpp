@@ -33,6 +33,7 @@
 #include <capillary/geometry.hpp>
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
+#include <capillary/laws/willett_rupture.hpp>
 
 namespace capillary::laws {
 
@@ -44,7 +45,7 @@ struct willett_numeric {
       "C.D. Willett, M.J. Adams, S.A. Johnson, J.P.K. Seville, Langmuir 16 (2000) 9396, Eq. 11 "
       "with the Appendix coefficients (ln F* = f1 - f2 exp(f3 ln S+ + f4 ln^2 S+))";
   static constexpr const char* validity = "pendular bridges, V/R^3 <= 0.1, 0 <= theta <= 50 deg";
-  static constexpr const char* default_rupture = "willett";
+  using default_rupture = willett_rupture;
 
   bool hold_minimum = true;  ///< beyond the fit's minimum in S+, hold F there (see \file)
 
