@@ -7,6 +7,7 @@
 // bench/CMakeLists.txt): without them GCC 12 keeps sqrt's errno branch and refuses to
 // if-convert the comparisons, and the loop stays scalar. `-fopt-info-vec` confirms
 // "loop vectorized" for the loop below (docs/performance.md).
+#include <capillary/constants.hpp>
 #include "workload.hpp"
 
 #include <cmath>
@@ -16,7 +17,7 @@ namespace capillary::bench {
 void toroidal_c_loop(std::size_t n, const double* __restrict r1, const double* __restrict r2,
                      const double* __restrict gap, const double* __restrict V, double gamma,
                      double theta, double lambda, double* __restrict out) {
-  const double pi = 3.141592653589793238;
+  const double pi = capillary::constants<double>::pi;
   const double F0_per_R = 2 * pi * gamma * std::cos(theta);
   for (std::size_t i = 0; i < n; ++i) {
     const double R = 2 * r1[i] * r2[i] / (r1[i] + r2[i]);      // Eq. 3 harmonic mean

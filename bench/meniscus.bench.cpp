@@ -5,6 +5,7 @@
 // The solver object is reused (as a caller doing many solves would).
 // Built with -DCAPILLARY_MENISCUS_BENCH_LEGACY only the direct solves are compiled (for a
 // before/after comparison against an older header that lacks the sweep API).
+#include <capillary/constants.hpp>
 #include <capillary/meniscus/solver.hpp>
 
 #include <benchmark/benchmark.h>
@@ -19,7 +20,7 @@ m::problem make(bool wall, double V, double theta_deg, double gap_frac) {
   m::problem p;
   p.wall = wall;
   p.volume = V;
-  p.theta1 = p.theta2 = theta_deg * 3.141592653589793 / 180;
+  p.theta1 = p.theta2 = theta_deg * capillary::constants<double>::pi / 180;
   p.gap = gap_frac * std::cbrt(V);
   return p;
 }

@@ -9,6 +9,8 @@
 /// inputs would otherwise differ between standard libraries).
 #pragma once
 
+#include <capillary/constants.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <random>
@@ -18,7 +20,7 @@ namespace capillary::bench {
 inline constexpr std::size_t n_pairs = 4096;
 inline constexpr std::uint64_t seed = 20261213;
 inline constexpr double gamma = 0.072;                                // N/m
-inline constexpr double theta = 20.0 * 3.141592653589793238 / 180.0;  // rad
+inline constexpr double theta = 20.0 * capillary::constants<double>::pi / 180.0;  // rad
 inline constexpr double lambda = 0.1;                                 // Eq. 4
 
 /// Structure-of-arrays input, SI values. Aligned for the batch loads.

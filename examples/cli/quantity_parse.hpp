@@ -17,6 +17,7 @@
 ///   double v = capillary_cli::parse_quantity("5nL", quantity_kind::volume, "volume");
 #pragma once
 
+#include <capillary/constants.hpp>
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -49,7 +50,7 @@ struct unit_table {
 };
 
 inline const unit_table& units_of(quantity_kind k) {
-  static const double pi = 3.141592653589793238462643383279502884;
+  static const double pi = capillary::constants<double>::pi;
   static const unit_table length{"a length", "m", 4,
       {{"m", 1, 1}, {"mm", 1, 1e3}, {"um", 1, 1e6}, {"nm", 1, 1e9}, {"cm", 1, 1e2},
        {"\xC2\xB5m", 1, 1e6}, {"\xCE\xBCm", 1, 1e6}}};

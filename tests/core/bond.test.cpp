@@ -1,4 +1,5 @@
 // Bond number (paper Eqs. 8-12) and empirical repose angle (Eqs. 13-14), SPEC.md sections 5-6.
+#include <capillary/constants.hpp>
 #include <capillary/bond.hpp>
 #include <capillary/laws/toroidal.hpp>
 #include <capillary/liquid.hpp>
@@ -16,7 +17,7 @@ using capillary::bond_inputs;
 using capillary::raw;
 
 namespace {
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 
 // SPEC.md section 6 worked example: water on 1 mm glass beads.
 bond_inputs<raw<double>> spec_example(double w) {

@@ -1,4 +1,5 @@
 // Bridge state: formation on contact, rupture with hysteresis (SPEC.md section 4, paper Eq. 7).
+#include <capillary/constants.hpp>
 #include <capillary/bridge.hpp>
 #include <capillary/laws/lian_rupture.hpp>
 #include <capillary/laws/toroidal.hpp>
@@ -34,7 +35,7 @@ TEMPLATE_TEST_CASE("bridge: hysteresis transitions", "[core][bridge]", raw<doubl
   using U = TestType;
   using L = typename U::length;
   using V = typename U::volume;
-  const double pi = 3.141592653589793;
+  const double pi = capillary::constants<double>::pi;
   const fluid<U> f{q<U, typename U::surface_tension>(0.072), q<U, typename U::angle>(20 * pi / 180)};
   const V vol = q<U, V>(1e-11);
   const capillary::laws::toroidal law{};

@@ -1,5 +1,6 @@
 // Liquid per particle (paper Eq. 6, corrected and as printed) and its partition into bridges
 // (Eq. 5, particle-particle and particle-wall), SPEC.md section 3.
+#include <capillary/constants.hpp>
 #include <capillary/bond.hpp>
 #include <capillary/liquid.hpp>
 #include <capillary/units/boost_units.hpp>
@@ -15,7 +16,7 @@ using capillary::liquid_convention;
 using capillary::raw;
 
 namespace {
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 using R = raw<double>;
 double Vi(double r, double w, double rho_s = 2500, double rho_w = 1000,
           liquid_convention c = liquid_convention::corrected, double N = 1) {

@@ -5,6 +5,7 @@
 // prints Markdown tables to stdout; paste them into docs/theory.md. Inputs: SPEC.md section 6
 // (water, gamma = 0.072 N/m, theta = 0, rho_s = 2500, rho_w = 1000 kg/m^3, g = 9.81 m/s^2,
 // R_min = 1 mm, lambda = 0.1, N_avg = 6).
+#include <capillary/constants.hpp>
 #include <capillary/bond.hpp>
 #include <capillary/laws/toroidal.hpp>
 #include <capillary/liquid.hpp>
@@ -20,7 +21,7 @@ using capillary::raw;
 using R = raw<double>;
 
 TEST_CASE("theory tables for docs/theory.md", "[.theory_table]") {
-  const double pi = 3.141592653589793;
+  const double pi = capillary::constants<double>::pi;
   const auto inputs = [](double w) { return capillary::bond_inputs<R>{0.072, 0.0, 1e-3, 2500, 1000, 9.81, w}; };
 
   std::printf("### Bond number and repose angle, both conventions (Eqs. 11-14)\n\n");

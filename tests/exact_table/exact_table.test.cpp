@@ -11,6 +11,7 @@
 // Tolerance: 0.2 % on the force and on the rupture distance, the accuracy the issue asks of
 // the kernel (docs/laws/exact_table.md gives the measured maximum, ~0.13 %). The solver itself
 // is accurate to ~1e-8 (first-integral check in tests/meniscus), so the tolerance is the table's.
+#include <capillary/constants.hpp>
 #include <capillary/laws/exact_table.hpp>
 #include <capillary/meniscus/solver.hpp>
 
@@ -32,7 +33,7 @@ namespace m = capillary::meniscus;
 
 namespace {
 
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double tolerance = 2e-3;           // the issue's 0.2 %
 constexpr double theta_accuracy_max = 50 * pi / 180;  // the accuracy claim's angle range
 

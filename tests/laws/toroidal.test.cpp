@@ -1,4 +1,5 @@
 // Reference and limit tests of the toroidal law (paper Eqs. 3-4, SPEC.md sections 1-2).
+#include <capillary/constants.hpp>
 #include <capillary/laws/toroidal.hpp>
 #include <capillary/units/boost_units.hpp>
 
@@ -13,7 +14,7 @@ using capillary::laws::toroidal;
 using capillary::laws::wall_reading;
 
 namespace {
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double deg = pi / 180;
 
 double force(const toroidal& law, double r1, double r2, double h, double V, double gamma, double theta) {

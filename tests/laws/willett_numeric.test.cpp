@@ -1,4 +1,5 @@
 // Reference, limit and policy tests of the Willett et al. (2000) full fit (Eq. 11 + Appendix).
+#include <capillary/constants.hpp>
 #include <capillary/laws/willett_numeric.hpp>
 #include <capillary/simd/eigen.hpp>
 #include <capillary/units/boost_units.hpp>
@@ -13,7 +14,7 @@ using capillary::raw;
 using capillary::laws::willett_numeric;
 
 namespace {
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double deg = pi / 180;
 
 double force(const willett_numeric& law, double r1, double r2, double h, double V, double gamma, double theta) {

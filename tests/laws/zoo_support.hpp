@@ -4,6 +4,7 @@
 // raw<batch<8>> (lane by lane) give the raw<double> value.
 #pragma once
 
+#include <capillary/constants.hpp>
 #include <capillary/fluid.hpp>
 #include <capillary/geometry.hpp>
 #include <capillary/simd/eigen.hpp>
@@ -15,7 +16,7 @@
 
 namespace zoo {
 
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double deg = pi / 180;
 
 template <class Law>

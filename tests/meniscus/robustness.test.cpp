@@ -4,6 +4,7 @@
 // first integral of the Young-Laplace equation, the volume, the mirror symmetry of a bridge
 // between equal spheres with equal angles), the consistency of rupture_distance with solve,
 // and two routes to the same root (direct solve vs a warm-started gap sweep).
+#include <capillary/constants.hpp>
 #include <capillary/meniscus/solver.hpp>
 
 #include "support/approx.hpp"
@@ -19,7 +20,7 @@
 namespace m = capillary::meniscus;
 
 namespace {
-constexpr double deg = 3.141592653589793 / 180;
+constexpr double deg = capillary::constants<double>::pi / 180;
 
 struct geometry {
   const char* name;

@@ -8,6 +8,7 @@
 /// what the raw ones cost; bench/ measures it. CMake component: `capillary::units`.
 #pragma once
 
+#include <capillary/constants.hpp>
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
 
@@ -110,7 +111,7 @@ inline typename si<T>::surface_tension millinewtons_per_meter(T v) {
 /// A plane angle given in degrees, stored in radians.
 template <class T = double>
 inline typename si<T>::angle degrees(T v) {
-  return si<T>::angle::from_value(v * T(3.141592653589793238462643383279502884L) / T(180));
+  return si<T>::angle::from_value(v * constants<T>::pi / T(180));
 }
 
 }  // namespace capillary::units
