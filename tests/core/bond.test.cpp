@@ -1,4 +1,5 @@
 // Bond number (paper Eqs. 8-12) and empirical repose angle (Eqs. 13-14), docs/theory.md sections 1-3.
+#include <capillary/constants.hpp>
 #include <capillary/bond.hpp>
 #include <capillary/laws/toroidal.hpp>
 #include <capillary/liquid.hpp>
@@ -16,7 +17,7 @@ using capillary::bond_inputs;
 using capillary::raw;
 
 namespace {
-constexpr double pi = 3.141592653589793;
+constexpr double pi = capillary::constants<double>::pi;
 
 // The worked example of docs/theory.md: water on 1 mm glass beads.
 bond_inputs<raw<double>> spec_example(double w) {
