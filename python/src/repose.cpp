@@ -34,6 +34,7 @@
 #include <stdexcept>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #if defined(_OPENMP)
@@ -204,13 +205,6 @@ cli::json result_json(const sc::cylinder_result& r, const T& card, double wall_s
   return j;
 }
 
-constexpr bool same_name(const char* a, const char* b) {
-  while (*a && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
 
 /// Calls f(law, rupture) with the law called `name` and its default rupture criterion (one
 /// instantiation per law, as cmd_repose.cpp).
@@ -221,7 +215,7 @@ void with_law(const std::string& name, F&& f) {
     using L = decltype(law);
     if (entry.name != L::name) return;
     capillary::for_each_type(capillary::all_rupture_criteria{}, [&](auto crit) {
-      if constexpr (same_name(L::default_rupture, decltype(crit)::name)) f(law, crit);
+      if constexpr (std::is_same_v<typename L::default_rupture, decltype(crit)>) f(law, crit);
     });
   });
 }

@@ -76,13 +76,10 @@ kernel kernel_named(const std::string& name) {
     using L = decltype(law);
     if (name != L::name) return;
     k.force = [law](const geometry& g, const fluid& f, double V) { return double(law.template force<policy>(g, f, V)); };
-    capillary::for_each_type(capillary::all_rupture_criteria{}, [&](auto crit) {
-      using C = decltype(crit);
-      if (std::string(C::name) != L::default_rupture) return;
-      k.rupture = [crit](const geometry& g, const fluid& f, double V) {
-        return double(crit.template distance<policy>(g, f, V));
-      };
-    });
+    const typename L::default_rupture crit{};  // the law's own criterion (laws/law_concept.hpp)
+    k.rupture = [crit](const geometry& g, const fluid& f, double V) {
+      return double(crit.template distance<policy>(g, f, V));
+    };
   });
   if (!k.force || !k.rupture) {
     std::printf("FAIL unknown law %s\n", name.c_str());

@@ -80,9 +80,6 @@ foreach(_t Eigen3::Eigen GSL::gsl Boost::headers)
 endforeach()
 string(REPLACE ";" "|" _inc_arg "${_inc}")  # a list through add_test: bars
 file(GLOB_RECURSE _headers RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/capillary/*.hpp)
-# include/capillary/meniscus/ is being rewritten at the same time; its headers get the check
-# (an #include <capillary/require_cxx17.hpp> in its leaf headers) with that change.
-list(FILTER _headers EXCLUDE REGEX "^capillary/meniscus/")
 foreach(_h IN LISTS _headers)
   add_test(NAME cxx17_required:${_h}
            COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSRC=${_src}/src/cxx14.cpp -DHEADER=${_h}

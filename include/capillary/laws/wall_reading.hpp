@@ -5,6 +5,8 @@
 ///        docs/laws/toroidal.md. A law with a member `wall` of this type offers both readings.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 namespace capillary::laws {
 
 /// The two readings of the paper's particle-wall formula (Eq. 3 with a flat wall).

@@ -15,6 +15,8 @@
 /// "Error Handling"). CMake component: `capillary::meniscus` (links GSL::gsl).
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_odeiv2.h>

@@ -7,6 +7,8 @@
 /// radius of sphere 1, gamma the surface tension). The SI front end is solver.hpp.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cmath>
 #include <string>
 #include <vector>
