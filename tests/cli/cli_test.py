@@ -21,22 +21,14 @@ import subprocess
 import sys
 import tempfile
 
+from script_cases import Cases, Failure, check, main as run_cases
+
 BIN = None
-CASES = {}
+CASES = Cases()
+case = CASES
 
 
-def case(f):
-    CASES[f.__name__] = f
-    return f
 
-
-class Failure(Exception):
-    pass
-
-
-def check(cond, msg):
-    if not cond:
-        raise Failure(msg)
 
 
 def close(actual, expected, rel, what):
@@ -632,25 +624,13 @@ def bench_dem_needs_a_bed():
     check(rc == 0 and "make_bed.sh" in out, "bench-dem --help does not say how to make the bed")
 
 
-def main(argv):
+def set_binary(path):
     global BIN
-    if len(argv) == 2 and argv[1] == "--list":
-        print(";".join(CASES))
-        return 0
-    if len(argv) < 2:
-        print(__doc__)
-        return 2
-    BIN = argv[1]
-    names = argv[2:] or list(CASES)
-    failed = 0
-    for name in names:
-        try:
-            CASES[name]()
-            print(f"PASS {name}")
-        except (Failure, KeyError, json.JSONDecodeError, subprocess.TimeoutExpired) as e:
-            print(f"FAIL {name}: {type(e).__name__}: {e}")
-            failed += 1
-    return 1 if failed else 0
+    BIN = path
+
+
+def main(argv):
+    return run_cases(argv, CASES, __doc__, set_binary)
 
 
 if __name__ == "__main__":

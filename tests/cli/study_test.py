@@ -20,8 +20,11 @@ import sys
 import tempfile
 import time
 
+from script_cases import Cases, Failure, check, main as run_cases
+
 BIN = None
-CASES = {}
+CASES = Cases()
+case = CASES
 
 TINY = {"diameter": "14mm", "fill-height": "12mm", "lift-speed": 0.1, "dt": 2e-5, "settle-max": 0.25,
         "rest-max": 0.25, "wet-settle": 0.02, "threads": 1, "progress": 1000}
@@ -30,18 +33,7 @@ REQUIRED = ("preset diameter_m seed w gamma_N_per_m theta_deg r_min_m rho_s_kg_p
             "stuck_to_wall bridges_per_bead porosity fill_height_m wall_s commit command").split()
 
 
-def case(f):
-    CASES[f.__name__] = f
-    return f
 
-
-class Failure(Exception):
-    pass
-
-
-def check(cond, msg):
-    if not cond:
-        raise Failure(msg)
 
 
 def study(tmp, plan, *extra, timeout=120):
@@ -150,24 +142,13 @@ def study_bad_plans():
             check(p.stdout == "" and word in p.stderr and p.stderr.count("\n") == 1, f"{plan}: {p.stderr!r}")
 
 
-def main(argv):
+def set_binary(path):
     global BIN
-    if len(argv) == 2 and argv[1] == "--list":
-        print(";".join(CASES))
-        return 0
-    if len(argv) < 2:
-        print(__doc__)
-        return 2
-    BIN = argv[1]
-    failed = 0
-    for name in argv[2:] or list(CASES):
-        try:
-            CASES[name]()
-            print(f"PASS {name}")
-        except (Failure, KeyError, ValueError, subprocess.TimeoutExpired) as e:
-            print(f"FAIL {name}: {type(e).__name__}: {e}")
-            failed += 1
-    return 1 if failed else 0
+    BIN = path
+
+
+def main(argv):
+    return run_cases(argv, CASES, __doc__, set_binary)
 
 
 if __name__ == "__main__":

@@ -4,6 +4,8 @@
 // object, ends bitwise identical to the uninterrupted run.
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 
+#include "dem_analysis/tiny_card.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -14,26 +16,7 @@ namespace sc = capillary::dem::scenario;
 
 namespace {
 
-// Tiny card: D = 14 mm, H = 12 mm (about 180 beads). The procedure is shortened for the test
-// suite (lift at 10 cm/s, dt = 2e-5 s = 0.39 of the critical step, short caps); the physics of
-// the real test is not the point here, the plumbing is.
-sc::cylinder_test tiny(double w, std::uint64_t seed = 7) {
-  sc::cylinder_test c;
-  c.diameter = 14e-3;
-  c.fill_height = 12e-3;
-  c.lift_speed = 0.10;
-  c.settle_max_time = 0.25;
-  c.wet_settle_time = 0.02;
-  c.rest_max_time = 0.25;
-  c.rest_hold = 0.02;
-  c.rest_ke_factor = 1e-5;
-  c.rest_vmax = 5e-3;
-  c.check_interval = 2e-3;
-  c.run.dt = 2e-5;
-  c.liquid.w = w;
-  c.seed = seed;
-  return c;
-}
+sc::cylinder_test tiny(double w, std::uint64_t seed = 7) { return test::tiny_card(w, seed); }
 
 using cyl = sc::hollow_cylinder<>;
 

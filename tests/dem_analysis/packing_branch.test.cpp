@@ -6,6 +6,8 @@
 // friction gives a denser fill than the test's friction (the reason it exists).
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 
+#include "dem_analysis/tiny_card.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -15,25 +17,8 @@ namespace sc = capillary::dem::scenario;
 
 namespace {
 
-// The tiny card of hollow_cylinder.test.cpp: D = 14 mm, H = 12 mm, about 180 beads, a
-// shortened procedure (the plumbing is the point, not the physics).
-sc::cylinder_test tiny(double w) {
-  sc::cylinder_test c;
-  c.diameter = 14e-3;
-  c.fill_height = 12e-3;
-  c.lift_speed = 0.10;
-  c.settle_max_time = 0.25;
-  c.wet_settle_time = 0.02;
-  c.rest_max_time = 0.25;
-  c.rest_hold = 0.02;
-  c.rest_ke_factor = 1e-5;
-  c.rest_vmax = 5e-3;
-  c.check_interval = 2e-3;
-  c.run.dt = 2e-5;
-  c.liquid.w = w;
-  c.seed = 5;
-  return c;
-}
+// The tiny card of the scenario tests (tiny_card.hpp), seed 5.
+sc::cylinder_test tiny(double w) { return test::tiny_card(w, 5); }
 
 using cyl = sc::hollow_cylinder<>;
 
