@@ -13,9 +13,12 @@
 ///     `generate_fraction` (0.30) above the base plane z = 0, and fall into place
 ///     (docs/test-procedure.md section 2). A lattice start is not used: its settled packing is ordered enough to stand as a
 ///     free column when the cylinder is lifted.
-///  2. **settle** dry under gravity with the final mu and mu_r and local damping
-///     `settle_damping` (docs/dem-model.md section 4: acceptable for the packing only) until at rest or
-///     `settle_max_time`.
+///  2. **settle** dry under gravity with the settle's own friction (`settle_fric`,
+///     `settle_rr_fric`: the fill packs to Table 2's porosity) and local damping `settle_damping`
+///     (docs/dem-model.md section 4: acceptable for the packing only) until at rest or
+///     `settle_max_time`. Then the packing is measured (analysis/packing.hpp), offered to the
+///     settled callback (a checkpoint there is a packing that start_from_packing() continues with
+///     another card) and the card's mu and mu_r are switched on (docs/dem.md, "Packing").
 ///  3. **wet** (w > 0 only): the liquid is switched on; bridges form at every touching pair at the
 ///     next force evaluation (docs/dem-model.md section 7: near contacts 0 < h <= L_r get none). Settle for
 ///     `wet_settle_time`, still damped.
@@ -33,7 +36,8 @@
 /// than `base_radius` from the axis are removed and counted as runaway (during lift and rest).
 ///
 /// Checkpoint: save()/load() write the card, the scenario state, the stuck beads and the engine
-/// state (system::serialize) as one binary blob; the CLI writes it atomically.
+/// state (system::serialize) as one binary blob ending with an XXH64 checksum of the whole file;
+/// the CLI writes it atomically.
 #pragma once
 
 #include <capillary/dem/analysis/packing.hpp>
