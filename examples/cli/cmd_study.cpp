@@ -147,7 +147,9 @@ std::vector<std::string> csv_row(const st::run& r, const fs::path& run_dir, cons
   for (const std::string& a : st::repose_args(r.opts)) cmd += " " + shell_quote(a);
   cmd += " --out " + shell_quote(run_dir.string());
   const cli::json& pk = j.contains("packing") ? j.at("packing") : cli::json::object();
-  return {card.at("preset").get<std::string>(),
+  // the plan's preset, not result.json's (a resumed run's JSON names its preset "resumed")
+  const std::string preset = r.opts.count("preset") ? r.opts.at("preset") : std::string("small");
+  return {preset,
           num(geo.at("diameter_m")),
           std::to_string(card.at("seed").get<std::uint64_t>()),
           num(card.at("w")),
