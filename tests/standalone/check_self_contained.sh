@@ -3,9 +3,9 @@
 # exist only on the machine it was written on (the physics and conventions are restated in
 # docs/theory.md, docs/dem-model.md and docs/test-procedure.md instead).
 # Fails on any tracked text file that mentions one of
-#   SPEC / SPEC.md / DEM_NOTES / STYLE.md   notes outside the repository
-#   shared/                                 their directory
-#   /work/                                  an absolute path of the development machine
+#   the names of the reference notes kept outside the repository (the physics spec, the DEM
+#   notes, the style notes), their directory, and the development machine's work directory
+# The pattern is assembled from pieces so that this script does not match itself.
 # Files in pending.txt (beside this script) are being rewritten elsewhere; they are reported,
 # not failed. A listed file that is already clean is reported so that the entry is removed.
 # Usage: check_self_contained.sh SOURCE_DIR        (exit 0: clean; skipped outside a git checkout)
@@ -16,7 +16,8 @@ if ! git -C "$src" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
   echo "not a git checkout: nothing to check (skipped)"
   exit 0
 fi
-pattern='\bSPEC\b|SPEC\.md|DEM_NOTES|STYLE\.md|shared/|/work/'
+S=SP; D=DEM_; T=STY; H=sha; W=wo
+pattern="\\b${S}EC\\b|${S}EC\\.md|${D}NOTES|${T}LE\\.md|${H}red/|/${W}rk/"
 self=tests/standalone
 pending=$(grep -v '^#' "$here/pending.txt" 2>/dev/null | sed '/^$/d')
 hits=$(git -C "$src" grep -n -I -E "$pattern" -- . ":(exclude)$self/*")
