@@ -5,6 +5,11 @@ include(Catch)
 
 add_library(capillary_catch_main OBJECT support/catch_main.cpp)
 target_link_libraries(capillary_catch_main PUBLIC Catch2::Catch2 capillary_project_flags)
+# Catch2 v2's main holds the whole test runner (one unit, about 17,000 lines): it is not code
+# under test, and at -O0 it compiles in well under half the time of -O3 or of -O1 with the
+# sanitizers (docs/performance.md, "Build and test time"). The assertions themselves are
+# expanded in the test files, at the build's own level. The last -O on the line wins.
+target_compile_options(capillary_catch_main PRIVATE -O0)
 
 # capillary_add_catch_test(<name> SOURCES a.test.cpp ... LIBS target ...)
 # One executable per call; every TEST_CASE becomes its own ctest entry.

@@ -42,7 +42,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-namespace {
+namespace cli_bench_dem {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 using sys_t = capillary::dem::system<double>;
@@ -374,4 +374,4 @@ cli::run_callback setup(CLI::App& sub) {
 
 const cli::register_command reg{"bench-dem", "Time capillary::dem on the LAMMPS packed-bed workload", setup};
 
-}  // namespace
+}  // namespace cli_bench_dem

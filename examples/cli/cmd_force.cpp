@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace cli_force {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 using cli::trim;
@@ -162,4 +162,4 @@ cli::run_callback setup(CLI::App& sub) {
 
 const cli::register_command reg{"force", "Capillary force of one liquid bridge (or of every row of a CSV)", setup};
 
-}  // namespace
+}  // namespace cli_force

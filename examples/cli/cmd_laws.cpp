@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-namespace {
+namespace cli_laws {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 
@@ -49,4 +49,4 @@ cli::run_callback setup(CLI::App& sub) {
 
 const cli::register_command reg{"laws", "List the force laws and rupture criteria", setup};
 
-}  // namespace
+}  // namespace cli_laws

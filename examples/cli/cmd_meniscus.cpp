@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace cli_meniscus {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 using cli::trim;
@@ -177,4 +177,4 @@ cli::run_callback setup(CLI::App& sub) {
 const cli::register_command reg{"meniscus", "Exact Young-Laplace liquid bridge (GSL): force, pressure, rupture",
                                 setup};
 
-}  // namespace
+}  // namespace cli_meniscus

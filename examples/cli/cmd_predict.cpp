@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-namespace {
+namespace cli_predict {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 using cli::quantity_kind;
@@ -47,4 +47,4 @@ cli::run_callback setup(CLI::App& sub) {
 const cli::register_command reg{"predict", "Bond number and repose angle from the water content (Eqs. 8-13)",
                                 setup};
 
-}  // namespace
+}  // namespace cli_predict

@@ -42,7 +42,7 @@
 
 extern char** environ;
 
-namespace {
+namespace cli_study {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 namespace st = capillary_cli::study;
@@ -444,4 +444,4 @@ cli::run_callback setup(CLI::App& sub) {
 
 const cli::register_command reg{"study", "Runs a plan of capillary repose cards (resumable), one CSV", setup};
 
-}  // namespace
+}  // namespace cli_study

@@ -20,7 +20,7 @@
 #  include <unistd.h>
 #endif
 
-namespace {
+namespace cli_main {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
 
 /// The DEM commands run their OpenMP threads with OMP_WAIT_POLICY=passive unless the caller
 /// chose a policy. With GCC's default (spin, then sleep) a thread waiting at the force pass's
@@ -41,11 +41,11 @@ void prefer_passive_openmp_wait(int argc, char** argv) {
 #endif
 }
 
-}  // namespace
+}  // namespace cli_main
 
 int main(int argc, char** argv) {
   namespace cli = capillary_cli;
-  prefer_passive_openmp_wait(argc, argv);
+  cli_main::prefer_passive_openmp_wait(argc, argv);
   CLI::App app{"capillary " CAPILLARY_VERSION_STRING
                ": liquid-bridge (capillary) force laws and the Bond-number / repose-angle predictor.\n"
                "Values take a unit or are plain SI numbers; output is one JSON object in SI units.",

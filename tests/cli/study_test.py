@@ -91,8 +91,9 @@ def study_end_to_end():
 def study_resumes_after_interrupt():
     """SIGINT during the study, then the same command: finished runs are skipped, the CSV is
     that of an uninterrupted study."""
-    # slow lift (3 cm/s): a run takes a few seconds, so the signal lands inside the second one
-    plan = {"base": dict(TINY, **{"lift-speed": 0.03}), "matrix": [{"seed": [3], "w": [0, "1%", "2%"]}]}
+    # two runs and a slow lift (3 cm/s): a run takes a few seconds, so the signal lands inside
+    # the second one (the first finished, the second with a checkpoint to resume)
+    plan = {"base": dict(TINY, **{"lift-speed": 0.03}), "matrix": [{"seed": [3], "w": [0, "1%"]}]}
     with tempfile.TemporaryDirectory() as ref_tmp, tempfile.TemporaryDirectory() as tmp:
         p = study(ref_tmp, plan)
         check(p.returncode == 0, p.stderr)
@@ -126,7 +127,7 @@ def study_resumes_after_interrupt():
               f"{[x['alpha_deg'] for x in got]} vs {[x['alpha_deg'] for x in ref]}")
         # a third invocation has nothing to do
         p = study(tmp, plan)
-        check(p.returncode == 0 and "3 done, 0 to run" in p.stderr, p.stderr)
+        check(p.returncode == 0 and "2 done, 0 to run" in p.stderr, p.stderr)
 
 
 @case
