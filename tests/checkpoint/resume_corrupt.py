@@ -3,10 +3,12 @@
 
 A tiny wet run is stopped at step 3000 (--stop-at-step: as if by SIGINT) so that the CLI
 writes a real checkpoint.bin. Then, for bytes flipped at offsets sampled over the whole file
-(the first and last 64 bytes, 48 evenly spaced ones, and the reported case: four bytes
-overwritten at offset 200), for truncated copies and for an empty file, `--resume` must exit
-with code 2 and say "checkpoint is corrupt" on stderr, and print nothing on stdout. Control:
-the intact checkpoint resumes (stopped again 200 steps later: exit 130).
+(every 8th of the first and last 64 bytes, 16 evenly spaced ones, and the reported case: four
+bytes overwritten at offset 200), for truncated copies and for an empty file, `--resume` must
+exit with code 2 and say "checkpoint is corrupt" on stderr, and print nothing on stdout.
+Control: the intact checkpoint resumes (stopped again 200 steps later: exit 130). This is the
+command line's path (exit code, message, nothing written); that every byte of every region of
+the file is covered by the checksum is corruption.test.cpp's, in one process.
 
 Usage: resume_corrupt.py CAPILLARY_BINARY WORK_DIR
 """
@@ -56,7 +58,7 @@ def main():
         fail(f"intact checkpoint: exit {p.returncode}, expected 130 (stopped again): {p.stderr[-2000:]}")
 
     cases = []
-    offsets = sorted(set(list(range(64)) + list(range(n - 64, n)) + [k * (n - 1) // 47 for k in range(48)]))
+    offsets = sorted(set(list(range(0, 64, 8)) + list(range(n - 64, n, 8)) + [k * (n - 1) // 15 for k in range(16)]))
     for o in offsets:
         b = bytearray(good)
         b[o] ^= 0xFF
