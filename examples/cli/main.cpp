@@ -41,6 +41,58 @@ void prefer_passive_openmp_wait(int argc, char** argv) {
 #endif
 }
 
+/// Levenshtein distance of a and b (for "did you mean").
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// "--name" for every long option of `a` and of the apps above it (the global flags).
+std::vector<std::string> long_options(const CLI::App* a) {
+  std::vector<std::string> names{"--help"};
+  for (; a; a = a->get_parent())
+    for (const CLI::Option* o : a->get_options())
+      for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
+  return names;
+}
+
+/// The first word of the command line that looks like a long option and is none of `known`
+/// (the part before an '=' counts), or "" when every one is known.
+std::string first_unknown_option(int argc, char** argv, const std::vector<std::string>& known) {
+  for (int k = 1; k < argc; ++k) {
+    const std::string word = argv[k];
+    if (word.rfind("--", 0) != 0 || word.size() == 2) continue;
+    const std::string name = word.substr(0, word.find('='));
+    if (std::find(known.begin(), known.end(), name) == known.end()) return name;
+  }
+  return {};
+}
+
+/// "unknown option --gama; did you mean --gamma?" (a suggestion within two edits), or ""
+/// when the parse error is not about an unknown option.
+std::string unknown_option_message(const CLI::App* sub, const CLI::App& app, int argc, char** argv) {
+  const std::vector<std::string> known = long_options(sub ? sub : &app);
+  const std::string name = first_unknown_option(argc, argv, known);
+  if (name.empty()) return {};
+  std::string best;
+  std::size_t best_d = 3;
+  for (const std::string& k : known) {
+    const std::size_t d = edit_distance(name, k);
+    if (d < best_d) { best_d = d; best = k; }
+  }
+  return "unknown option " + name + (best.empty() ? std::string() : "; did you mean " + best + "?");
+}
+
 }  // namespace cli_main
 
 int main(int argc, char** argv) {
@@ -50,7 +102,7 @@ int main(int argc, char** argv) {
                ": liquid-bridge (capillary) force laws and the Bond-number / repose-angle predictor.\n"
                "Values take a unit or are plain SI numbers; output is one JSON object in SI units.",
                "capillary"};
-  app.set_version_flag("--version", CAPILLARY_VERSION_STRING);
+  app.set_version_flag("--version", "capillary " CAPILLARY_VERSION_STRING);  // GNU: name and version
   app.require_subcommand(1);
   app.fallthrough();
   // Inherited by every subcommand's options: an option given twice takes its last value.
@@ -87,6 +139,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
     cli::current_command() = parsed_name();
+    const CLI::App* sub = nullptr;
+    for (const CLI::App* s : app.get_subcommands()) sub = s;
+    if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+      const std::string unknown = cli_main::unknown_option_message(sub, app, argc, argv);
+      if (!unknown.empty()) return cli::report_bad_input(unknown + " (see --help)");
+    }
     return cli::report_bad_input(std::string(e.what()) + " (see --help)");
   }
   if (pretty) cli::output().indent = 2;

@@ -511,7 +511,23 @@ def help_on_every_command():
         rc, sub, err = run(cmd, "--help")
         check(rc == 0 and err == "" and f"capillary {cmd}" in sub, f"{cmd} --help: {rc} {err!r}")
     rc, out, _ = run("--version")
-    check(rc == 0 and re.match(r"\d+\.\d+\.\d+", out.strip()), out)
+    check(rc == 0 and re.fullmatch(r"capillary \d+\.\d+\.\d+", out.strip()), out)  # GNU: name and version
+
+
+@case
+def unknown_option_suggests_the_nearest():
+    # A misspelt option names itself and the nearest option of that subcommand (within two edits).
+    gamma_at = BASE.index("--gamma")
+    misspelt = BASE[:gamma_at] + ["--gama"] + BASE[gamma_at + 1:]
+    expect_bad_input(misspelt, "unknown option --gama; did you mean --gamma?")
+    expect_bad_input(misspelt[:1] + ["--gama=72mN/m"] + misspelt[1:gamma_at] + misspelt[gamma_at + 2:],
+                     "unknown option --gama; did you mean --gamma?")
+    # nothing near: no suggestion, still the option's name
+    rc, out, err = run(*BASE, "--zzzzzzzz", "1")
+    check(rc == 2 and out == "" and "unknown option --zzzzzzzz" in err and "did you mean" not in err, err)
+    # the subcommand's own options count, not another's: --preset belongs to repose
+    rc, out, err = run(*BASE, "--preset", "small")
+    check(rc == 2 and "unknown option --preset" in err, err)
 
 
 @case
