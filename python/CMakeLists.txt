@@ -60,6 +60,17 @@ if(TARGET capillary::dem)
   target_link_libraries(capillary_python PRIVATE capillary::dem)
   target_compile_definitions(capillary_python PRIVATE CAPILLARY_PY_DEM=1)
 endif()
+# The commit stamp of the CLI (examples/cli/cmd_study.cmake), or one of our own without the CLI.
+if(NOT TARGET capillary_commit_stamp)
+  add_custom_target(capillary_commit_stamp
+    COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
+            -DOUT=${PROJECT_BINARY_DIR}/examples/cli/generated/capillary_commit.hpp
+            -P ${PROJECT_SOURCE_DIR}/cmake/write_commit.cmake
+    BYPRODUCTS ${PROJECT_BINARY_DIR}/examples/cli/generated/capillary_commit.hpp
+    COMMENT "capillary: commit stamp")
+endif()
+add_dependencies(capillary_python capillary_commit_stamp)
+target_include_directories(capillary_python PRIVATE ${PROJECT_BINARY_DIR}/examples/cli/generated)
 
 # The pure-Python part, copied next to the extension on every build.
 file(GLOB _capillary_py_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capillary/*.py)

@@ -19,6 +19,7 @@
 #include "capillary_commit.hpp"
 #include "law_table.hpp"
 #include "quantity_parse.hpp"
+#include "repose_card.hpp"
 
 #include <capillary/dem/analysis/packing.hpp>
 #include <capillary/dem/analysis/repose_angle.hpp>
@@ -86,81 +87,6 @@ struct options {
   std::uint64_t stop_at_step = 0;  ///< testing: behave as if SIGINT arrived before this step
   std::deque<override_slot> overrides;
 };
-
-/// Calls f(law, rupture) with the law called `name` and its default rupture criterion.
-template <class F>
-void with_law(const std::string& name, F&& f) {
-  bool found = false;
-  std::string valid;
-  capillary::for_each_type(capillary::all_laws{}, [&](auto law) {
-    using L = decltype(law);
-    valid += (valid.empty() ? "" : ", ") + std::string(L::name);
-    if (name != L::name) return;
-    found = true;
-    f(law, typename L::default_rupture{});
-  });
-  if (!found) cli::fail("invalid law = '" + name + "': valid values are " + valid);
-}
-
-cli::json card_json(const sc::cylinder_test& c, const std::string& preset, const cli::json& law) {
-  const auto& k = c.contact;
-  const auto& l = c.liquid;
-  return cli::json{
-      {"preset", preset},
-      {"w", l.w},
-      {"seed", c.seed},
-      {"law", law},
-      {"geometry",
-       {{"diameter_m", c.diameter},
-        {"fill_height_m", c.fill_height},
-        {"target_mass_kg", c.mass_target()},
-        {"porosity", c.porosity},
-        {"r_min_m", c.r_min},
-        {"r_max_m", c.r_max},
-        {"rho_s_kg_per_m3", c.rho_s},
-        {"base_radius_m", c.base_radius}}},
-      {"procedure",
-       {{"lift_speed_m_per_s", c.lift_speed},
-        {"clearance_2rmax", c.clearance},
-        {"remove_when_clear", c.remove_when_clear},
-        {"settle_damping", c.settle_damping},
-        {"settle_mu", c.settle_fric},
-        {"settle_mu_r", c.settle_rr_fric},
-        {"settle_max_s", c.settle_max_time},
-        {"wet_settle_s", c.wet_settle_time},
-        {"rest_max_s", c.rest_max_time},
-        {"rest_ke_factor", c.rest_ke_factor},
-        {"rest_vmax_m_per_s", c.rest_vmax},
-        {"rest_hold_s", c.rest_hold},
-        {"check_interval_s", c.check_interval}}},
-      {"contact",
-       {{"model", "rrlinear"},
-        {"emod_Pa", k.emod},
-        {"kratio", k.kratio},
-        {"mu", k.fric},
-        {"mu_r", k.rr_fric},
-        {"beta_n", k.dp_nratio},
-        {"beta_s", k.dp_sratio},
-        {"dp_mode", int(k.dp_mode)},
-        {"local_damping", k.local_damping},
-        {"rr_kr_factor", k.rr_kr_factor}}},
-      {"liquid",
-       {{"w", l.w},
-        {"rho_w_kg_per_m3", l.rho_w},
-        {"gamma_N_per_m", l.surface_tension},
-        {"theta_rad", l.contact_angle},
-        {"convention", l.convention == capillary::liquid_convention::printed ? "printed" : "corrected"},
-        {"wall_bridges", l.wall_bridges},
-        {"bridges_at_start", "touching pairs only (h <= 0)"}}},
-      {"run",
-       {{"dt_s", c.run.dt}, {"g_m_per_s2", {c.run.gx, c.run.gy, c.run.gz}}, {"skin_m", c.run.skin}}},
-      {"measurement",
-       {{"sectors", 12},
-        {"bin_width", "mean bead diameter"},
-        {"window", {0.15, 0.85}},
-        {"silhouette_planes", 6},
-        {"base_quantile", 0.98}}}};
-}
 
 template <class L>
 L configured_law(const options& o) {
@@ -242,9 +168,7 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
     if (ec) cli::fail("cannot create --out directory '" + dir + "': " + ec.message());
   }
   const fs::path d(dir);
-  const cli::json law_json = {{"name", L::name}, {"parameters", cli::detail::parameters_of(h.engine().law())},
-                              {"rupture", C::name}};
-  const cli::json card = card_json(h.card(), preset, law_json);
+  const cli::json card = cli::repose_card_json(h.card(), preset, cli::repose_law_json<L, C>(h.engine().law()));
 
   const auto save_checkpoint = [&] {
     h.state().wall_seconds = wall_before + elapsed();
@@ -264,13 +188,7 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
   cli::json packing_json;
   h.set_settled_callback([&] {
     settled_now = true;
-    const auto& st = h.state();
-    packing_json = {{"porosity_core", st.porosity_core},
-                    {"porosity_bulk", st.porosity_bulk},
-                    {"fill_height_m", st.fill_height},
-                    {"fill_top_m", st.fill_top},
-                    {"t_settled_s", st.t_settled},
-                    {"settle_capped", st.settle_capped != 0}};
+    packing_json = cli::repose_packing_json(h.state());
     if (have_dir) write_packing_profiles(d, h);
     if (!o.save_packing.empty()) {
       h.state().wall_seconds = wall_before + elapsed();  // the packing's own cost, for wall_s_packing
@@ -360,60 +278,9 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
   const sc::cylinder_result r = h.result();
   const double wall_s = wall_before + elapsed();
   const an::repose_result& a = r.angle;
-  cli::json j = {
-      {"alpha_deg", a.alpha_deg},
-      {"alpha_std_deg", a.alpha_std_deg},
-      {"alpha_silhouette_deg", a.silhouette_valid ? cli::json(a.alpha_silhouette_deg) : cli::json(nullptr)},
-      {"alpha_height_deg", a.height_valid ? cli::json(a.alpha_height_deg) : cli::json(nullptr)},
-      {"alpha_pooled_deg", a.alpha_pooled_deg},
-      {"alpha_silhouette_std_deg", a.silhouette_valid ? cli::json(a.alpha_silhouette_std_deg) : cli::json(nullptr)},
-      {"particles", r.particles_initial},
-      {"deposit", r.deposit},
-      {"stuck_to_wall", r.stuck_to_wall},
-      {"runaway", r.runaway},
-      {"steps", r.steps},
-      {"simulated_s", r.simulated_s},
-      {"wall_s", wall_s},
-      {"wall_s_packing", packing_wall_s},
-      {"seed", h.card().seed},
-      {"threads", capillary::dem::max_threads()},
-      {"commit", CAPILLARY_COMMIT},
-      {"window",
-       {{"H_heap_m", a.window.H_heap},
-        {"z_lo_m", a.window.z_lo},
-        {"z_hi_m", a.window.z_hi},
-        {"fraction", {a.window.lo_fraction, a.window.hi_fraction}},
-        {"rho_min_m", a.window.rho_min},
-        {"rho_max_m", a.window.rho_max},
-        {"bin_width_m", a.window.bin_width},
-        {"sectors_used", a.sectors_used},
-        {"flanks_used", a.flanks_used},
-        {"R_base_m", a.R_base},
-        {"R_top_m", a.R_top}}},
-      {"packing",
-       {{"porosity_core", r.porosity_core},
-        {"porosity_bulk", r.porosity_bulk},
-        {"fill_height_m", r.fill_height},
-        {"fill_top_m", r.fill_top},
-        {"settle_capped", r.settle_capped}}},
-      {"phases",
-       {{"packed_mass_kg", r.packed_mass},
-        {"fill_top_m", r.fill_top},
-        {"t_settled_s", r.t_settled},
-        {"settle_capped", r.settle_capped},
-        {"t_lift_s", r.t_lift},
-        {"t_removed_s", r.t_removed},
-        {"rest_capped", r.rest_capped}}},
-      {"liquid",
-       {{"bridges", r.bridges},
-        {"wall_bridges", r.wall_bridges},
-        {"liquid_in_bridges_m3", r.liquid_in_bridges},
-        {"total_liquid_m3", r.total_liquid}}},
-      {"card", card}};
-  if (!a.warnings.empty()) {
-    j["warnings"] = a.warnings;
-    for (const std::string& m : a.warnings) cli::warn(m);
-  }
+  cli::json j = cli::repose_result_json(
+      r, {wall_s, packing_wall_s, h.card().seed, capillary::dem::max_threads(), CAPILLARY_COMMIT}, card);
+  for (const std::string& m : a.warnings) cli::warn(m);
   if (resumed) j["resumed"] = true;
   if (have_dir) {
     j["out"] = dir;
@@ -488,67 +355,13 @@ cli::run_callback setup(CLI::App& sub) {
   sub.add_option("--stop-at-step", o->stop_at_step,
                  "Testing: act as if SIGINT arrived at this step (checkpoint, exit 130)");
 
-  using T = sc::cylinder_test;
-  const auto add = [&](const std::string& flag, quantity_kind kind, const std::string& help, const std::string& def,
-                       std::function<void(T&, double)> apply) {
+  for (const cli::repose_card_option& c : cli::repose_card_options()) {
     o->overrides.push_back({});
     override_slot& s = o->overrides.back();
-    s.apply = std::move(apply);
-    s.name = flag;
-    s.opt = cli::add_quantity(sub, flag, s.value, kind, help, def);
-  };
-  add("--diameter", quantity_kind::length, "Inner diameter D of the cylinder", "30mm (paper: 62mm)",
-      [](T& c, double v) { c.diameter = v; });
-  add("--fill-height", quantity_kind::length, "Fill height H that sets the target mass", "45mm",
-      [](T& c, double v) { c.fill_height = v; });
-  add("--mass", quantity_kind::number, "Target mass of beads [kg] (overrides --fill-height)", "from D, H, porosity",
-      [](T& c, double v) { c.target_mass = v; });
-  add("--porosity", quantity_kind::number, "Porosity of the fill (bulk density (1 - n) rho_s)", "0.40",
-      [](T& c, double v) { c.porosity = v; });
-  add("--r-min", quantity_kind::length, "Smallest bead radius", "1mm", [](T& c, double v) { c.r_min = v; });
-  add("--r-max", quantity_kind::length, "Largest bead radius", "1.25mm", [](T& c, double v) { c.r_max = v; });
-  add("--rho-s", quantity_kind::mass_density, "Bead density", "2500kg/m3", [](T& c, double v) { c.rho_s = v; });
-  add("--lift-speed", quantity_kind::number, "Lift speed [m/s]", "0.02", [](T& c, double v) { c.lift_speed = v; });
-  add("--dt", quantity_kind::number, "Time step [s]", "1e-5", [](T& c, double v) { c.run.dt = v; });
-  add("--g", quantity_kind::acceleration, "Gravitational acceleration (downwards)", "9.81m/s2",
-      [](T& c, double v) { c.run.gz = -v; });
-  add("--skin", quantity_kind::length, "Verlet skin", "0.45mm", [](T& c, double v) { c.run.skin = v; });
-  add("--mu", quantity_kind::number, "Sliding friction (Table 2)", "0.25", [](T& c, double v) { c.contact.fric = v; });
-  add("--mu-r", quantity_kind::number, "Rolling-resistance coefficient (Table 2)", "0.24",
-      [](T& c, double v) { c.contact.rr_fric = v; });
-  add("--emod", quantity_kind::number, "Effective modulus E* [Pa] (Table 2)", "1e6",
-      [](T& c, double v) { c.contact.emod = v; });
-  add("--kratio", quantity_kind::number, "Normal-to-shear stiffness ratio (Table 2)", "2",
-      [](T& c, double v) { c.contact.kratio = v; });
-  add("--beta-n", quantity_kind::number, "Normal critical-damping ratio", "0.2",
-      [](T& c, double v) { c.contact.dp_nratio = v; });
-  add("--beta-s", quantity_kind::number, "Shear critical-damping ratio", "0.2",
-      [](T& c, double v) { c.contact.dp_sratio = v; });
-  add("--dp-mode", quantity_kind::number, "PFC dashpot mode 0-3", "3", [](T& c, double v) {
-    capillary::check::in_range("dp-mode", v, 0, 3, true);
-    if (v != std::floor(v)) throw capillary::invalid_argument("dp-mode", v, "{0, 1, 2, 3}");
-    c.contact.dp_mode = capillary::dem::dashpot_mode(int(v));
-  });
-  add("--local-damping", quantity_kind::number, "Local damping during lift and rest", "0",
-      [](T& c, double v) { c.contact.local_damping = v; });
-  add("--settle-damping", quantity_kind::number, "Local damping during the packing settle", "0.7",
-      [](T& c, double v) { c.settle_damping = v; });
-  add("--settle-mu", quantity_kind::number, "Sliding friction while the fill settles", "0.075",
-      [](T& c, double v) { c.settle_fric = v; });
-  add("--settle-mu-r", quantity_kind::number, "Rolling-resistance coefficient while the fill settles", "0.24",
-      [](T& c, double v) { c.settle_rr_fric = v; });
-  add("--gamma", quantity_kind::surface_tension, "Surface tension", "72mN/m",
-      [](T& c, double v) { c.liquid.surface_tension = v; });
-  add("--theta", quantity_kind::angle, "Contact angle", "0deg", [](T& c, double v) { c.liquid.contact_angle = v; });
-  add("--rho-w", quantity_kind::mass_density, "Liquid density", "1000kg/m3", [](T& c, double v) { c.liquid.rho_w = v; });
-  add("--settle-max", quantity_kind::number, "Cap on the dry settle [s]", "2.5",
-      [](T& c, double v) { c.settle_max_time = v; });
-  add("--wet-settle", quantity_kind::number, "Wet settle before the lift [s]", "0.1",
-      [](T& c, double v) { c.wet_settle_time = v; });
-  add("--rest-max", quantity_kind::number, "Cap on the rest phase after removal [s]", "2",
-      [](T& c, double v) { c.rest_max_time = v; });
-  add("--base-radius", quantity_kind::length, "Beads beyond this radius are runaway", "150mm",
-      [](T& c, double v) { c.base_radius = v; });
+    s.apply = c.apply;
+    s.name = std::string("--") + c.flag;
+    s.opt = cli::add_quantity(sub, s.name, s.value, c.kind, c.help, c.default_text);
+  }
 
   return [o]() -> int {
 #if defined(_OPENMP)
@@ -572,7 +385,7 @@ cli::run_callback setup(CLI::App& sub) {
         cli::fail(p.string() + ": " + e.what());
       }
       int rc = 0;
-      with_law(hdr.law, [&](auto law, auto crit) {
+      cli::with_repose_law(hdr.law, [&](auto law, auto crit) {
         using L = decltype(law);
         using C = decltype(crit);
         sc::hollow_cylinder<L, C> h;
@@ -590,18 +403,11 @@ cli::run_callback setup(CLI::App& sub) {
     sc::cylinder_test card = o->preset == "paper" ? sc::cylinder_test::paper() : sc::cylinder_test::small();
     for (const override_slot& s : o->overrides)
       if (s.opt->count()) s.apply(card, s.value);
-    card.seed = o->seed;
-    card.liquid.w = o->w;
-    card.liquid.convention =
-        o->convention == "printed" ? capillary::liquid_convention::printed : capillary::liquid_convention::corrected;
-    card.liquid.wall_bridges = !o->no_wall_bridges;
-    card.remove_when_clear = !o->lift_to_fill_top;
-    capillary::check::in_range("water content w", o->w, 0.0, 1.0, true);
-    if (capillary::exceeds_toroidal_range(o->w))
-      cli::warn(fmt::format("w = {} is above the paper's 0-5 % range of the toroidal approximation", o->w));
-    sc::validate(card);
+    const std::string w_warning = cli::finish_repose_card(card, o->seed, o->w, o->convention,
+                                                          !o->no_wall_bridges, o->lift_to_fill_top);
+    if (!w_warning.empty()) cli::warn(w_warning);
     int rc = 0;
-    with_law(o->law, [&](auto law, auto crit) {
+    cli::with_repose_law(o->law, [&](auto law, auto crit) {
       using L = decltype(law);
       using C = decltype(crit);
       const L configured = configured_law<L>(*o);

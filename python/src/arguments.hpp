@@ -72,6 +72,9 @@ void warn(const std::string& message);
 /// A JSON value as Python objects (dict, list, float, int, bool, str, None).
 py::object to_python(const nlohmann::ordered_json& j);
 
+/// The commit the module was built from (commit.cpp), as `capillary repose` reports it.
+const char* build_commit();
+
 /// The bindings' parts (one file each).
 void bind_laws(py::module_& m);
 void bind_predict(py::module_& m);

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief capillary.repose(): the hollow-cylinder repose-angle test
-///        (capillary/dem/scenario/hollow_cylinder.hpp) with the options and the result fields
-///        of `capillary repose` (examples/cli/cmd_repose.cpp).
+///        (capillary/dem/scenario/hollow_cylinder.hpp) with the card options and the result
+///        fields of `capillary repose`, both from examples/cli/repose_card.hpp (shared with
+///        cmd_repose.cpp): a keyword argument per card flag of the CLI (`--fill-height` is
+///        `fill_height=`), the same JSON object as a dict.
 ///
-/// The card is bound through one table, card_fields(): a keyword argument per CLI card flag
-/// (`--fill-height` is `fill_height=`), each a setter on the card. A new card field is one
-/// line here; tests/python/test_repose.py fails when the CLI has a card flag this table lacks.
 /// Ctrl-C: PyErr_CheckSignals() at every check point of the scenario; on a signal the
 /// checkpoint is written (out= given) and KeyboardInterrupt is raised.
 #include "arguments.hpp"
@@ -14,27 +13,22 @@
 #if defined(CAPILLARY_PY_DEM)
 
 #include "law_table.hpp"
+#include "repose_card.hpp"
 
-#include <capillary/dem/analysis/repose_angle.hpp>
 #include <capillary/dem/io/particles.hpp>
 #include <capillary/dem/io/repose.hpp>
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 #include <capillary/errors.hpp>
-#include <capillary/laws.hpp>
-#include <capillary/liquid.hpp>
 
 #include <fmt/format.h>
 
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <optional>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #if defined(_OPENMP)
@@ -52,176 +46,27 @@ namespace dio = capillary::dem::io;
 namespace fs = std::filesystem;
 using T = sc::cylinder_test;
 
-/// A card option: the CLI flag without "--", '-' as '_', and its setter (SI value).
-struct card_field {
-  const char* name;
-  const char* help;
-  void (*apply)(T&, double);
-};
-
-// The card options of `capillary repose` (cmd_repose.cpp), in its order.
-const std::vector<card_field>& card_fields() {
-  static const std::vector<card_field> f = {
-      {"diameter", "inner diameter D of the cylinder [m] (small 0.030, paper 0.062)", [](T& c, double v) { c.diameter = v; }},
-      {"fill_height", "fill height H that sets the target mass [m]", [](T& c, double v) { c.fill_height = v; }},
-      {"mass", "target mass of beads [kg] (overrides fill_height)", [](T& c, double v) { c.target_mass = v; }},
-      {"porosity", "porosity of the fill (bulk density (1 - n) rho_s)", [](T& c, double v) { c.porosity = v; }},
-      {"r_min", "smallest bead radius [m]", [](T& c, double v) { c.r_min = v; }},
-      {"r_max", "largest bead radius [m]", [](T& c, double v) { c.r_max = v; }},
-      {"rho_s", "bead density [kg/m^3]", [](T& c, double v) { c.rho_s = v; }},
-      {"lift_speed", "lift speed [m/s]", [](T& c, double v) { c.lift_speed = v; }},
-      {"dt", "time step [s]", [](T& c, double v) { c.run.dt = v; }},
-      {"g", "gravitational acceleration (downwards) [m/s^2]", [](T& c, double v) { c.run.gz = -v; }},
-      {"skin", "Verlet skin [m]", [](T& c, double v) { c.run.skin = v; }},
-      {"mu", "sliding friction", [](T& c, double v) { c.contact.fric = v; }},
-      {"mu_r", "rolling-resistance coefficient", [](T& c, double v) { c.contact.rr_fric = v; }},
-      {"emod", "effective modulus E* [Pa]", [](T& c, double v) { c.contact.emod = v; }},
-      {"kratio", "normal-to-shear stiffness ratio", [](T& c, double v) { c.contact.kratio = v; }},
-      {"beta_n", "normal critical-damping ratio", [](T& c, double v) { c.contact.dp_nratio = v; }},
-      {"beta_s", "shear critical-damping ratio", [](T& c, double v) { c.contact.dp_sratio = v; }},
-      {"dp_mode", "PFC dashpot mode 0-3",
-       [](T& c, double v) {
-         capillary::check::in_range("dp-mode", v, 0, 3, true);
-         if (v != std::floor(v)) throw capillary::invalid_argument("dp-mode", v, "{0, 1, 2, 3}");
-         c.contact.dp_mode = capillary::dem::dashpot_mode(int(v));
-       }},
-      {"local_damping", "local damping during lift and rest", [](T& c, double v) { c.contact.local_damping = v; }},
-      {"settle_damping", "local damping during the packing settle", [](T& c, double v) { c.settle_damping = v; }},
-      {"gamma", "surface tension [N/m]", [](T& c, double v) { c.liquid.surface_tension = v; }},
-      {"theta", "contact angle [rad]", [](T& c, double v) { c.liquid.contact_angle = v; }},
-      {"rho_w", "liquid density [kg/m^3]", [](T& c, double v) { c.liquid.rho_w = v; }},
-      {"settle_max", "cap on the dry settle [s]", [](T& c, double v) { c.settle_max_time = v; }},
-      {"wet_settle", "wet settle before the lift [s]", [](T& c, double v) { c.wet_settle_time = v; }},
-      {"rest_max", "cap on the rest phase after removal [s]", [](T& c, double v) { c.rest_max_time = v; }},
-      {"base_radius", "beads beyond this radius are runaway [m]", [](T& c, double v) { c.base_radius = v; }},
-  };
-  return f;
+/// The keyword of a card option: the CLI flag with '_' for '-'.
+std::string python_name(const cli::repose_card_option& c) {
+  std::string n = c.flag;
+  for (char& ch : n)
+    if (ch == '-') ch = '_';
+  return n;
 }
 
-// The JSON of the card, as cmd_repose.cpp's card_json().
-cli::json card_json(const T& c, const std::string& preset, const cli::json& law) {
-  const auto& k = c.contact;
-  const auto& l = c.liquid;
-  return cli::json{
-      {"preset", preset},
-      {"w", l.w},
-      {"seed", c.seed},
-      {"law", law},
-      {"geometry",
-       {{"diameter_m", c.diameter},
-        {"fill_height_m", c.fill_height},
-        {"target_mass_kg", c.mass_target()},
-        {"porosity", c.porosity},
-        {"r_min_m", c.r_min},
-        {"r_max_m", c.r_max},
-        {"rho_s_kg_per_m3", c.rho_s},
-        {"base_radius_m", c.base_radius}}},
-      {"procedure",
-       {{"lift_speed_m_per_s", c.lift_speed},
-        {"clearance_2rmax", c.clearance},
-        {"remove_when_clear", c.remove_when_clear},
-        {"settle_damping", c.settle_damping},
-        {"settle_max_s", c.settle_max_time},
-        {"wet_settle_s", c.wet_settle_time},
-        {"rest_max_s", c.rest_max_time},
-        {"rest_ke_factor", c.rest_ke_factor},
-        {"rest_vmax_m_per_s", c.rest_vmax},
-        {"rest_hold_s", c.rest_hold},
-        {"check_interval_s", c.check_interval}}},
-      {"contact",
-       {{"model", "rrlinear"},
-        {"emod_Pa", k.emod},
-        {"kratio", k.kratio},
-        {"mu", k.fric},
-        {"mu_r", k.rr_fric},
-        {"beta_n", k.dp_nratio},
-        {"beta_s", k.dp_sratio},
-        {"dp_mode", int(k.dp_mode)},
-        {"local_damping", k.local_damping},
-        {"rr_kr_factor", k.rr_kr_factor}}},
-      {"liquid",
-       {{"w", l.w},
-        {"rho_w_kg_per_m3", l.rho_w},
-        {"gamma_N_per_m", l.surface_tension},
-        {"theta_rad", l.contact_angle},
-        {"convention", l.convention == capillary::liquid_convention::printed ? "printed" : "corrected"},
-        {"wall_bridges", l.wall_bridges},
-        {"bridges_at_start", "touching pairs only (h <= 0)"}}},
-      {"run", {{"dt_s", c.run.dt}, {"g_m_per_s2", {c.run.gx, c.run.gy, c.run.gz}}, {"skin_m", c.run.skin}}},
-      {"measurement",
-       {{"sectors", 12},
-        {"bin_width", "mean bead diameter"},
-        {"window", {0.15, 0.85}},
-        {"silhouette_planes", 6},
-        {"base_quantile", 0.98}}}};
-}
-
-// The result JSON, as cmd_repose.cpp's run_test() prints it.
-cli::json result_json(const sc::cylinder_result& r, const T& card, double wall_s, const cli::json& card_j) {
-  const an::repose_result& a = r.angle;
-  cli::json j = {
-      {"alpha_deg", a.alpha_deg},
-      {"alpha_std_deg", a.alpha_std_deg},
-      {"alpha_silhouette_deg", a.silhouette_valid ? cli::json(a.alpha_silhouette_deg) : cli::json(nullptr)},
-      {"alpha_height_deg", a.height_valid ? cli::json(a.alpha_height_deg) : cli::json(nullptr)},
-      {"alpha_pooled_deg", a.alpha_pooled_deg},
-      {"alpha_silhouette_std_deg", a.silhouette_valid ? cli::json(a.alpha_silhouette_std_deg) : cli::json(nullptr)},
-      {"particles", r.particles_initial},
-      {"deposit", r.deposit},
-      {"stuck_to_wall", r.stuck_to_wall},
-      {"runaway", r.runaway},
-      {"steps", r.steps},
-      {"simulated_s", r.simulated_s},
-      {"wall_s", wall_s},
-      {"seed", card.seed},
-      {"threads", capillary::dem::max_threads()},
-      {"window",
-       {{"H_heap_m", a.window.H_heap},
-        {"z_lo_m", a.window.z_lo},
-        {"z_hi_m", a.window.z_hi},
-        {"fraction", {a.window.lo_fraction, a.window.hi_fraction}},
-        {"rho_min_m", a.window.rho_min},
-        {"rho_max_m", a.window.rho_max},
-        {"bin_width_m", a.window.bin_width},
-        {"sectors_used", a.sectors_used},
-        {"flanks_used", a.flanks_used},
-        {"R_base_m", a.R_base},
-        {"R_top_m", a.R_top}}},
-      {"phases",
-       {{"packed_mass_kg", r.packed_mass},
-        {"fill_top_m", r.fill_top},
-        {"t_settled_s", r.t_settled},
-        {"settle_capped", r.settle_capped},
-        {"t_lift_s", r.t_lift},
-        {"t_removed_s", r.t_removed},
-        {"rest_capped", r.rest_capped}}},
-      {"liquid",
-       {{"bridges", r.bridges},
-        {"wall_bridges", r.wall_bridges},
-        {"liquid_in_bridges_m3", r.liquid_in_bridges},
-        {"total_liquid_m3", r.total_liquid}}},
-      {"card", card_j}};
-  if (!a.warnings.empty()) j["warnings"] = a.warnings;
-  return j;
-}
-
-
-/// Calls f(law, rupture) with the law called `name` and its default rupture criterion (one
-/// instantiation per law, as cmd_repose.cpp).
-template <class F>
-void with_law(const std::string& name, F&& f) {
-  const cli::law_entry& entry = cli::find_law(name);  // bad_input listing the valid laws
-  capillary::for_each_type(capillary::all_laws{}, [&](auto law) {
-    using L = decltype(law);
-    if (entry.name != L::name) return;
-    capillary::for_each_type(capillary::all_rupture_criteria{}, [&](auto crit) {
-      if constexpr (std::is_same_v<typename L::default_rupture, decltype(crit)>) f(law, crit);
-    });
-  });
+/// The card option called `name` (the CLI's flag with '_' for '-'), or bad input listing them.
+const cli::repose_card_option& card_option(const std::string& name) {
+  std::string valid;
+  for (const cli::repose_card_option& c : cli::repose_card_options()) {
+    if (python_name(c) == name) return c;
+    valid += (valid.empty() ? "" : ", ") + python_name(c);
+  }
+  cli::fail("invalid card option '" + name + "': valid options are " + valid);
 }
 
 struct run_options {
-  std::string preset, out, resume;
+  std::string preset, out, resume, save_packing;
+  bool from_packing = false;
   py::object progress;  ///< None: a line on stderr; False: silent; a callable: called with a dict
   double progress_every = 10, checkpoint_every = 300;
 };
@@ -262,9 +107,9 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
     if (ec) cli::fail("cannot create out directory '" + dir + "': " + ec.message());
   }
   const fs::path d(dir);
-  const cli::json law_json = {{"name", L::name}, {"parameters", cli::detail::parameters_of(h.engine().law())},
-                              {"rupture", C::name}};
-  const cli::json card = card_json(h.card(), o.preset, law_json);
+  const cli::json card = cli::repose_card_json(h.card(), o.preset, cli::repose_law_json<L, C>(h.engine().law()));
+  // the part of wall_before spent on a shared packing (from_packing): included in wall_s
+  const double packing_wall_s = o.from_packing ? wall_before : 0.0;
   const auto save_checkpoint = [&] {
     h.state().wall_seconds = wall_before + elapsed();
     dio::write_file_atomically((d / "checkpoint.bin").string(), [&](std::ostream& os) { h.save(os); }, true);
@@ -275,6 +120,12 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
     if (have_dir && p == sc::phase::rest) write_frame(d, "removed", h.frame());
     last = p;
   });
+  if (!o.save_packing.empty())  // the settled fill, which from_packing= continues with another card
+    h.set_settled_callback([&] {
+      h.state().wall_seconds = wall_before + elapsed();  // the packing's own cost, for wall_s_packing
+      dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os); }, true);
+    });
+  if (o.from_packing && have_dir) write_frame(d, "packed", h.frame());
   const bool line = o.progress.is_none();
   const bool callback = !line && PyCallable_Check(o.progress.ptr());
   if (!line && !callback && !(py::isinstance<py::bool_>(o.progress) && !o.progress.cast<bool>()))
@@ -286,7 +137,7 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
   double last_progress = -1e300, last_ckpt = 0;
   {
     py::gil_scoped_release unlocked;
-    if (!resumed) h.generate();
+    if (!resumed && !o.from_packing) h.generate();
     h.run([&stop] { return stop; },
           [&](const sc::progress_info& p) {
             const double now = elapsed();
@@ -313,6 +164,7 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
           });
   }
   h.set_phase_callback({});
+  h.set_settled_callback({});
   if (!h.done()) {  // interrupted (Ctrl-C, or the progress callback raised)
     if (have_dir) {
       save_checkpoint();
@@ -326,7 +178,8 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
     throw e;
   }
   const sc::cylinder_result r = h.result();
-  cli::json j = result_json(r, h.card(), wall_before + elapsed(), card);
+  cli::json j = cli::repose_result_json(
+      r, {wall_before + elapsed(), packing_wall_s, h.card().seed, capillary::dem::max_threads(), build_commit()}, card);
   if (j.contains("warnings"))
     for (const auto& m : j["warnings"]) warn(m.get<std::string>());
   if (resumed) j["resumed"] = true;
@@ -360,11 +213,15 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
                   const py::object& resume, const std::string& law, const py::object& lambda,
                   const py::object& wall_reading, const std::string& convention, bool wall_bridges,
                   bool lift_to_fill_top, const py::object& progress, double progress_every, double checkpoint_every,
-                  const py::kwargs& card_options) {
+                  const py::object& save_packing, const py::object& from_packing, const py::kwargs& card_options) {
   if (threads < 0) throw capillary::invalid_argument("threads", threads, "[0, inf)");
+  const auto path = [](const py::object& p) { return p.is_none() ? std::string() : py::str(p).cast<std::string>(); };
   run_options o;
-  o.out = out.is_none() ? std::string() : py::str(out).cast<std::string>();
-  o.resume = resume.is_none() ? std::string() : py::str(resume).cast<std::string>();
+  o.out = path(out);
+  o.resume = path(resume);
+  o.save_packing = path(save_packing);
+  const std::string packing_file = path(from_packing);
+  o.from_packing = !packing_file.empty();
   o.progress = progress;
   o.progress_every = progress_every;
   o.checkpoint_every = checkpoint_every;
@@ -384,7 +241,7 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
       cli::fail(p.string() + ": " + e.what());
     }
     o.preset = "resumed";
-    with_law(hdr.law, [&](auto law_tag, auto crit) {
+    cli::with_repose_law(hdr.law, [&](auto law_tag, auto crit) {
       sc::hollow_cylinder<decltype(law_tag), decltype(crit)> h;
       try {
         h.load(blob);
@@ -396,31 +253,11 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     return result;
   }
   if (preset != "small" && preset != "paper") cli::fail("invalid preset = '" + preset + "': valid values are small, paper");
-  if (convention != "corrected" && convention != "printed")
-    cli::fail("invalid convention = '" + convention + "': valid values are corrected, printed");
   o.preset = preset;
   T card = preset == "paper" ? T::paper() : T::small();
-  for (const auto& [key, value] : card_options) {
-    const std::string name = py::str(key);
-    const card_field* f = nullptr;
-    std::string valid;
-    for (const card_field& c : card_fields()) {
-      if (name == c.name) f = &c;
-      valid += (valid.empty() ? "" : ", ") + std::string(c.name);
-    }
-    if (!f) cli::fail("invalid card option '" + name + "': valid options are " + valid);
-    f->apply(card, py::cast<double>(value));
-  }
-  card.seed = seed;
-  card.liquid.w = w;
-  card.liquid.convention =
-      convention == "printed" ? capillary::liquid_convention::printed : capillary::liquid_convention::corrected;
-  card.liquid.wall_bridges = wall_bridges;
-  card.remove_when_clear = !lift_to_fill_top;
-  capillary::check::in_range("water content w", w, 0.0, 1.0, true);
-  if (capillary::exceeds_toroidal_range(w))
-    warn(fmt::format("w = {} is above the paper's 0-5 % range of the toroidal approximation", w));
-  sc::validate(card);
+  for (const auto& [key, value] : card_options) card_option(py::str(key)).apply(card, py::cast<double>(value));
+  const std::string w_warning = cli::finish_repose_card(card, seed, w, convention, wall_bridges, lift_to_fill_top);
+  if (!w_warning.empty()) warn(w_warning);
   cli::law_options lo;
   const cli::law_entry& entry = cli::find_law(law);
   if (!lambda.is_none()) {
@@ -432,7 +269,7 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     if (entry.default_parameters.contains("wall")) lo.wall = reading;
     else warn("law '" + entry.name + "' has no wall reading; wall_reading ignored");
   }
-  with_law(law, [&](auto law_tag, auto crit) {
+  cli::with_repose_law(law, [&](auto law_tag, auto crit) {
     using L = decltype(law_tag);
     using C = decltype(crit);
     const L configured = cli::detail::make_law<L>(lo);
@@ -440,6 +277,17 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     capillary::dem::system<double, L, C> probe(card.contact, card.liquid, card.run, configured, crit);
     (void)probe;
     sc::hollow_cylinder<L, C> h(card, configured, crit);
+    if (o.from_packing) {
+      std::ifstream is(packing_file, std::ios::binary);
+      if (!is) cli::fail("cannot open from_packing " + packing_file);
+      std::stringstream blob;
+      blob << is.rdbuf();
+      try {
+        h.start_from_packing(blob, card);
+      } catch (const sc::checkpoint_error& e) {
+        cli::fail(packing_file + ": " + e.what());
+      }
+    }
     result = run_test(o, h, false);
   });
   return result;
@@ -452,7 +300,8 @@ void bind_repose(py::module_& m) {
   std::string doc =
       "repose(w, *, preset='small', seed=1, threads=0, out=None, resume=None, law='toroidal', lambda_=None,\n"
       "       wall_reading=None, convention='corrected', wall_bridges=True, lift_to_fill_top=False,\n"
-      "       progress=None, progress_every=10.0, checkpoint_every=300.0, **card) -> dict\n\n"
+      "       progress=None, progress_every=10.0, checkpoint_every=300.0, save_packing=None,\n"
+      "       from_packing=None, **card) -> dict\n\n"
       "The hollow-cylinder repose-angle test with the DEM, as `capillary repose`: beads (radii\n"
       "uniform in [r_min, r_max]) up to the target mass are packed in the cylinder and settled,\n"
       "wetted (w > 0: bridges at every contact), the cylinder is lifted and removed once clear;\n"
@@ -473,19 +322,27 @@ void bind_repose(py::module_& m) {
       "progress          None: a progress line on stderr every progress_every wall seconds; False:\n"
       "                  silent; a callable: called with a dict (phase, steps, time_s, particles,\n"
       "                  contacts, bridges, kinetic_energy_J, max_speed_m_per_s, cylinder_bottom_m, wall_s)\n"
-      "checkpoint_every  write out/checkpoint.bin every this many wall seconds (0: only on Ctrl-C)\n\n"
+      "checkpoint_every  write out/checkpoint.bin every this many wall seconds (0: only on Ctrl-C)\n"
+      "save_packing      also write the settled packing to this file (a checkpoint for from_packing)\n"
+      "from_packing      start from a packing written by save_packing: the card may differ only in what\n"
+      "                  acts after the settle (w, gamma, theta, mu, mu_r, lift and rest options, law\n"
+      "                  parameters); bitwise the same run as from scratch\n\n"
       "Ctrl-C (checked at every check point, 1 ms of simulated time) writes out/checkpoint.bin\n"
       "when out is given and raises KeyboardInterrupt; resume=out continues the run bitwise.\n\n"
-      "Card options (SI; the CLI's --flag with '-' as '_'):\n";
-  for (const card_field& c : card_fields()) doc += fmt::format("  {:<16}  {}\n", c.name, c.help);
+      "Card options (SI: a plain number, in the unit shown; the CLI's --flag with '-' as '_';\n"
+      "default: the preset's value, here the small preset's):\n";
+  for (const cli::repose_card_option& c : cli::repose_card_options()) {
+    const std::string unit = c.kind == cli::quantity_kind::number ? "" : std::string(" [") + cli::units_of(c.kind).si_unit + "]";
+    doc += fmt::format("  {:<16}  {}{} (default {})\n", python_name(c), c.help, unit, c.default_text);
+  }
   m.def("repose", &repose, doc.c_str(), "w"_a = 0.0, py::kw_only(), "preset"_a = "small", "seed"_a = 1, "threads"_a = 0,
         "out"_a = py::none(), "resume"_a = py::none(), "law"_a = "toroidal", "lambda_"_a = py::none(),
         "wall_reading"_a = py::none(), "convention"_a = "corrected", "wall_bridges"_a = true,
         "lift_to_fill_top"_a = false, "progress"_a = py::none(), "progress_every"_a = 10.0,
-        "checkpoint_every"_a = 300.0);
+        "checkpoint_every"_a = 300.0, "save_packing"_a = py::none(), "from_packing"_a = py::none());
   m.def("_repose_card_options", [] {
     py::list l;
-    for (const card_field& c : card_fields()) l.append(c.name);
+    for (const cli::repose_card_option& c : cli::repose_card_options()) l.append(python_name(c));
     return l;
   }, "The card keyword arguments of repose() (one per card flag of `capillary repose`).");
 }

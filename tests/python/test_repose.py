@@ -1,22 +1,27 @@
 # SPDX-License-Identifier: MIT
 """capillary.repose() end to end on a tiny card (about 200 beads, short phases: seconds), against
 `capillary repose` on the same card: the run is deterministic, so every field of the CLI's JSON
-must come back equal (wall_s aside). Ctrl-C (a real SIGINT) writes the checkpoint and raises
+must come back equal (wall_s aside), also when it starts from a packing saved by an earlier run
+(save_packing / from_packing, as the CLI's --save-packing / --from-packing). Ctrl-C (a real SIGINT) writes the checkpoint and raises
 KeyboardInterrupt; resuming it ends where the uninterrupted run ends. The card keywords cover
 every card flag of the CLI."""
 import json
+import math
 import os
 import re
 import signal
 import tempfile
 import threading
+import time
 
 import pytest
 
 import capillary
 from conftest import cli_error, run_cli
 
-TINY = dict(diameter=0.015, mass=0.003, settle_max=0.15, wet_settle=0.02, lift_speed=0.1, rest_max=0.25)
+# About 130 beads and 0.39 s of simulated time (39,000 steps, about 1.5 s of CPU): the run and
+# its JSON, not a meaningful angle (the heap is two beads high; alpha_deg may even be negative).
+TINY = dict(diameter=0.015, mass=0.002, settle_max=0.1, wet_settle=0.01, lift_speed=0.15, rest_max=0.15)
 W = 0.01
 
 
@@ -40,27 +45,52 @@ def cli_tiny():
     return json.loads(out)
 
 
-def test_equals_cli(cli_tiny):
+def test_equals_cli_and_from_packing_too(cli_tiny):
     progress = []
-    got = capillary.repose(W, threads=1, progress=progress.append, progress_every=0.0, **TINY)
-    assert 100 <= got["particles"] <= 400
-    assert strip(got) == strip(cli_tiny)
-    assert got["liquid"]["bridges"] > 0 and 0 < got["alpha_deg"] < 90
-    phases = {p["phase"] for p in progress}
-    assert {"settle", "lift", "rest"} <= phases
-    assert all(set(p) >= {"steps", "time_s", "particles", "kinetic_energy_J"} for p in progress)
+    with tempfile.TemporaryDirectory() as d:
+        packing = os.path.join(d, "packing.bin")
+        got = capillary.repose(W, threads=1, progress=progress.append, progress_every=0.0, save_packing=packing,
+                               **TINY)
+        assert 100 <= got["particles"] <= 400
+        assert strip(got) == strip(cli_tiny)
+        assert got["liquid"]["bridges"] > 0 and math.isfinite(got["alpha_deg"])
+        phases = {p["phase"] for p in progress}
+        assert {"settle", "lift", "rest"} <= phases
+        assert all(set(p) >= {"steps", "time_s", "particles", "kinetic_energy_J"} for p in progress)
+        # the same run from the saved packing: every field equal, the packing's wall time aside
+        again = capillary.repose(W, threads=1, progress=False, from_packing=packing, **TINY)
+        assert again["wall_s_packing"] > 0
+        again.pop("wall_s_packing")
+        expected = strip(cli_tiny)
+        expected.pop("wall_s_packing")
+        assert strip(again) == expected
 
 
 def test_ctrl_c_writes_the_checkpoint_and_resume_finishes_the_run(cli_tiny):
+    # A real SIGINT, sent by another thread while the run is in C++ (the GIL released) at about
+    # step 5,000 of 39,000. The progress callback is list.append, a C function that runs no
+    # Python code, so the signal can only be seen by the module's own check (PyErr_CheckSignals).
+    seen, cancelled = [], threading.Event()
+
+    def interrupt():
+        while not cancelled.is_set():
+            if seen and seen[-1]["steps"] >= 5000:
+                os.kill(os.getpid(), signal.SIGINT)
+                return
+            time.sleep(0.001)
+
     with tempfile.TemporaryDirectory() as d:
-        timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-        timer.start()
+        killer = threading.Thread(target=interrupt)
+        killer.start()
         try:
             with pytest.raises(KeyboardInterrupt):
-                capillary.repose(W, threads=1, out=d, progress=False, **TINY)
+                capillary.repose(W, threads=1, out=d, progress=seen.append, progress_every=0.0, **TINY)
         finally:
-            timer.cancel()
+            cancelled.set()
+            killer.join()
+        # stopped mid-run: the checkpoint, and no result yet
         assert os.path.getsize(os.path.join(d, "checkpoint.bin")) > 0
+        assert not os.path.exists(os.path.join(d, "result.json"))
         done = capillary.repose(resume=d, threads=1, progress=False)
         assert done["resumed"] is True and done["out"] == d
         for key in ("alpha_deg", "particles", "deposit", "steps", "simulated_s", "window", "phases", "liquid"):
@@ -74,7 +104,7 @@ def test_card_options_cover_the_cli_flags():
     flags = set(re.findall(r"^\s+--([a-z][a-z0-9-]*)", out, re.M))
     not_card = {"help", "w", "preset", "seed", "threads", "out", "resume", "law", "lambda", "wall-reading",
                 "convention", "no-wall-bridges", "lift-to-fill-top", "frame-every", "checkpoint-every",
-                "progress", "no-render", "stop-at-step"}
+                "progress", "no-render", "stop-at-step", "save-packing", "from-packing", "packing-only"}
     card = {f.replace("-", "_") for f in flags - not_card}
     assert card == set(capillary._capillary._repose_card_options())
 
