@@ -15,6 +15,7 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
@@ -36,26 +37,21 @@ void with_type(List list, const std::string& name, F&& f) {
   });
 }
 
-/// lo <= x (closed) or lo < x, and x < hi, for every value of a column; NaN fails. One
-/// branch-free pass (vectorised), so that valid arrays cost little to check.
-bool all_within(const column& c, std::size_t n, double lo, bool closed_lo, double hi) {
-  const auto ok = [&](double x) { return (closed_lo ? x >= lo : x > lo) && x < hi; };
-  if (!c.p) return ok(c.c);
-  bool all = true;
-  for (std::size_t i = 0; i < n; ++i) all &= ok(c.p[i]);
-  return all;
-}
+/// The valid range of each force input, as `capillary force` checks them (the library's
+/// validate(): finite, r > 0, gamma >= 0, V >= 0, 0 <= theta < pi/2; and the CLI's gap >= 0).
+struct input_range {
+  double lo;
+  bool open_lo;  ///< lo < x (else lo <= x)
+  double hi;     ///< x < hi (infinity: no bound beyond finiteness)
+  bool holds(double x) const { return std::isfinite(x) && (open_lo ? x > lo : x >= lo) && x < hi; }
+};
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr input_range ranges[n_force_columns] = {
+    {0, true, inf}, {0, true, inf}, {0, false, inf}, {0, false, inf}, {0, false, inf},
+    {0, false, capillary::constants<double>::pi / 2}};
 
-/// Validates every pair as `capillary force` does (the library's validate() and gap >= 0).
-/// A quick pass with the same ranges first; the library's checks, element by element, only
-/// when it fails, so that the error is the library's own message.
-void validate_all(const std::vector<column>& c, bool wall, std::size_t n) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  const bool quick_ok = all_within(c[c_r1], n, 0, false, inf) && (wall || all_within(c[c_r2], n, 0, false, inf)) &&
-                        all_within(c[c_gap], n, 0, true, inf) && all_within(c[c_volume], n, 0, true, inf) &&
-                        all_within(c[c_gamma], n, 0, true, inf) &&
-                        all_within(c[c_theta], n, 0, true, capillary::constants<double>::pi / 2);
-  if (quick_ok) return;
+/// The library's checks, pair by pair, so that bad input gets its own message (throws).
+void validate_each(const std::vector<column>& c, bool wall, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r1 = c[c_r1].at(i), gap = c[c_gap].at(i);
     const cli::geometry g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, c[c_r2].at(i), gap);
@@ -63,33 +59,99 @@ void validate_all(const std::vector<column>& c, bool wall, std::size_t n) {
   }
 }
 
-/// out[i] = k(geometry, fluid, volume) of pair i, for a law's force or a criterion's distance.
+/// out[i] = k(geometry, fluid, volume) of pair i, for a law's force or a criterion's distance,
+/// after checking every input (bad input: validate_each()'s exception, nothing returned).
+///
+/// With the Eigen batch policy, eight pairs per kernel call, and the check folded into the same
+/// pass (the data is read once): per array column the running minimum (and maximum where the
+/// range has a finite upper end) and the sum of x * 0, which is NaN as soon as one x is not
+/// finite. Only when that quick check fails does validate_each() look for the culprit.
+#if defined(CAPILLARY_PY_SIMD)
+constexpr std::size_t lanes = 8;
+using batch = capillary::batch<int(lanes)>;
+
+/// What the quick input check gathers while the kernel runs: per column the least value, the
+/// largest theta, and the sum of x * 0 over every input (NaN as soon as one is not finite).
+struct input_summary {
+  batch least[n_force_columns];
+  batch largest_theta = batch::Constant(-inf);
+  batch not_finite = batch::Zero();
+  input_summary() {
+    for (batch& b : least) b = batch::Constant(inf);
+  }
+};
+
+/// out[i] for the batches i = 0, 8, ..., < n (n a multiple of 8). Column col is read at
+/// p[col] + i * step[col] (step 0: a constant, eight copies). One loop with every call inlined
+/// ([[gnu::flatten]]): in this translation unit of many laws GCC otherwise leaves the law's
+/// helpers out of line, which cost about half of the kernel's time (docs/performance.md).
+template <bool Wall, class Kernel>
+[[gnu::flatten]] void batches(const Kernel& k, const double* const* p, const std::size_t* step,
+                              std::size_t n, double* out, input_summary& s) {
+  using U = capillary::raw<batch>;
+  for (std::size_t i = 0; i < n; i += lanes) {
+    batch in[n_force_columns];
+    for (std::size_t col = 0; col < n_force_columns; ++col) {
+      in[col] = Eigen::Map<const batch>(p[col] + i * step[col]);
+      s.least[col] = s.least[col].min(in[col]);
+      s.not_finite += in[col] * 0.0;
+    }
+    s.largest_theta = s.largest_theta.max(in[c_theta]);
+    const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[c_r1], in[c_gap])
+                        : capillary::pair_geometry<U>::spheres(in[c_r1], in[c_r2], in[c_gap]);
+    Eigen::Map<batch>(out + i) =
+        k.template operator()<U>(g, capillary::fluid<U>{in[c_gamma], in[c_theta]}, in[c_volume]);
+  }
+}
+#endif
+
+/// out[i] = k(geometry, fluid, volume) of pair i, for a law's force or a criterion's distance,
+/// after checking every input (bad input: validate_each()'s exception, nothing returned).
+///
+/// With the Eigen batch policy, eight pairs per kernel call, and the check folded into the same
+/// pass (the data is read once, input_summary); only when that quick check fails does
+/// validate_each() look for the culprit, for its message.
 template <class Kernel>
 void evaluate(const Kernel& k, const std::vector<column>& c, bool wall, std::size_t n, double* out) {
+  for (std::size_t col = 0; col < n_force_columns; ++col)
+    if (!c[col].p && !(wall && col == c_r2) && !ranges[col].holds(c[col].c)) validate_each(c, wall, n);
+  if (n == 0) return;
 #if defined(CAPILLARY_PY_SIMD)
-  constexpr std::size_t lanes = 8;
-  using B = capillary::batch<int(lanes)>;
-  using U = capillary::raw<B>;
-  const auto load = [](const column& col, std::size_t i) -> B {
-    return col.p ? B(Eigen::Map<const B>(col.p + i)) : B(B::Constant(col.c));
-  };
-  const auto one = [&](const B& r1, const B& r2, const B& gap, const B& V, const B& gamma, const B& theta) -> B {
-    const auto g = wall ? capillary::pair_geometry<U>::sphere_wall(r1, gap)
-                        : capillary::pair_geometry<U>::spheres(r1, r2, gap);
-    return k.template operator()<U>(g, capillary::fluid<U>{gamma, theta}, V);
-  };
-  std::size_t i = 0;
-  for (; i + lanes <= n; i += lanes)
-    Eigen::Map<B>(out + i) = one(load(c[c_r1], i), load(c[c_r2], i), load(c[c_gap], i), load(c[c_volume], i),
-                                 load(c[c_gamma], i), load(c[c_theta], i));
-  if (i < n) {  // the tail: one batch padded with the last pair
-    B in[n_force_columns];
-    for (std::size_t col = 0; col < n_force_columns; ++col)
-      for (std::size_t j = 0; j < lanes; ++j) in[col][Eigen::Index(j)] = c[col].at(std::min(i + j, n - 1));
-    const B r = one(in[c_r1], in[c_r2], in[c_gap], in[c_volume], in[c_gamma], in[c_theta]);
-    for (std::size_t j = 0; i + j < n; ++j) out[i + j] = r[Eigen::Index(j)];
+  // Constants as eight copies; the ignored r2 of a wall as r1 (which is checked).
+  double constant[n_force_columns][lanes];
+  const double* p[n_force_columns];
+  std::size_t step[n_force_columns];
+  for (std::size_t col = 0; col < n_force_columns; ++col) {
+    const column& from = wall && col == c_r2 ? c[c_r1] : c[col];
+    std::fill(constant[col], constant[col] + lanes, from.c);
+    p[col] = from.p ? from.p : constant[col];
+    step[col] = from.p ? 1 : 0;
   }
+  input_summary s;
+  const std::size_t full = n - n % lanes;
+  const auto run = [&](std::size_t count, double* to) {
+    if (wall) batches<true>(k, p, step, count, to, s);
+    else batches<false>(k, p, step, count, to, s);
+  };
+  run(full, out);
+  if (full < n) {  // the tail: one batch padded with the last pair
+    double tail[n_force_columns][lanes], r[lanes];
+    for (std::size_t col = 0; col < n_force_columns; ++col) {
+      for (std::size_t j = 0; j < lanes; ++j) tail[col][j] = p[col][std::min(full + j, n - 1) * step[col]];
+      p[col] = tail[col];
+      step[col] = 0;  // one batch: the offset is 0 anyway
+    }
+    run(lanes, r);
+    std::copy(r, r + (n - full), out + full);
+  }
+  bool ok = (s.not_finite == 0.0).all() && s.largest_theta.maxCoeff() < ranges[c_theta].hi;
+  for (std::size_t col = 0; col < n_force_columns && ok; ++col) {
+    const double least = s.least[col].minCoeff();
+    ok = ranges[col].open_lo ? least > ranges[col].lo : least >= ranges[col].lo;
+  }
+  if (!ok) validate_each(c, wall, n);
 #else
+  validate_each(c, wall, n);
   using U = capillary::raw<double>;
   for (std::size_t i = 0; i < n; ++i) {
     const double r1 = c[c_r1].at(i), gap = c[c_gap].at(i);
@@ -167,7 +229,6 @@ py::object force(const std::string& law, const py::object& r1, const py::object&
     using L = decltype(tag);
     const force_kernel<L> k{cli::detail::make_law<L>(lo)};
     py::gil_scoped_release unlocked;
-    validate_all(a.columns(), wall, a.size());
     evaluate(k, a.columns(), wall, a.size(), out);
   });
   return a.result(o);
@@ -186,7 +247,6 @@ py::object rupture_distance(const std::string& criterion, const py::object& r1, 
     using C = decltype(tag);
     const distance_kernel<C> k{C{}};
     py::gil_scoped_release unlocked;
-    validate_all(a.columns(), wall, a.size());
     evaluate(k, a.columns(), wall, a.size(), out);
   });
   return a.result(o);

@@ -200,6 +200,17 @@ def test_other_errors():
         capillary.force("toroidal", 1e-3, 1e-3, "x", 1e-11, 0.072, 0.0)
     with pytest.raises(ValueError, match="invalid gap = nan"):
         capillary.force("toroidal", 1e-3, 1e-3, [0.0, np.nan], 1e-11, 0.072, 0.0)
+    # one bad value anywhere in an array (inside the batches of eight and in the tail), of each
+    # kind the quick check folded into the kernel pass must catch: below the range, NaN, inf
+    for n, k in ((16, 3), (13, 12), (13, 5)):
+        for column, value, text in (("r1", 0.0, "invalid r1 = 0"), ("volume", np.nan, "invalid volume = nan"),
+                                    ("r2", np.inf, "invalid r2 = inf"), ("theta", np.pi / 2, "invalid theta = 90"),
+                                    ("gamma", -1e-300, "invalid gamma = -1e-300")):
+            args = dict(r1=np.full(n, 1e-3), r2=np.full(n, 1e-3), gap=np.linspace(0, 1e-4, n),
+                        volume=np.full(n, 1e-11), gamma=np.full(n, 0.072), theta=np.full(n, 0.2))
+            args[column][k] = value
+            with pytest.raises(ValueError, match=text):
+                capillary.force("toroidal", **args)
 
 
 def test_help_reads_like_the_cli():
