@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: MIT
-"""capillary.predict() against the paper's worked example (water on 1 mm glass beads,
-gamma = 0.072 N/m, theta = 0, rho_s = 2500, rho_w = 1000 kg/m^3, g = 9.81 m/s^2,
-lambda = 0.1, N_avg = 6; w = 1 %: Bo = 1.0335, alpha = 28.25 deg with Eq. 12 as printed,
-Bo = 1.9504, alpha = 31.58 deg consistent, to the digits the paper's example prints), against
-an independent evaluation of Eqs. 12-13 written out here, and against `capillary predict`
-(the same JSON keys and values, exactly)."""
+"""capillary.predict() against the worked numbers of docs/theory.md ("Worked numbers"; the paper
+itself prints none): Eqs. 11-13 evaluated by hand, independently of the code, for water on 1 mm
+glass beads with the paper's values (gamma = 0.072 N/m, theta = 0, rho_s = 2500, rho_w = 1000
+kg/m^3, g = 9.81 m/s^2, lambda = 0.1, N_avg = 6), printed to 5 significant digits and asserted
+to that precision: at w = 1 %, Bo = 1.0335 and alpha = 28.25 deg with Eq. 12 as printed,
+Bo = 1.9504 and alpha = 31.58 deg consistent. Also against Eqs. 12-13 written out here (to
+1e-12: the same formulas in another order of evaluation) and against `capillary predict` (the
+same JSON keys and values, exactly)."""
 import math
 
 import numpy as np
@@ -32,6 +34,17 @@ def test_worked_example_printed():
     assert rel_diff(p["alpha_deg"], 13.5 + 14.6 * bond_closed_form(0.01) ** 0.32) <= 1e-12
 
 
+@pytest.mark.filterwarnings("ignore:.*above the toroidal law's validity")  # w = 5 %: expected
+@pytest.mark.parametrize("convention", ["printed", "consistent"])
+def test_eqs_12_13_written_out_over_w_and_theta(convention):
+    for w in (0.0005, 0.001, 0.005, 0.02, 0.05):
+        for theta in (0.0, 0.4, 1.2):
+            p = capillary.predict(w, theta=theta, convention=convention)
+            bo = bond_closed_form(w, theta=theta, printed=convention == "printed")
+            assert rel_diff(p["Bo"], bo) <= 1e-12
+            assert rel_diff(p["alpha_deg"], 13.5 + 14.6 * bo ** 0.32) <= 1e-12
+
+
 def test_worked_example_consistent():
     p = capillary.predict(0.01, convention="consistent")
     assert round(p["Bo"], 4) == 1.9504
@@ -39,6 +52,7 @@ def test_worked_example_consistent():
     assert rel_diff(p["Bo"], bond_closed_form(0.01, printed=False)) <= 1e-12
 
 
+@pytest.mark.filterwarnings("ignore:.*above the toroidal law's validity")  # w = 5 %: expected
 @pytest.mark.parametrize("kwargs,flags", [
     ({}, []),
     (dict(convention="consistent"), ["--convention", "consistent"]),
@@ -51,6 +65,7 @@ def test_same_as_cli(kwargs, flags):
         assert capillary.predict(w, **kwargs) == cli_json("predict", "--w", repr(w), *flags)
 
 
+@pytest.mark.filterwarnings("ignore:.*above the toroidal law's validity")  # w = 5 %: expected
 def test_arrays_broadcast_and_match_the_scalars():
     w = np.array([0.002, 0.01, 0.03])
     theta = np.radians([0.0, 30.0]).reshape(2, 1)
