@@ -33,8 +33,11 @@ def cli_flags(card):
 
 
 def strip(j):
+    """Without wall_s, and without the commit (the CLI and the module may be built at different
+    commits while one works on them; both report it: checked here)."""
     j = dict(j)
     j.pop("wall_s")
+    assert isinstance(j.pop("commit"), str)
     return j
 
 
