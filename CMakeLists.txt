@@ -14,8 +14,8 @@ option(CAPILLARY_INSTALL "Generate install rules" ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_BUILD_EXAMPLES "Build the capillary CLI and examples" ${PROJECT_IS_TOP_LEVEL})
-# Off until the module's build and tests have run through once (issue 14): -DCAPILLARY_BUILD_PYTHON=ON.
-option(CAPILLARY_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 and Python are found" OFF)
+option(CAPILLARY_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 and Python are found"
+       ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_WERROR "Treat warnings as errors in the project's own targets" OFF)
 option(CAPILLARY_SANITIZE "Build tests and tools with ASan + UBSan" OFF)
 

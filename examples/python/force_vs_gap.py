@@ -6,7 +6,8 @@ meniscus, for one pair of equal 1 mm spheres (V = 10 nL, theta = 20 deg, water),
     PYTHONPATH=build/python python3 examples/python/force_vs_gap.py [out.png]
 
 Each law is drawn up to its default rupture distance (capillary.rupture_distance); the exact
-bridge (capillary.meniscus, arrays) up to its own rupture distance. Writes
+bridge (capillary.meniscus, arrays) up to its own rupture distance. The toroidal law is flat
+below h = lambda R = 100 um: the paper's Eq. 4 evaluates it at max(h, lambda R). Writes
 docs/figures/python-force-gap.png by default."""
 import os
 import sys
