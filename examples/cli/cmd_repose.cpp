@@ -605,9 +605,6 @@ cli::run_callback setup(CLI::App& sub) {
       using L = decltype(law);
       using C = decltype(crit);
       const L configured = configured_law<L>(*o);
-      // The engine validates the contact/liquid/run parameters on construction.
-      capillary::dem::system<double, L, C> probe(card.contact, card.liquid, card.run, configured, crit);
-      (void)probe;
       sc::hollow_cylinder<L, C> h(card, configured, crit);
       if (!o->from_packing.empty()) {
         std::ifstream is(o->from_packing, std::ios::binary);

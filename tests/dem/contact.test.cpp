@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Contact-model tests of capillary::dem::system: normal restitution, sliding and rolling
-// thresholds, rolling to rest, energy and momentum conservation, unstable dt refused.
+// thresholds, rolling to rest, energy and momentum conservation, unstable dt and parameters
+// out of range refused.
 #include <capillary/dem/system.hpp>
 
 #include "dem/support.hpp"
@@ -248,6 +249,28 @@ TEST_CASE("an unstable time step is refused", "[dem][dt]") {
   r.dt = -1e-6;
   s.set_run(r);
   CHECK_THROWS_AS(s.step(), capillary::invalid_argument);
+}
+
+TEST_CASE("parameters are checked without a system, as the system checks them", "[dem][params]") {
+  using capillary::dem::validate_params;
+  contact_params c;
+  liquid_params l;
+  run_params r;
+  CHECK_NOTHROW(validate_params(c, l, r));
+  c.dp_nratio = 1.5;  // a critical-damping ratio must lie in [0, 1)
+  CHECK_THROWS_WITH(validate_params(c, l, r), Catch::Contains("dp_nratio"));
+  CHECK_THROWS_WITH(sys_d(c, l, r), Catch::Contains("dp_nratio"));
+  sys_d s;
+  CHECK_THROWS_WITH(s.set_contact(c), Catch::Contains("dp_nratio"));
+  CHECK(s.contact().dp_nratio == contact_params{}.dp_nratio);  // refused: the old value stays
+  c = {};
+  l.w = 1.5;  // water content in [0, 1]
+  CHECK_THROWS_WITH(validate_params(c, l, r), Catch::Contains("water content w"));
+  CHECK_THROWS_WITH(s.set_liquid(l), Catch::Contains("water content w"));
+  l = {};
+  r.gz = std::nan("");
+  CHECK_THROWS_WITH(validate_params(c, l, r), Catch::Contains("gz"));
+  CHECK_THROWS_WITH(s.set_run(r), Catch::Contains("gz"));
 }
 
 TEST_CASE("cylinder wall: contact exactly when the gap is negative, also next to the radius", "[dem][contact][wall]") {

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Determinism of capillary::dem::system: bitwise identical results for 1, 2 and 3 OpenMP
-// threads and for any split of the particles between them, and for an interrupted run resumed from serialize()/deserialize() (also from a
-// blob of the previous format); the float
+// threads and for any split of the particles between them, and for an interrupted run resumed from serialize()/deserialize() (a
+// blob of the pre-0.1.0 format 1 is refused by name); the float
 // instantiation compiles and runs; particle removal keeps the history of the others.
 #include <capillary/dem/system.hpp>
 
-#include "dem/blob_v1.hpp"
 #include "dem/support.hpp"
 
 #include <catch2/catch.hpp>
@@ -173,37 +172,26 @@ TEST_CASE("a resumed run equals the uninterrupted one, bitwise", "[dem][determin
   CHECK_THROWS(d.deserialize(cut));
 }
 
-TEST_CASE("a blob of format 1 is read and continues the same run, bitwise", "[dem][determinism][checkpoint]") {
-  // blob_v1.hpp: written by the code of commit 39b130a (72-byte pair record, tag "1CAPDEM1")
-  // after 300 steps of the system below (gen_blob_v1.cpp). The current code computes the
-  // same bits (its changes since then are reorderings and cached constants), so the same
-  // 300 steps here must give the blob's state exactly, and both must continue identically.
-  liquid_params l;
-  l.w = 0.01;
-  capillary::dem::system<double> a(contact_params{}, l, run_params{});
-  a.add_wall(wall<double>::floor(0.0));
-  a.add_wall(wall<double>::cylinder(0.0, 0.0, 4e-3, 0.0, 0.1));
-  a.walls()[1].vz = 0.02;
-  demtest::lattice_in_cylinder(a, 40, 1.0e-3, 1.25e-3, 4e-3, 0.05, 7, 2500.0, 1.96);
-  a.run(300);
-  std::stringstream blob(std::string(reinterpret_cast<const char*>(dem_blob_v1), sizeof dem_blob_v1));
+TEST_CASE("a blob of format 1 or of another kind is refused by name", "[dem][checkpoint]") {
+  // Format 1 ("1CAPDEM1", a 72-byte pair record) was written only before 0.1.0, and every
+  // checkpoint this version reads (format 3) holds a format-2 engine blob: it is refused.
+  auto a = heap<double>(0.01, 40);
+  a.run(10);
+  std::stringstream blob;
+  a.serialize(blob);
+  std::string bytes = blob.str();
+  // the tag is a little-endian u64 whose bytes read "2CAPDEM1"; format 1's read "1CAPDEM1"
+  REQUIRE(bytes.compare(0, 8, "2CAPDEM1") == 0);
+  bytes[0] = '1';
+  std::stringstream old(bytes);
   capillary::dem::system<double> c;
-  c.deserialize(blob);
-  // the converted history: the generator printed 5 contacts and 13 bridges for this state
-  CHECK(c.contacts() == 5);
-  CHECK(c.bridges() == 13);
-  CHECK(c.steps() == 300);
-#if defined(__x86_64__) && !defined(__FMA__)
-  // bitwise only where the blob's arithmetic is reproduced: x86-64 without FMA contraction,
-  // as the generator was built (other targets contract a * b + c differently)
+  CHECK_THROWS_WITH(c.deserialize(old), Catch::Contains("format 1"));
+  std::stringstream foreign(std::string(64, 'x'));
+  CHECK_THROWS_WITH(c.deserialize(foreign), Catch::Contains("not a DEM state blob"));
+  // the untouched blob still reads
+  std::stringstream same(blob.str());
+  c.deserialize(same);
   CHECK(same_state(a, c));
-  a.run(200);
-  c.run(200);
-  CHECK(same_state(a, c));
-#else
-  (void)a;
-  WARN("FMA or non-x86-64 build: format-1 blob read, bitwise continuation not compared");
-#endif
 }
 
 TEST_CASE("the float instantiation runs", "[dem][float]") {

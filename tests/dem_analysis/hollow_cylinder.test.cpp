@@ -197,4 +197,17 @@ TEST_CASE("invalid cards are rejected with the parameter named", "[dem][scenario
   c = tiny(0.0);
   c.lift_speed = 0;
   CHECK_THROWS_WITH(cyl(c), Catch::Matchers::Contains("lift_speed"));
+  // the engine's parameters are part of the card: sc::validate() checks them without a system
+  // (the liquid acts only after the settle, so nothing else would refuse it before then)
+  c = tiny(0.0);
+  c.liquid.contact_angle = 2.0;  // above pi/2
+  CHECK_THROWS_WITH(sc::validate(c), Catch::Matchers::Contains("contact_angle"));
+  CHECK_THROWS_WITH(cyl(c), Catch::Matchers::Contains("contact_angle"));
+  c = tiny(0.0);
+  c.contact.fric = -0.1;
+  CHECK_THROWS_WITH(sc::validate(c), Catch::Matchers::Contains("fric"));
+  c = tiny(0.0);
+  c.run.skin = -1e-3;
+  CHECK_THROWS_WITH(sc::validate(c), Catch::Matchers::Contains("skin"));
+  CHECK_NOTHROW(sc::validate(tiny(0.01)));
 }

@@ -13,6 +13,8 @@
 ///            T1 = -a1 n x St - Mr,  T2 = -a2 n x St + Mr   (docs/dem-model.md §3).
 #pragma once
 
+#include <capillary/constants.hpp>
+#include <capillary/dem/params.hpp>
 #include <capillary/dem/vec3.hpp>
 
 #include <cmath>
@@ -43,6 +45,25 @@ struct contact_coeffs {
   S dt;
 };
 
+/// The coefficients of parameters p for time step dt.
+template <class S>
+contact_coeffs<S> make_contact_coeffs(const contact_params& p, double dt) {
+  contact_coeffs<S> c;
+  c.emod_pi = constants<S>::pi * S(p.emod);
+  c.inv_kratio = S(1) / S(p.kratio);
+  c.sqrt_inv_kratio = std::sqrt(c.inv_kratio);
+  c.mu = S(p.fric);
+  c.mu_r = S(p.rr_fric);
+  c.two_beta_n = S(2) * S(p.dp_nratio);
+  c.two_beta_s = S(2) * S(p.dp_sratio);
+  c.kr_factor = S(p.rr_kr_factor);
+  const int mode = int(p.dp_mode);
+  c.no_tension = (mode & 1) != 0;
+  c.slip_cut = (mode & 2) != 0;
+  c.dt = S(dt);
+  return c;
+}
+
 /// Mechanical history of one contact (zero while the surfaces are apart).
 template <class S>
 struct contact_history {
@@ -71,7 +92,8 @@ struct contact_result {
 };
 
 /// The constants of one contact that depend only on the two bodies, not on the overlap:
-/// computed once per list pair (system::build_list) instead of once per contact and step.
+/// computed once per list pair (system::build_pair_coeffs(), after each list build) instead
+/// of once per contact and step.
 /// Each is the same expression, in the same evaluation order, as the per-step code had, so
 /// caching them changes no bit.
 template <class S>

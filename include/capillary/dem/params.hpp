@@ -8,10 +8,16 @@
 ///            mu_r Rbar Fn, dashpots by critical-damping ratio and dp_mode); paper Table 2
 ///            (mu = 0.25, mu_r = 0.24, E* = 1e6 Pa, kappa* = 2).
 /// All values are SI. Every struct is trivially copyable (it is written verbatim into the
-/// state blob by system::serialize()).
+/// state blob by system::serialize()). validate_params() checks a set before any system is
+/// built (the system checks its own on construction and on every set_*()).
 #pragma once
 
+#include <capillary/constants.hpp>
+#include <capillary/errors.hpp>
 #include <capillary/liquid.hpp>
+
+#include <cmath>
+#include <sstream>
 
 namespace capillary::dem {
 
@@ -61,5 +67,54 @@ struct run_params {
 inline constexpr double dt_max_fraction = 0.5;
 /// Recommended dt / sqrt(m_min / kn_max) (docs/dem-model.md §6: 1e-5 s is 0.17 for the paper's beads).
 inline constexpr double dt_recommended_fraction = 0.17;
+
+/// Checks the contact parameters; throws capillary::invalid_argument naming the first
+/// parameter out of its range.
+inline void validate(const contact_params& c) {
+  check::positive("emod", c.emod, "Pa");
+  check::positive("kratio", c.kratio);
+  check::non_negative("fric", c.fric);
+  check::non_negative("rr_fric", c.rr_fric);
+  check::in_range("dp_nratio", c.dp_nratio, 0.0, 1.0, false);
+  check::in_range("dp_sratio", c.dp_sratio, 0.0, 1.0, false);
+  check::in_range("dp_mode", double(int(c.dp_mode)), 0.0, 3.0, true);
+  check::in_range("local_damping", c.local_damping, 0.0, 1.0, false);
+  check::non_negative("rr_kr_factor", c.rr_kr_factor);
+}
+/// Checks the liquid parameters (as validate(const contact_params&)).
+inline void validate(const liquid_params& l) {
+  check::in_range("water content w", l.w, 0.0, 1.0, true);
+  check::positive("rho_w", l.rho_w, "kg/m^3");
+  check::non_negative("rho_s", l.rho_s, "kg/m^3");
+  check::non_negative("surface_tension", l.surface_tension, "N/m");
+  check::in_range("contact_angle", l.contact_angle, 0.0, constants<double>::pi / 2, false, "rad");
+}
+/// Checks the run parameters except dt, whose limit depends on the particles (the system
+/// checks it before its first step).
+inline void validate(const run_params& r) {
+  check::non_negative("skin", r.skin, "m");
+  check::finite("gx", r.gx, "m/s^2");
+  check::finite("gy", r.gy, "m/s^2");
+  check::finite("gz", r.gz, "m/s^2");
+}
+/// Checks dt against the stability limit: 0 < dt <= dt_max_fraction x critical_dt (the
+/// system's critical_dt() = sqrt(m_min / kn_max), known once the particles are added).
+inline void validate_dt(double dt, double critical_dt) {
+  const double hi = dt_max_fraction * critical_dt;
+  if (!(std::isfinite(dt) && dt > 0 && dt <= hi)) {
+    std::ostringstream r;
+    r.precision(6);
+    r << "(0, " << hi << "] (" << dt_max_fraction << " x the critical step sqrt(m_min/kn_max) = " << critical_dt
+      << " s; recommended " << dt_recommended_fraction * critical_dt << ")";
+    throw invalid_argument("dt", dt, r.str(), "s");
+  }
+}
+/// The three checks in this order: what capillary::dem::system's constructor throws for
+/// these parameters.
+inline void validate_params(const contact_params& c, const liquid_params& l, const run_params& r) {
+  validate(c);
+  validate(l);
+  validate(r);
+}
 
 }  // namespace capillary::dem

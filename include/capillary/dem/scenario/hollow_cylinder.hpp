@@ -45,6 +45,7 @@
 #include <capillary/dem/io/checksum.hpp>
 #include <capillary/dem/io/particles.hpp>
 #include <capillary/dem/params.hpp>
+#include <capillary/dem/state_blob.hpp>
 #include <capillary/dem/system.hpp>
 #include <capillary/dem/walls.hpp>
 #include <capillary/errors.hpp>
@@ -127,7 +128,8 @@ struct cylinder_test {
 };
 static_assert(std::is_trivially_copyable_v<cylinder_test>);
 
-/// Validates a card (throws capillary::invalid_argument naming the parameter).
+/// Validates a card, its contact, liquid and run parameters included (throws
+/// capillary::invalid_argument naming the parameter).
 inline void validate(const cylinder_test& c) {
   check::positive("diameter", c.diameter, "m");
   check::positive("fill_height", c.fill_height, "m");
@@ -153,6 +155,7 @@ inline void validate(const cylinder_test& c) {
   check::in_range("generate_fraction", c.generate_fraction, 0.01, 0.35, true);
   check::positive("dt", c.run.dt, "s");
   if (c.check_interval < c.run.dt) throw invalid_argument("check_interval", c.check_interval, "[dt, inf)", "s");
+  validate_params(c.contact, c.liquid, c.run);  // the engine's own checks
 }
 
 enum class phase : int { generate = 0, settle = 1, wet = 2, lift = 3, rest = 4, done = 5 };
@@ -232,19 +235,13 @@ inline constexpr std::uint32_t checkpoint_version = 3;
 /// Trailer: the magic again, then the XXH64 of every byte before the checksum itself.
 inline constexpr std::size_t checkpoint_trailer_bytes = 2 * sizeof(std::uint64_t);
 
-template <class T>
-void put(std::ostream& os, const T& v) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  os.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
+using blob::put;
 /// Reads one record. The checksum has been verified before any record is read, so a short read
 /// means a file whose records do not add up (written by a faulty build), not a damaged one.
 template <class T>
 T get(std::istream& is) {
-  static_assert(std::is_trivially_copyable_v<T>);
   T v;
-  is.read(reinterpret_cast<char*>(&v), sizeof(T));
-  if (!is) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
+  if (!blob::read(is, v)) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
   return v;
 }
 inline void put_string(std::ostream& os, const std::string& s) {
@@ -259,16 +256,16 @@ inline std::string get_string(std::istream& is) {
   if (!is) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
   return s;
 }
-inline void put_doubles(std::ostream& os, const std::vector<double>& v) {
-  put(os, std::uint64_t(v.size()));
-  os.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(double)));
-}
+inline void put_doubles(std::ostream& os, const std::vector<double>& v) { blob::put_vec(os, v); }
 inline void get_doubles(std::istream& is, std::vector<double>& v) {
-  const std::uint64_t n = get<std::uint64_t>(is);
-  if (n > (std::uint64_t(1) << 32)) throw checkpoint_error("checkpoint is corrupt: an array of " + std::to_string(n) + " values");
-  v.resize(std::size_t(n));
-  is.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(double)));
-  if (!is) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
+  std::uint64_t n = 0;
+  switch (blob::read_vec(is, v, std::uint64_t(1) << 32, n)) {
+    case blob::vec_read::ok: return;
+    case blob::vec_read::too_long:
+      throw checkpoint_error("checkpoint is corrupt: an array of " + std::to_string(n) + " values");
+    case blob::vec_read::short_read: break;
+  }
+  throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
 }
 template <class T>
 T peek_at(const std::string& bytes, std::size_t offset) {

@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief The DEM's force pass: every particle's force and torque summed in one canonical
+///        order by the threads of a team (pairs, walls, gravity, local damping), and at
+///        the end of each particle's sum the second half kick of velocity Verlet.
+///
+/// Canonical order of every particle's sum: reactions of its pairs (i', j) in increasing
+/// pair order, then its own pairs (j, k) in increasing order, then the walls in order,
+/// then gravity. The particles are split into one contiguous chunk per thread. Each thread
+/// first evaluates the pairs (i, j) whose j is in its chunk and whose i lies in an earlier
+/// chunk (they are the first terms of j's sum), stores them for i's owner and signals
+/// (release). It then walks its chunk in order: a particle's sum receives the reactions
+/// of its chunk's earlier particles as they are evaluated (scatter), then its own pairs;
+/// after that it is complete, so walls, gravity and the kick follow at once. Before the
+/// first particle with a pair reaching into a later chunk, a thread waits (acquire) for
+/// the later threads' signals: only those particles' velocities are read by other threads,
+/// and they are kicked after the wait. No barrier is needed; the order above holds for any
+/// chunking, hence any thread count gives the same bits, and one thread is a plain serial
+/// scatter loop.
+#pragma once
+
+#include <capillary/dem/contact.hpp>
+#include <capillary/dem/interactions.hpp>
+#include <capillary/dem/pair_state.hpp>
+#include <capillary/dem/threads.hpp>
+#include <capillary/dem/vec3.hpp>
+#include <capillary/dem/walls.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace capillary::dem {
+
+/// Result of a pair whose particles lie in different thread chunks, for i's owner (j's
+/// owner evaluates it and uses f2, t2 at once).
+template <class S>
+struct pair_out {
+  v3<S> f2{S(0), S(0), S(0)};  ///< force on j
+  v3<S> t1{S(0), S(0), S(0)};  ///< torque on i
+  std::uint32_t bridged = 0;
+};
+
+/// What the threads of the force passes share between passes: the sync slots, the
+/// per-thread scratch of the prefilter and the pass number they signal with.
+template <class S>
+struct force_pass_workspace {
+  sync_slots<S> sync;
+  std::vector<std::vector<std::uint32_t>> cand;  ///< per thread: the pairs kept by the prefilter
+  std::vector<std::vector<separation<S>>> cand_d;  ///< per thread: their centre separations
+  std::uint64_t pass = 0;  ///< force passes so far (the threads' signal value)
+
+  /// Room for `threads` threads and `most_pairs` pairs of one particle; counts the pass.
+  void begin(std::size_t threads, std::size_t most_pairs) {
+    sync.ensure(threads);
+    cand.resize(threads);
+    for (auto& c : cand)
+      if (c.size() < most_pairs) c.resize(most_pairs);
+    cand_d.resize(threads);
+    for (auto& c : cand_d)
+      if (c.size() < most_pairs) c.resize(most_pairs);
+    ++pass;
+  }
+};
+
+/// Everything one force pass reads and writes, set up serially before the threads start
+/// (system::begin_force_pass()).
+template <class S, class Kernel, class Rupture>
+struct force_pass_data {
+  using index = std::uint32_t;
+  particle_view<S> pv;                     ///< positions, velocities, radii, masses, shares
+  S* f[3];                                 ///< forces (written)
+  S* t[3];                                 ///< torques (written)
+  S* v[3];                                 ///< velocities (kicked)
+  S* w[3];                                 ///< angular velocities (kicked)
+  const S* inv_I;                          ///< 1 / moment of inertia
+  std::uint32_t* nb;                       ///< bridge counts N_i of this pass (written)
+  const index* start;                      ///< the neighbour list (neighbor_list<S>)
+  const index* partner;
+  const index* in_start;
+  const index* in_pair;
+  const index* in_i;
+  pair_state<S>* hist;                     ///< pair records
+  const contact_pair_base<S>* pc;          ///< per-pair contact constants
+  pair_out<S>* out;                        ///< cross-chunk results
+  contact_coeffs<S> cc;
+  bridge_model<S, Kernel, Rupture> pair_liquid;  ///< bridges between particles
+  bridge_model<S, Kernel, Rupture> wall_liquid;  ///< bridges to walls
+  S g[3];                                  ///< gravity
+  S alpha;                                 ///< PFC local damping
+  S hdt;                                   ///< dt / 2
+  bool kick;                               ///< the second half kick at the end of each sum
+  const wall<S>* walls;
+  std::size_t nw;
+  pair_state<S>* const* wall_hist;         ///< per wall: the particles' records
+  unsigned char* const* wall_live;         ///< per wall: touching | bridged of each record
+  std::vector<index>* cand;                ///< per thread: scratch for the prefilter's pairs
+  std::vector<separation<S>>* cand_d;      ///< per thread: their centre separations
+  sync_slots<S>* sync;
+  std::uint64_t pass;                      ///< this pass's signal value
+};
+
+/// -1, 0 or 1.
+template <class S>
+S sgn(S v) noexcept {
+  return v > S(0) ? S(1) : (v < S(0) ? S(-1) : S(0));
+}
+
+/// The force pass of thread t of nt over its chunk [lo_, hi_) (all threads of the team call
+/// it; nt = 1: serial; see the file comment for the order). `busy` is paused while the
+/// thread waits for the others.
+template <class S, class Kernel, class Rupture>
+void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t, std::ptrdiff_t nt,
+                std::ptrdiff_t lo_, std::ptrdiff_t hi_, busy_clock& busy) noexcept {
+  using index = std::uint32_t;
+  const particle_view<S> pv = fp.pv;
+  const contact_coeffs<S> cc = fp.cc;
+  const bridge_model<S, Kernel, Rupture> liq = fp.pair_liquid, wall_liq = fp.wall_liquid;
+  const index* begin = fp.start; const index* js = fp.partner;
+  const index* ib = fp.in_start; const index* ip = fp.in_pair; const index* ii = fp.in_i;
+  pair_state<S>* hs = fp.hist;
+  const contact_pair_base<S>* pcs = fp.pc;
+  pair_out<S>* out = fp.out;
+  S* fx = fp.f[0]; S* fy = fp.f[1]; S* fz = fp.f[2];
+  S* tx = fp.t[0]; S* ty = fp.t[1]; S* tz = fp.t[2];
+  S* vx = fp.v[0]; S* vy = fp.v[1]; S* vz = fp.v[2];
+  S* wx = fp.w[0]; S* wy = fp.w[1]; S* wz = fp.w[2];
+  const S* ms = pv.m; const S* iI = fp.inv_I; const S* im = pv.inv_m;
+  std::uint32_t* nbn = fp.nb;
+  const S g[3] = {fp.g[0], fp.g[1], fp.g[2]};
+  const S alpha = fp.alpha;
+  const S hdt = fp.hdt;
+  const bool kick = fp.kick;
+  const std::size_t nw = fp.nw;
+  const wall<S>* ws = fp.walls;
+  pair_state<S>* const* whs = fp.wall_hist;
+  unsigned char* const* wls = fp.wall_live;
+  const S* xs = pv.x[0]; const S* ys = pv.x[1]; const S* zs = pv.x[2];
+  const S* rs = pv.r;
+  index* cand = fp.cand[std::size_t(t)].data();
+  separation<S>* cand_d = fp.cand_d[std::size_t(t)].data();
+  const index lo = index(lo_), hi = index(hi_);
+  const index p_lo = begin[lo];
+  // the pairs from earlier chunks (evaluated here, kept for their first particle's owner),
+  // which start each sum of this chunk
+  for (index j = lo; j < hi; ++j) {
+    v3<S> F{S(0), S(0), S(0)}, T{S(0), S(0), S(0)};
+    std::uint32_t nb = 0;
+    for (index q = ib[j]; q < ib[j + 1] && ip[q] < p_lo; ++q) {
+      const index p = ip[q];
+      const pair_result<S> r = pair_force(pv, cc, liq, ii[q], j, hs[p], pcs[p]);
+      out[p] = pair_out<S>{r.f2, r.t1, r.bridged};
+      if (!(r.bridged | hs[p].touching)) continue;
+      F += r.f2;
+      T += r.t2;
+      nb += r.bridged;
+    }
+    fx[j] = F.x; fy[j] = F.y; fz[j] = F.z;
+    tx[j] = T.x; ty[j] = T.y; tz[j] = T.z;
+    nbn[j] = nb;
+  }
+  if (nt > 1) fp.sync->signal(std::size_t(t), fp.pass);
+  bool waited = nt == 1 || t == nt - 1;
+  for (index i = lo; i < hi; ++i) {
+    if (!waited && begin[i + 1] > begin[i] && js[begin[i + 1] - 1] >= hi) {
+      busy.pause();
+      for (std::ptrdiff_t k = t + 1; k < nt; ++k) fp.sync->wait(std::size_t(k), fp.pass);
+      busy.resume();
+      waited = true;
+    }
+    // prefilter without a data-dependent branch: the pairs that are apart and unbridged
+    // (about half of them) contribute nothing and are dropped here, so the evaluation loop
+    // below does not mispredict on them; a pair that has just separated is cleared here,
+    // as pair_force() would. Pairs reaching into a later chunk are kept (their result is in
+    // out[]).
+    index nc = 0;
+    {
+      const S xi = xs[i], yi = ys[i], zi = zs[i], ri = rs[i];
+      for (index p = begin[i]; p < begin[i + 1]; ++p) {
+        const index j = js[p];
+        const S dx = xs[j] - xi, dy = ys[j] - yi, dz = zs[j] - zi;
+        const S d2 = dx * dx + dy * dy + dz * dz;
+        const S rsum = ri + rs[j];
+        // keep = not apart (also for NaN, as pair_force()), bridged, or in a later chunk;
+        // integer arithmetic, so that the compiler emits no branch
+        const unsigned keep = unsigned(!(d2 > rsum * rsum)) | unsigned(hs[p].bridged) | unsigned(j >= hi);
+        cand[nc] = p;
+        cand_d[nc] = separation<S>{{dx, dy, dz}, d2};
+        nc += keep;
+        if (hs[p].touching & (keep ^ 1u)) { hs[p].c = contact_history<S>{}; hs[p].touching = 0; hs[p].slip = 0; }
+      }
+    }
+    v3<S> F{fx[i], fy[i], fz[i]}, T{tx[i], ty[i], tz[i]};
+    std::uint32_t nb = nbn[i];
+    for (index c = 0; c < nc; ++c) {
+      const index p = cand[c];
+      const index j = js[p];
+      if (j < hi) {
+        const pair_result<S> r = pair_force(pv, cc, liq, i, j, hs[p], pcs[p], cand_d[c].d, cand_d[c].d2);
+        if (r.bridged | hs[p].touching) {
+          F -= r.f2;
+          T += r.t1;
+          fx[j] += r.f2.x; fy[j] += r.f2.y; fz[j] += r.f2.z;
+          tx[j] += r.t2.x; ty[j] += r.t2.y; tz[j] += r.t2.z;
+          nb += r.bridged;
+          nbn[j] += r.bridged;
+        }
+      } else {
+        const pair_out<S>& o = out[p];
+        if (o.bridged | hs[p].touching) {
+          F -= o.f2;
+          T += o.t1;
+          nb += o.bridged;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < nw; ++k) nb += wall_force(pv, cc, wall_liq, ws[k], whs[k][i], wls[k][i], i, F, T);
+    const S mi = ms[i];
+    F.x += mi * g[0]; F.y += mi * g[1]; F.z += mi * g[2];
+    if (alpha > S(0)) {  // PFC local damping: F -= alpha |F| sign(v), per component
+      F.x -= alpha * std::abs(F.x) * sgn(vx[i]); F.y -= alpha * std::abs(F.y) * sgn(vy[i]);
+      F.z -= alpha * std::abs(F.z) * sgn(vz[i]);
+      T.x -= alpha * std::abs(T.x) * sgn(wx[i]); T.y -= alpha * std::abs(T.y) * sgn(wy[i]);
+      T.z -= alpha * std::abs(T.z) * sgn(wz[i]);
+    }
+    fx[i] = F.x; fy[i] = F.y; fz[i] = F.z;
+    tx[i] = T.x; ty[i] = T.y; tz[i] = T.z;
+    nbn[i] = nb;
+    if (kick) {  // second half kick of velocity Verlet: v += dt/2 F/m, w += dt/2 T/I
+      const S a = hdt * im[i], b = hdt * iI[i];
+      vx[i] += a * F.x; vy[i] += a * F.y; vz[i] += a * F.z;
+      wx[i] += b * T.x; wy[i] += b * T.y; wz[i] += b * T.z;
+    }
+  }
+}
+
+}  // namespace capillary::dem

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief The DEM's interaction kernels as functions over a view of the particles: one
+///        particle-particle pair (rrlinear contact and liquid bridge) and one
+///        particle-wall couple (the same with a plane or a cylinder), each updating its
+///        pair_state record, and the per-pair contact constants.
+///
+/// Reference: docs/dem-model.md (contact model §1-§4, bridges §7-§8), paper Eqs. 1-7.
+/// A kernel reads only the state at the start of the force evaluation and its own record,
+/// so it gives the same bits wherever and by whichever thread it is evaluated.
+#pragma once
+
+#include <capillary/bound_law.hpp>
+#include <capillary/bridge.hpp>
+#include <capillary/fluid.hpp>
+#include <capillary/geometry.hpp>
+#include <capillary/units.hpp>
+
+#include <capillary/dem/contact.hpp>
+#include <capillary/dem/pair_state.hpp>
+#include <capillary/dem/vec3.hpp>
+#include <capillary/dem/walls.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace capillary::dem {
+
+/// What the kernels read of the particles (structure of arrays, indexed by particle).
+template <class S>
+struct particle_view {
+  const S* x[3];     ///< positions
+  const S* v[3];     ///< velocities
+  const S* w[3];     ///< angular velocities
+  const S* r;        ///< radii
+  const S* m;        ///< masses
+  const S* inv_m;    ///< 1 / mass
+  const S* share;    ///< V_i / N_i of Eq. 5 for this step (what each bridge of i receives)
+};
+
+/// The liquid side of an interaction: the bound force law, the rupture criterion, the
+/// fluid, and whether bridges are on.
+template <class S, class Kernel, class Rupture>
+struct bridge_model {
+  const Kernel& kernel;
+  const Rupture& rupture;
+  const fluid<raw<S>>& fl;
+  bool on;
+};
+
+/// Centre separation x_j - x_i of a pair and its square.
+template <class S>
+struct separation {
+  v3<S> d;
+  S d2;
+};
+
+/// Result of one pair: force on j (f2), torques on i and j, bridge flag.
+template <class S>
+struct pair_result {
+  v3<S> f2, t1, t2;
+  std::uint32_t bridged;
+};
+
+/// The body-pair contact constants of pair (i, j) (deformability kn = pi E* min(r)^2
+/// / (r_i + r_j), docs/dem-model.md §2; m_c = m_i m_j / (m_i + m_j); Rbar = r_i r_j / (r_i + r_j)).
+template <class S, class I>
+contact_pair_base<S> pair_base(const particle_view<S>& pv, const contact_coeffs<S>& cc, I i, I j) noexcept {
+  const S ri = pv.r[i], rj = pv.r[j], rsum = ri + rj;
+  const S rmin = ri < rj ? ri : rj;
+  const S inv_rsum = S(1) / rsum;
+  const S kn = cc.emod_pi * rmin * rmin * inv_rsum;
+  const S mc = S(1) / (pv.inv_m[i] + pv.inv_m[j]);  // m_i m_j / (m_i + m_j)
+  const S rbar = ri * rj * inv_rsum;
+  return make_pair_base(kn, mc, rbar);
+}
+
+/// Pair (i, j) with centre separation d = x_j - x_i, d2 = |d|^2: contact (rrlinear) and
+/// bridge (volume V_i/N_i + V_j/N_j, Eq. 5); updates the pair's record h.
+template <class S, class Kernel, class Rupture, class I>
+CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const contact_coeffs<S>& cc,
+                                               const bridge_model<S, Kernel, Rupture>& liq, I i, I j,
+                                               pair_state<S>& h, const contact_pair_base<S>& pc, const v3<S>& d,
+                                               S d2) noexcept {
+  using policy = raw<S>;
+  const S ri = pv.r[i], rj = pv.r[j], rsum = ri + rj;
+  const v3<S> zero{S(0), S(0), S(0)};
+  if (d2 > rsum * rsum && !h.bridged) {  // apart, no bridge: the common case
+    if (h.touching) { h.c = contact_history<S>{}; h.touching = 0; h.slip = 0; }
+    return {zero, zero, zero, 0};
+  }
+  const S dist = std::sqrt(d2);
+  const v3<S> nrm = (S(1) / dist) * d;
+  const S gap = dist - rsum;
+  pair_result<S> res{zero, zero, zero, 0};
+  if (gap < S(0)) {
+    const S delta = -gap;
+    const S a1 = ri - S(0.5) * delta, a2 = rj - S(0.5) * delta;
+    const v3<S> vi{pv.v[0][i], pv.v[1][i], pv.v[2][i]}, wi{pv.w[0][i], pv.w[1][i], pv.w[2][i]};
+    const v3<S> vj{pv.v[0][j], pv.v[1][j], pv.v[2][j]}, wj{pv.w[0][j], pv.w[1][j], pv.w[2][j]};
+    // vc = (v_j + w_j x (x_c - x_j)) - (v_i + w_i x (x_c - x_i)), x_c - x_i = a1 n, x_c - x_j = -a2 n
+    const v3<S> vc = (vj - vi) - cross(a1 * wi + a2 * wj, nrm);
+    const contact_result<S> c = rrlinear(cc, expand_pair_coeffs(cc, pc), nrm, delta, vc, wj - wi, h.c);
+    res.f2 = c.f2;
+    res.t1 = -(a1 * c.nxs) - h.c.mr;
+    res.t2 = h.c.mr - a2 * c.nxs;
+    h.touching = 1;
+    h.slip = (unsigned char)((c.slip ? 1 : 0) | (c.rr_slip ? 2 : 0));
+  } else if (h.touching) {
+    h.c = contact_history<S>{};
+    h.touching = 0;
+    h.slip = 0;
+  }
+  if (liq.on) {
+    const pair_geometry<policy> g = pair_geometry<policy>::spheres(ri, rj, gap);
+    bridge<policy> b = h.b();
+    b.set_volume(pv.share[i] + pv.share[j]);  // Eq. 5: V = V_i/N_i + V_j/N_j
+    // touching (h <= 0): the bridge forms or holds whatever L_r >= 0 is, so the rupture
+    // criterion (a cube root for Lian) is evaluated only for separated surfaces
+    b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));
+    h.set_bridge(b);
+    if (b.exists()) {
+      const S fc = liq.kernel.force(g, b.volume());
+      res.f2 -= fc * nrm;  // attractive: pulls j towards i
+      res.bridged = 1;
+    }
+  } else if (h.bridged) {
+    h.set_bridge(bridge<policy>{});
+  }
+  return res;
+}
+
+/// The same, computing the centre separation from the positions.
+template <class S, class Kernel, class Rupture, class I>
+CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const contact_coeffs<S>& cc,
+                                               const bridge_model<S, Kernel, Rupture>& liq, I i, I j,
+                                               pair_state<S>& h, const contact_pair_base<S>& pc) noexcept {
+  const v3<S> d{pv.x[0][j] - pv.x[0][i], pv.x[1][j] - pv.x[1][i], pv.x[2][j] - pv.x[2][i]};
+  return pair_force(pv, cc, liq, i, j, h, pc, d, norm2(d));
+}
+
+/// Particle i against wall w: adds force and torque on i to F, T, returns 1 if bridged
+/// (bridge volume V_i/N_i: the wall carries no liquid). `live` is h.touching | h.bridged,
+/// kept up to date here (so that h is read only near the wall).
+template <class S, class Kernel, class Rupture, class I>
+CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const contact_coeffs<S>& cc,
+                                              const bridge_model<S, Kernel, Rupture>& liq, const wall<S>& w,
+                                              pair_state<S>& h, unsigned char& live, I i, v3<S>& F,
+                                              v3<S>& T) noexcept {
+  using policy = raw<S>;
+  const S xi = pv.x[0][i], yi = pv.x[1][i], zi = pv.x[2][i], ri = pv.r[i];
+  S dist;          // centre to wall surface
+  S rho = S(0);    // cylinder: distance of the centre from the axis
+  bool in_range = w.active;
+  if (w.kind == wall_kind::plane) {
+    dist = (xi - w.px) * w.nx + (yi - w.py) * w.ny + (zi - w.pz) * w.nz;
+    in_range = in_range && dist > S(0);
+  } else {
+    const S dx = xi - w.px, dy = yi - w.py, rho2 = dx * dx + dy * dy;
+    // far from the surface with nothing to clear: done without the square root.
+    // rho^2 < (R - r_i)^2 (1 - 64 eps) keeps the gap above 30 eps (R - r_i), far beyond
+    // the rounding of the exact test below when r_i < R/2, so both agree.
+    const S lim = w.radius - ri;
+    if (!live && ri < S(0.5) * w.radius && rho2 < lim * lim * (S(1) - S(64) * std::numeric_limits<S>::epsilon()))
+      return 0;
+    rho = std::sqrt(rho2);
+    dist = w.radius - rho;
+    in_range = in_range && zi >= w.z_bottom && zi <= w.z_top && dist > S(0);
+  }
+  const S gap = dist - ri;
+  if (!in_range || (gap > S(0) && !(live && h.bridged))) {
+    if (live) { h = pair_state<S>{}; live = 0; }
+    return 0;
+  }
+  // unit normal from the particle towards the wall (the cylinder's divisions only for
+  // particles within reach)
+  v3<S> nrm{-w.nx, -w.ny, -w.nz};
+  if (w.kind != wall_kind::plane) {
+    const S dx = xi - w.px, dy = yi - w.py;
+    nrm = rho > S(0) ? v3<S>{dx / rho, dy / rho, S(0)} : v3<S>{S(1), S(0), S(0)};
+  }
+  if (gap < S(0)) {
+    const S delta = -gap, a1 = ri - S(0.5) * delta;
+    const v3<S> vi{pv.v[0][i], pv.v[1][i], pv.v[2][i]}, wi{pv.w[0][i], pv.w[1][i], pv.w[2][i]};
+    const v3<S> vw{w.vx, w.vy, w.vz};
+    const v3<S> vc = vw - (vi + a1 * cross(wi, nrm));
+    // particle-wall: A = pi r_i^2, L = r_i -> kn = pi E* r_i; Rbar = r_i; m_c = m_i
+    const S kn = cc.emod_pi * ri;
+    const contact_result<S> res = rrlinear(cc, kn, pv.m[i], ri, nrm, delta, vc, -wi, h.c);
+    F -= res.f2;
+    T -= a1 * res.nxs + h.c.mr;
+    h.touching = 1;
+    h.slip = (unsigned char)((res.slip ? 1 : 0) | (res.rr_slip ? 2 : 0));
+  } else if (h.touching) {
+    h.c = contact_history<S>{};
+    h.touching = 0;
+    h.slip = 0;
+  }
+  if (!liq.on) {
+    h.set_bridge(bridge<policy>{});
+    live = h.touching;
+    return 0;
+  }
+  const pair_geometry<policy> g = pair_geometry<policy>::sphere_wall(ri, gap);
+  bridge<policy> b = h.b();
+  b.set_volume(pv.share[i]);
+  b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));
+  h.set_bridge(b);
+  live = (unsigned char)(h.touching | h.bridged);
+  if (!b.exists()) return 0;
+  const S fc = liq.kernel.force(g, b.volume());
+  F += fc * nrm;  // attractive: towards the wall
+  return 1;
+}
+
+}  // namespace capillary::dem

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief Binary serialisation: the put/get helpers for trivially copyable records and
+///        arrays (shared by the engine and the scenario's checkpoint), and the layout of the
+///        engine's state blob (system::serialize() / system::deserialize()).
+///
+/// Native byte order and scalar type: a blob is read by the build that wrote it. Records are
+/// written verbatim; an array is a u64 count followed by its elements.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+namespace capillary::dem::blob {
+
+// ---- helpers -----------------------------------------------------------------------
+
+/// Writes one record verbatim.
+template <class T>
+void put(std::ostream& os, const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  os.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+/// Writes an array: u64 count, then the elements verbatim.
+template <class T>
+void put_vec(std::ostream& os, const std::vector<T>& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  put(os, std::uint64_t(v.size()));
+  os.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
+}
+/// Reads one record written by put(); false on a short read (the caller throws its own error).
+template <class T>
+[[nodiscard]] bool read(std::istream& is, T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  is.read(reinterpret_cast<char*>(&v), sizeof(T));
+  return bool(is);
+}
+/// Outcome of read_vec().
+enum class vec_read { ok, too_long, short_read };
+/// Reads an array written by put_vec() into v; `count` receives the stored count. Refuses a
+/// count above max_count before allocating (too_long).
+template <class T>
+[[nodiscard]] vec_read read_vec(std::istream& is, std::vector<T>& v, std::uint64_t max_count, std::uint64_t& count) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (!read(is, count)) return vec_read::short_read;
+  if (count > max_count) return vec_read::too_long;
+  v.resize(std::size_t(count));
+  is.read(reinterpret_cast<char*>(v.data()), std::streamsize(count * sizeof(T)));
+  return is ? vec_read::ok : vec_read::short_read;
+}
+
+// ---- the engine's state blob ---------------------------------------------------------
+
+/// Format tag of the engine's state blob, "2CAPDEM1" (format 2: 64-byte pair record).
+inline constexpr std::uint64_t engine_magic = 0x314d454450414332ull;
+/// The tag of format 1 ("1CAPDEM1", before 0.1.0), refused by name.
+inline constexpr std::uint64_t engine_magic_v1 = 0x314d454450414331ull;
+
+/// Writes the fields that state_fields() lists (a bool as one byte).
+class writer {
+ public:
+  explicit writer(std::ostream& os) noexcept : os_(os) {}
+  template <class T>
+  void operator()(const T& v) { put(os_, v); }
+  template <class T>
+  void operator()(const std::vector<T>& v) { put_vec(os_, v); }
+  void operator()(bool b) { put(os_, std::uint8_t(b)); }
+  /// n arrays (n is known to the reader from an earlier field).
+  template <class T>
+  void each(const std::vector<std::vector<T>>& vv, std::size_t) {
+    for (const auto& v : vv) put_vec(os_, v);
+  }
+
+ private:
+  std::ostream& os_;
+};
+
+/// Reads the fields that state_fields() lists; throws std::runtime_error on a short read or
+/// an impossible array length.
+class reader {
+ public:
+  explicit reader(std::istream& is) noexcept : is_(is) {}
+  template <class T>
+  void operator()(T& v) {
+    if (!read(is_, v)) truncated();
+  }
+  template <class T>
+  void operator()(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    switch (read_vec(is_, v, std::uint64_t(1) << 40, n)) {
+      case vec_read::ok: return;
+      case vec_read::too_long: throw std::runtime_error("capillary::dem: corrupt DEM state blob");
+      case vec_read::short_read: truncated();
+    }
+  }
+  void operator()(bool& b) {
+    std::uint8_t u = 0;
+    (*this)(u);
+    b = u != 0;
+  }
+  /// n arrays.
+  template <class T>
+  void each(std::vector<std::vector<T>>& vv, std::size_t n) {
+    vv.assign(n, {});
+    for (auto& v : vv) (*this)(v);
+  }
+  [[noreturn]] static void truncated() { throw std::runtime_error("capillary::dem: truncated DEM state blob"); }
+
+ private:
+  std::istream& is_;
+};
+
+/// The layout of the engine's state blob after the tag and sizeof(S): parameters, law and
+/// criterion, counters, the particles' arrays, walls and wall records, the pair list with
+/// its records. `a` is a writer or a reader; `s` a (const) capillary::dem::system, whose
+/// friend this is. Derived state (per-pair constants, incoming pairs, shares, thread
+/// chunks) is not written: system::deserialize() rebuilds it.
+template <class Archive, class System>
+void state_fields(Archive& a, System& s) {
+  a(s.contact_); a(s.liquid_); a(s.run_); a(s.law_); a(s.rupture_);
+  a(s.steps_); a(s.time_); a(s.rebuilds_);
+  a(s.list_dirty_); a(s.forces_valid_);
+  for (int d = 0; d < 3; ++d) { a(s.x_[d]); a(s.v_[d]); a(s.w_[d]); a(s.f_[d]); a(s.t_[d]); a(s.x0_[d]); }
+  a(s.r_); a(s.rho_); a(s.m_); a(s.inv_m_); a(s.inv_I_);
+  a(s.nb_prev_);
+  a(s.walls_);
+  a.each(s.wall_rec_.hist, s.walls_.size());
+  a(s.list_.start); a(s.list_.partner); a(s.list_.hist);
+}
+
+/// Writes the complete state of `s` (tag, sizeof(S), state_fields(), tag).
+template <class System>
+void write_state(std::ostream& os, const System& s) {
+  put(os, engine_magic);
+  put(os, std::uint32_t(sizeof(typename System::scalar)));
+  writer w(os);
+  state_fields(w, s);
+  put(os, engine_magic);
+  if (!os) throw std::runtime_error("capillary::dem::system::serialize: write failed");
+}
+
+/// Reads a state written by write_state() into `s` (its serialised fields only).
+template <class System>
+void read_state(std::istream& is, System& s) {
+  reader r(is);
+  std::uint64_t tag = 0;
+  r(tag);
+  if (tag == engine_magic_v1)
+    throw std::runtime_error("capillary::dem: a DEM state blob of format 1 (written before 0.1.0); this build reads "
+                             "format 2");
+  if (tag != engine_magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
+  std::uint32_t scalar_size = 0;
+  r(scalar_size);
+  if (scalar_size != sizeof(typename System::scalar))
+    throw std::runtime_error("capillary::dem: state blob has another scalar type");
+  state_fields(r, s);
+  std::uint64_t end = 0;
+  r(end);
+  if (end != engine_magic || !is) reader::truncated();
+}
+
+}  // namespace capillary::dem::blob
