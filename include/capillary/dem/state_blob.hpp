@@ -8,6 +8,8 @@
 /// written verbatim; an array is a u64 count followed by its elements.
 #pragma once
 
+#include <capillary/require_cxx17.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <istream>
