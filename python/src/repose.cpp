@@ -273,9 +273,6 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     using L = decltype(law_tag);
     using C = decltype(crit);
     const L configured = cli::detail::make_law<L>(lo);
-    // The engine validates the contact/liquid/run parameters on construction.
-    capillary::dem::system<double, L, C> probe(card.contact, card.liquid, card.run, configured, crit);
-    (void)probe;
     sc::hollow_cylinder<L, C> h(card, configured, crit);
     if (o.from_packing) {
       std::ifstream is(packing_file, std::ios::binary);
