@@ -3,7 +3,7 @@
 in --dt (docs/study/plan_dt.json) and prints, per water content, the angle at each dt (mean and
 sample standard deviation over the seeds), the difference of the means and its standard error.
 
-    scripts/study_dt_check.py [--csv docs/study/dt_check.csv]
+    scripts/study_dt_check.py [--csv docs/study/dt_check.csv docs/study/dt_check_more.csv]
 
 The criterion, stated before the runs were made (docs/study.md, "Time step"): the larger step is
 accepted if at every water content the difference of the means is below 1 degree and below
@@ -34,10 +34,13 @@ def summary(values):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--csv", default="docs/study/dt_check.csv")
+    ap.add_argument("--csv", nargs="+", default=["docs/study/dt_check.csv", "docs/study/dt_check_more.csv"],
+                    help="one or more CSVs of `capillary study` (rows of all of them are pooled)")
     args = ap.parse_args()
-    with open(args.csv, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = []
+    for path in args.csv:
+        with open(path, newline="") as f:
+            rows += list(csv.DictReader(f))
     by = defaultdict(list)
     for r in rows:
         by[(float(r["w"]), dt_of(r["command"]))].append(r)
