@@ -13,6 +13,7 @@
 #include <liggghts/comm.h>
 #include <liggghts/error.h>
 #include <liggghts/force.h>
+#include <liggghts/group.h>
 #include <liggghts/memory.h>
 #include <liggghts/neigh_list.h>
 #include <liggghts/neigh_request.h>
@@ -53,7 +54,7 @@ FixCapillary::FixCapillary(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
   parse(narg, arg);
 
   vector_flag = 1;
-  size_vector = 2;
+  size_vector = 3;
   global_freq = 1;
   extvector = 1;
   peratom_flag = 1;
@@ -82,6 +83,7 @@ void FixCapillary::parse(int narg, char** arg) {
   bool have_gamma = false, have_theta = false, have_w = false;
   bool have_lambda = false;
   double gamma = 0, theta_deg = 0, lambda = 0;
+  bool wall_bridges = false;
   for (int a = 3; a < narg; a += 2) {
     const std::string key = arg[a];
     if (a + 1 >= narg) stop("keyword " + key + " needs a value");
@@ -106,14 +108,43 @@ void FixCapillary::parse(int narg, char** arg) {
       rupture_name_ = value;
     } else if (key == "wall_bridges") {
       const std::string v = value;
-      if (v == "yes")
-        stop("wall_bridges yes is not supported yet (particle-wall bridges are not implemented); use wall_bridges no");
-      if (v != "no") stop("wall_bridges = '" + v + "': valid values are yes, no");
+      if (v != "yes" && v != "no") stop("wall_bridges = '" + v + "': valid values are yes, no");
+      wall_bridges = v == "yes";
+    } else if (key == "wall") {
+      // wall xplane|yplane|zplane C  or  wall zcylinder R CX CY GROUP
+      const std::string style = value;
+      liquid_wall wl;
+      if (style == "xplane" || style == "yplane" || style == "zplane") {
+        if (a + 2 >= narg) stop("wall " + style + " needs its position C");
+        wl.kind = liquid_wall::plane;
+        wl.dim = style[0] - 'x';
+        wl.c = number("wall plane position", arg[a + 2]);
+        a += 1;
+      } else if (style == "zcylinder") {
+        if (a + 5 >= narg) stop("wall zcylinder needs R CX CY GROUP");
+        wl.kind = liquid_wall::zcylinder;
+        wl.radius = number("wall zcylinder R", arg[a + 2]);
+        wl.cx = number("wall zcylinder CX", arg[a + 3]);
+        wl.cy = number("wall zcylinder CY", arg[a + 4]);
+        if (!(wl.radius > 0)) stop("wall zcylinder R = " + std::string(arg[a + 2]) + " m: must be > 0");
+        const int g = group->find(arg[a + 5]);
+        if (g < 0) stop("wall zcylinder GROUP = '" + std::string(arg[a + 5]) + "': no such group");
+        wl.groupbit = group->bitmask[g];
+        a += 4;
+      } else {
+        stop("wall = '" + style + "': valid wall styles are xplane, yplane, zplane, zcylinder");
+      }
+      if (int(walls_.size()) == max_walls) stop("more than " + std::to_string(max_walls) + " walls");
+      walls_.push_back(wl);
     } else {
       stop("unknown keyword '" + key +
-           "': valid keywords are law, gamma, theta, w, rho_w, lambda, rupture, wall_bridges");
+           "': valid keywords are law, gamma, theta, w, rho_w, lambda, rupture, wall_bridges, wall");
     }
   }
+  if (wall_bridges && walls_.empty())
+    stop("wall_bridges yes needs the walls' geometry: one 'wall' keyword per wall (wall zplane C, wall zcylinder R "
+         "CX CY GROUP)");
+  if (!wall_bridges && !walls_.empty()) stop("keyword wall given with wall_bridges no (the walls would be ignored)");
   if (law_name_.empty()) stop("keyword law is required (a law of `capillary laws`)");
   if (!have_gamma) stop("keyword gamma is required (surface tension, N/m)");
   if (!have_theta) stop("keyword theta is required (contact angle, degrees)");
@@ -236,6 +267,7 @@ void FixCapillary::post_force(int /*vflag*/) {
   auto share = [&](int i) { return liquid_of(i) / std::max(count_prev_[std::size_t(i)], 1.0); };
 
   bridges_ = 0.0;
+  wall_bridges_ = 0.0;
   liquid_ = 0.0;
   for (int i = 0; i < nlocal; ++i) count_now_[i] = 0.0;
 
@@ -287,14 +319,64 @@ void FixCapillary::post_force(int /*vflag*/) {
         liquid_ += V;
       }
     }
+    for (int k = 0; k < int(walls_.size()); ++k) wall_bridge(i, k, old, share_i);
   }
   for (int i = 0; i < nlocal; ++i) count_prev_[std::size_t(i)] = count_now_[i];
 }
 
+void FixCapillary::wall_bridge(int i, int k, const partner_list& old, double share_i) {
+  const liquid_wall& wl = walls_[std::size_t(k)];
+  const int key = -(k + 1);  // wall k's entry in the partner list (atom tags are > 0)
+  int e = 0;
+  while (e < old.n && old.tag[e] != key) ++e;
+  const bool had = e < old.n;
+  const double* xi = atom->x[i];
+  const double ri = atom->radius[i];
+  double dist = 0, n[3] = {0.0, 0.0, 0.0};  // centre to surface; unit normal towards the wall
+  if (wl.kind == liquid_wall::plane) {
+    const double d = xi[wl.dim] - wl.c;  // LIGGGHTS's primitive planes act on both sides
+    dist = std::abs(d);
+    n[wl.dim] = d > 0 ? -1.0 : 1.0;
+  } else {
+    if (!(atom->mask[i] & wl.groupbit)) return;  // outside the cylinder's extent: no bridge
+    const double dx = xi[0] - wl.cx, dy = xi[1] - wl.cy, rho = std::sqrt(dx * dx + dy * dy);
+    dist = wl.radius - rho;
+    if (!(dist > 0)) return;  // centre outside the cylinder
+    if (rho > 0) {
+      n[0] = dx / rho;
+      n[1] = dy / rho;
+    } else {
+      n[0] = 1.0;
+    }
+  }
+  const double gap = dist - ri;
+  if (!had && gap > 0) return;  // apart and no bridge
+  const geometry g = geometry::sphere_wall(ri, gap);
+  // the wall carries no liquid: the bridge holds particle i's share only (Eq. 5 with V_j = 0)
+  const double V = share_i;
+  capillary::bridge<policy> b = had ? old.bridge[e] : capillary::bridge<policy>{};
+  b.set_volume(V);
+  b.update(gap, gap > 0.0 ? rupture_(g, fluid_, V) : 0.0);
+  if (!b.exists()) return;
+  partner_list& now = partners_[std::size_t(i)];
+  if (now.n == max_partners) error->one(FLERR, "fix capillary: a particle has more than 32 bridges");
+  now.tag[now.n] = key;
+  now.bridge[now.n] = b;
+  ++now.n;
+  count_now_[i] += 1.0;
+  const double F = force_(g, fluid_, V);  // attractive: pulls i towards the wall
+  double** f = atom->f;
+  f[i][0] += F * n[0];
+  f[i][1] += F * n[1];
+  f[i][2] += F * n[2];
+  wall_bridges_ += 1.0;
+  liquid_ += V;
+}
+
 double FixCapillary::compute_vector(int n) {
-  double local[2] = {bridges_, liquid_}, global[2] = {0.0, 0.0};
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
-  return global[n == 0 ? 0 : 1];
+  double local[3] = {bridges_, liquid_, wall_bridges_}, global[3] = {0.0, 0.0, 0.0};
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
+  return global[n < 0 || n > 2 ? 0 : n];
 }
 
 void FixCapillary::grow_arrays(int nmax) {

@@ -4,7 +4,11 @@
 ///        between the particles of a group.
 ///
 ///     fix ID GROUP capillary law NAME gamma G theta T w W [rho_w R] [lambda L]
-///         [rupture NAME] [wall_bridges no]
+///         [rupture NAME] [wall_bridges no | wall_bridges yes wall STYLE ARGS [wall ...]]
+///     wall xplane|yplane|zplane C        the plane x|y|z = C (both sides)
+///     wall zcylinder R CX CY GROUP       inner surface of the cylinder of radius R around the
+///                                        z-parallel axis through (CX, CY), for the particles
+///                                        of GROUP (the cylinder's extent along z)
 ///
 /// SI units; theta in degrees. NAME is any law of `capillary laws` (capillary::all_laws),
 /// rupture any criterion of capillary::all_rupture_criteria (default: the law's own).
@@ -22,11 +26,17 @@
 /// tag) and stay equal bit for bit. The previous step's counts of ghosts come by forward
 /// communication.
 ///
-/// Global vector (thermo_style custom f_ID[1] f_ID[2]): [1] number of bridges, [2] liquid held
-/// in bridges [m^3]. Per-atom vector f_ID: the particle's bridge count this step.
+/// Particle-wall bridges (wall_bridges yes): the wall carries no liquid, so a particle-wall
+/// bridge holds V_i / N_i; the law's sphere-plate geometry (pair_geometry::sphere_wall) at the
+/// gap to the wall's surface, the same hysteresis, counted in N_i; as capillary::dem. LIGGGHTS's
+/// `fix wall/gran` keeps its wall geometry private, so the fix is given it with `wall` keywords.
 ///
-/// Not supported: particle-wall bridges (`wall_bridges yes` stops with an error), restart
-/// files (bridges start from none after read_restart and form again on contact).
+/// Global vector (thermo_style custom f_ID[1] f_ID[2] f_ID[3]): [1] number of particle-particle
+/// bridges, [2] liquid held in bridges (particle-wall ones included) [m^3], [3] number of
+/// particle-wall bridges. Per-atom vector f_ID: the particle's bridge count this step.
+///
+/// Not supported: mesh walls (`fix mesh/surface`) in particle-wall bridges; restart files
+/// (bridges start from none after read_restart and form again on contact).
 #pragma once
 
 #include <liggghts/fix.h>
@@ -51,6 +61,8 @@ class FixCapillary : public LAMMPS_NS::Fix {
   /// Largest number of bridges one particle can hold (the per-particle record is fixed-size
   /// so that it travels in LIGGGHTS's exchange buffers); exceeding it stops with an error.
   static constexpr int max_partners = 32;
+  /// Walls that take part in particle-wall bridges (the `wall` keyword).
+  static constexpr int max_walls = 8;
 
   FixCapillary(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   ~FixCapillary() override;
@@ -78,7 +90,21 @@ class FixCapillary : public LAMMPS_NS::Fix {
     capillary::bridge<policy> bridge[max_partners];
   };
 
+  /// A wall's geometry for particle-wall bridges (LIGGGHTS's `fix wall/gran` keeps its own
+  /// geometry private, so the fix is given it again): a plane x|y|z = c acting on both sides
+  /// (as LIGGGHTS's primitive planes), or the inner surface of a cylinder with axis parallel to
+  /// z through (cx, cy), acting on the particles of a group (the cylinder's extent along z).
+  struct liquid_wall {
+    enum kind_t { plane, zcylinder } kind = plane;
+    int dim = 2;
+    double c = 0, radius = 0, cx = 0, cy = 0;
+    int groupbit = 0;
+  };
+
   void parse(int narg, char** arg);
+  /// Particle i's bridge with wall k (formed on contact, broken beyond the rupture distance,
+  /// volume V_i / N_i); adds its force to f and its entry to i's partner list.
+  void wall_bridge(int i, int k, const partner_list& old, double share_i);
   /// V_i of local or ghost particle i (Eq. 6, corrected reading).
   double liquid_of(int i) const;
   /// The largest rupture distance any bridge can reach (largest particle, N = 1 on both sides).
@@ -98,7 +124,8 @@ class FixCapillary : public LAMMPS_NS::Fix {
   std::vector<double> count_prev_;      // N_i of the previous step (local + ghost, forward comm)
   double* count_now_ = nullptr;         // N_i of this step (per-atom output vector)
   int nmax_ = 0;
-  double bridges_ = 0, liquid_ = 0;     // this rank's share of the global vector
+  std::vector<liquid_wall> walls_;
+  double bridges_ = 0, wall_bridges_ = 0, liquid_ = 0;  // this rank's share of the global vector
 };
 
 }  // namespace capillary_liggghts

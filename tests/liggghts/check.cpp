@@ -10,6 +10,13 @@
 ///       this bridge, N = 1), V_i from Eq. 6 with RHO_S. The bridge exists from the first step
 ///       (contact) until the first step with gap > L_r(V), and is gone from then on. Tolerance
 ///       1e-12 relative: the fix evaluates the same double expressions, the dump prints 17 digits.
+///   check sphere_wall DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W plane|cylinder R
+///       Dump of one sphere (atom 1) pulled off a wall with nothing else acting on it: the
+///       plane z = 0 or the inner surface of the cylinder of radius R around the z axis. The
+///       expected force is the law's sphere-plate kernel (pair_geometry::sphere_wall, the law
+///       type called directly) at the dumped gap (z - r, or R - rho - r) with V = V_1 (the wall
+///       carries no liquid, N = 1), towards the wall, from contact until the first step beyond
+///       the law's rupture distance for that geometry, and 0 from then on (1e-12 relative).
 ///   check same DUMP_A DUMP_B
 ///       Same steps, atoms and forces (1e-12 relative): a 1-rank run against a 2-rank run.
 ///   check liquid DUMP PRINTFILE W RHO_S RHO_W
@@ -130,6 +137,50 @@ int two_spheres(char** a) {
   return failures ? 1 : 0;
 }
 
+int sphere_wall(char** a) {
+  const auto frames = read_dump(a[0]);
+  const kernel k = kernel_named(a[1]);
+  const fluid fl{std::atof(a[2]), std::atof(a[3]) * capillary::constants<double>::deg};
+  const double w = std::atof(a[4]), rho_s = std::atof(a[5]), rho_w = std::atof(a[6]);
+  const bool cylinder = std::string(a[7]) == "cylinder";
+  const double R = std::atof(a[8]);
+  capillary::bridge<policy> b;
+  int bridged_separated = 0, after_rupture = 0;
+  for (const frame& f : frames) {
+    const double x = f.at(1, "x"), y = f.at(1, "y"), z = f.at(1, "z"), r = f.at(1, "radius");
+    double gap = 0, n[3] = {0, 0, -1};  // unit vector from the sphere towards the wall
+    if (cylinder) {
+      const double rho = std::sqrt(x * x + y * y);
+      gap = R - rho - r;
+      n[0] = x / rho;
+      n[1] = y / rho;
+      n[2] = 0;
+    } else {
+      gap = z - r;
+    }
+    const geometry g = geometry::sphere_wall(r, gap);
+    const double V = capillary::liquid_per_particle<policy>(r, w, rho_s, rho_w);  // Eq. 6, N = 1
+    b.set_volume(V);
+    b.update(gap, gap > 0 ? k.rupture(g, fl, V) : 0.0);
+    const double F = b.exists() ? k.force(g, fl, V) : 0.0;
+    if (b.exists() && gap > 0) ++bridged_separated;
+    if (!b.exists()) ++after_rupture;
+    const std::string at = "step " + std::to_string(f.step) + " (gap " + std::to_string(gap) + " m)";
+    for (int c = 0; c < 3; ++c) {
+      const std::string col = std::string("f") + char('x' + c);
+      if (F == 0.0 || n[c] == 0.0)
+        expect(f.at(1, col) == 0.0, at + ": " + col + " not zero");
+      else
+        expect_close(at + ": " + col, f.at(1, col), F * n[c], 1e-12);
+    }
+  }
+  expect(bridged_separated >= 10, "fewer than 10 steps with a stretched bridge: " + std::to_string(bridged_separated));
+  expect(after_rupture >= 10, "fewer than 10 steps after the rupture: " + std::to_string(after_rupture));
+  std::printf("%zu steps, %d with a stretched bridge, %d after the rupture, %d failures\n", frames.size(),
+              bridged_separated, after_rupture, failures);
+  return failures ? 1 : 0;
+}
+
 int same(char** a) {
   const auto fa = read_dump(a[0]), fb = read_dump(a[1]);
   expect(fa.size() == fb.size(), "different numbers of frames");
@@ -196,6 +247,7 @@ int main(int argc, char** argv) {
   try {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "two_spheres" && argc == 9) return two_spheres(argv + 2);
+    if (mode == "sphere_wall" && argc == 11) return sphere_wall(argv + 2);
     if (mode == "same" && argc == 4) return same(argv + 2);
     if (mode == "liquid" && argc == 7) return liquid(argv + 2);
   } catch (const std::exception& e) {

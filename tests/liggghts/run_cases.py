@@ -26,11 +26,19 @@ CASES = {
                              (2, "in.two_spheres", MIGRATE)],
                             [("two_spheres", 1, "toroidal"), ("same", 0, 1)]),
     "wet_packing_2_ranks": ([(2, "in.wet_packing", {})], [("liquid", 0)]),
+    # particle-wall bridges (wall_bridges yes): one sphere pulled off the plane z = 0 / off the
+    # inner surface of the cylinder R = 5 mm (examples/liggghts/in.sphere_wall)
+    "sphere_plane": ([(1, "in.sphere_wall", {})], [("sphere_wall", 0, "toroidal", "plane", "0")]),
+    "sphere_plane_soulie": ([(1, "in.sphere_wall", {"law": "soulie"})],
+                            [("sphere_wall", 0, "soulie", "plane", "0")]),
+    "sphere_cylinder": ([(1, "in.sphere_wall", {"cylinder": "1"})],
+                        [("sphere_wall", 0, "toroidal", "cylinder", "0.005")]),
 }
 # bad input: the run must stop with a LIGGGHTS error naming the keyword
 ERRORS = {
     "error_law": ({"law": "no_such_law"}, "fix capillary: law: invalid law = 'no_such_law': valid values are toroidal"),
     "error_theta": ({"theta": "95"}, "fix capillary: theta = 95.000000 deg: valid range is [0, 90)"),
+    "error_wall_bridges": ({"wall_bridges": "yes"}, "fix capillary: wall_bridges yes needs the walls' geometry"),
 }
 
 
@@ -87,6 +95,8 @@ def main():
     for check in checks:
         if check[0] == "two_spheres":
             args = ["two_spheres", dumps[check[1]], check[2]] + TWO
+        elif check[0] == "sphere_wall":
+            args = ["sphere_wall", dumps[check[1]], check[2]] + TWO + [check[3], check[4]]
         elif check[0] == "same":
             args = ["same", dumps[check[1]], dumps[check[2]]]
         else:  # liquid: the packing's w, rho_s, rho_w (examples/liggghts/in.wet_packing)
