@@ -1,6 +1,13 @@
 # capillary-liggghts: the LIGGGHTS 3.8.0 engine (libliggghts, Debian: liggghts libliggghts-dev)
 # with the fix style `capillary` added at start-up. Built only when LIGGGHTS, MPI and the CLI's
 # law table (CLI11, nlohmann_json, fmt: the capillary CLI target) are found.
+# capillary-measure-deposit (the repose-angle measurement of `capillary repose` for a deposit
+# written by another engine) needs only the library and is always built.
+add_executable(capillary_measure_deposit measure_deposit.cpp)
+set_target_properties(capillary_measure_deposit PROPERTIES OUTPUT_NAME capillary-measure-deposit)
+target_compile_features(capillary_measure_deposit PRIVATE cxx_std_17)
+target_link_libraries(capillary_measure_deposit PRIVATE capillary::capillary capillary_project_flags)
+
 find_package(MPI COMPONENTS CXX QUIET)
 find_path(CAPILLARY_LIGGGHTS_INCLUDE_DIR liggghts/lammps.h)
 find_library(CAPILLARY_LIGGGHTS_LIBRARY liggghts)
@@ -18,7 +25,7 @@ if(NOT (CLI11_FOUND AND nlohmann_json_FOUND AND fmt_FOUND))
   return()
 endif()
 
-add_executable(capillary_liggghts main.cpp fix_capillary.cpp)
+add_executable(capillary_liggghts main.cpp fix_capillary.cpp fix_group_above.cpp)
 set_target_properties(capillary_liggghts PROPERTIES OUTPUT_NAME capillary-liggghts)
 target_compile_features(capillary_liggghts PRIVATE cxx_std_17)
 # LIGGGHTS's headers as system headers (their warnings are not ours; -Werror stays on for our

@@ -1,3 +1,11 @@
+# capillary-measure-deposit (no LIGGGHTS needed): on a `capillary repose` output it gives that
+# run's angles and fit files.
+find_program(CAPILLARY_PYTHON3_MD NAMES python3 HINTS /usr/bin)
+if(TARGET capillary_cli AND TARGET capillary_measure_deposit AND CAPILLARY_PYTHON3_MD)
+  add_test(NAME liggghts:measure_deposit
+           COMMAND ${CAPILLARY_PYTHON3_MD} ${CMAKE_CURRENT_SOURCE_DIR}/measure_deposit.py $<TARGET_FILE:capillary_cli>
+                   $<TARGET_FILE:capillary_measure_deposit> ${CMAKE_CURRENT_BINARY_DIR}/measure_deposit)
+endif()
 # capillary-liggghts (examples/liggghts) in LIGGGHTS runs, checked by check.cpp against the
 # library's kernels called directly. Cases: run_cases.py --list. Without the executable
 # (LIGGGHTS or MPI not found) one test reports the reason and is skipped.
