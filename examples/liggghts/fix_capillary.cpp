@@ -271,20 +271,39 @@ void FixCapillary::post_force(int /*vflag*/) {
   liquid_ = 0.0;
   for (int i = 0; i < nlocal; ++i) count_now_[i] = 0.0;
 
+  // Last step's bridges in old_, this step's built in partners_ (a swap, no copy).
+  partners_.swap(old_);
+  partners_.resize(old_.size());
+  for (int i = 0; i < nlocal; ++i) partners_[std::size_t(i)].n = 0;
+  auto find = [](const partner_list& p, int key) {
+    int k = 0;
+    while (k < p.n && p.tag[k] != key) ++k;
+    return k < p.n ? k : -1;
+  };
+  auto append = [&](int i, int key, const capillary::bridge<policy>& b) {
+    partner_list& now = partners_[std::size_t(i)];
+    if (now.n == max_partners) error->one(FLERR, "fix capillary: a particle has more than 32 bridges");
+    now.tag[now.n] = key;
+    now.bridge[now.n] = b;
+    ++now.n;
+    count_now_[i] += 1.0;
+  };
+
   for (int ii = 0; ii < list_->inum; ++ii) {
     const int i = list_->ilist[ii];
     if (!(mask[i] & groupbit)) continue;
-    const partner_list old = partners_[std::size_t(i)];
-    partner_list& now = partners_[std::size_t(i)];
-    now.n = 0;
+    const partner_list& old = old_[std::size_t(i)];
     const double share_i = share(i);
     const int* jlist = list_->firstneigh[i];
     for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
       const int j = jlist[jj] & neighbour_mask;
       if (!(mask[j] & groupbit)) continue;
-      int k = 0;
-      while (k < old.n && old.tag[k] != tag[j]) ++k;
-      const bool had = k < old.n;
+      // a pair of two local particles is evaluated once, from its lower-tag particle, and
+      // written to both; a pair with a ghost by each rank for its own particle
+      const bool j_local = j < nlocal;
+      if (j_local && tag[j] < tag[i]) continue;
+      const int k = find(old, tag[j]);
+      const bool had = k >= 0;
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
@@ -304,22 +323,24 @@ void FixCapillary::post_force(int /*vflag*/) {
       // evaluated only for separated surfaces (as capillary::dem)
       b.update(gap, gap > 0.0 ? rupture_(g, fluid_, V) : 0.0);
       if (!b.exists()) continue;
-      if (now.n == max_partners) error->one(FLERR, "fix capillary: a particle has more than 32 bridges");
-      now.tag[now.n] = tag[j];
-      now.bridge[now.n] = b;
-      ++now.n;
-      count_now_[i] += 1.0;
-      // attractive: pulls i towards j
+      append(i, tag[j], b);
+      // attractive: pulls i towards j (and j towards i)
       const double scale = force_(g, fluid_, V) / dist;
       f[i][0] += scale * dx;
       f[i][1] += scale * dy;
       f[i][2] += scale * dz;
+      if (j_local) {
+        append(j, tag[i], b);
+        f[j][0] -= scale * dx;
+        f[j][1] -= scale * dy;
+        f[j][2] -= scale * dz;
+      }
       if (i_first) {  // each bridge counted once, by its lower-tag particle's owner
         bridges_ += 1.0;
         liquid_ += V;
       }
     }
-    for (int k = 0; k < int(walls_.size()); ++k) wall_bridge(i, k, old, share_i);
+    for (int w = 0; w < int(walls_.size()); ++w) wall_bridge(i, w, old, share_i);
   }
   for (int i = 0; i < nlocal; ++i) count_prev_[std::size_t(i)] = count_now_[i];
 }

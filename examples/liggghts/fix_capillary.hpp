@@ -20,10 +20,10 @@
 ///    exceeds the rupture distance) and adds the law's attractive force to f.
 /// Per-pair state (the capillary::bridge value) is kept per particle, keyed by the partner's
 /// atom tag, so it survives neighbour-list rebuilds; it migrates with the particle between MPI
-/// subdomains (pack_exchange). With `newton off` and a full neighbour list each rank evaluates
-/// every pair of its own particles, ghost partners included, and adds force to its own
-/// particles only; both copies of a pair's state see the same inputs (the pair is ordered by
-/// tag) and stay equal bit for bit. The previous step's counts of ghosts come by forward
+/// subdomains (pack_exchange). With `newton off` and a full neighbour list a pair of two local
+/// particles is evaluated once (from the lower tag) and written to both; a pair with a ghost
+/// partner is evaluated by each rank for its own particle only; both copies of a pair's state
+/// see the same inputs (the pair is ordered by tag) and stay equal bit for bit. The previous step's counts of ghosts come by forward
 /// communication.
 ///
 /// Particle-wall bridges (wall_bridges yes): the wall carries no liquid, so a particle-wall
@@ -121,6 +121,7 @@ class FixCapillary : public LAMMPS_NS::Fix {
 
   LAMMPS_NS::NeighList* list_ = nullptr;
   std::vector<partner_list> partners_;  // per local particle
+  std::vector<partner_list> old_;       // the previous step's (post_force only)
   std::vector<double> count_prev_;      // N_i of the previous step (local + ghost, forward comm)
   double* count_now_ = nullptr;         // N_i of this step (per-atom output vector)
   int nmax_ = 0;
