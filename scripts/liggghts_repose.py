@@ -125,7 +125,7 @@ def read_dump(path):
     out = []
     with open(path) as f:
         lines = f.read().splitlines()
-    i = lines.index("ITEM: ATOMS id type x y z radius vx vy vz") + 1
+    i = [ln.strip() for ln in lines].index("ITEM: ATOMS id type x y z radius vx vy vz") + 1
     for ln in lines[i:]:
         if ln.startswith("ITEM:"):
             break
