@@ -18,6 +18,15 @@ option(CAPILLARY_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 
        ${PROJECT_IS_TOP_LEVEL})
 option(CAPILLARY_WERROR "Treat warnings as errors in the project's own targets" OFF)
 option(CAPILLARY_SANITIZE "Build tests and tools with ASan + UBSan" OFF)
+# libFuzzer comes with Clang (not AppleClang, not GCC): the harnesses of tests/fuzz are built
+# and get short CTest runs (fuzz:<name>) by default when the C++ compiler is Clang.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(_capillary_fuzz_default ON)
+else()
+  set(_capillary_fuzz_default OFF)
+endif()
+option(CAPILLARY_FUZZ "Build the libFuzzer harnesses (tests/fuzz) and their short CTest runs"
+       ${_capillary_fuzz_default})
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -65,8 +74,8 @@ if(CAPILLARY_SANITIZE)
   target_compile_options(capillary_project_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
     # GCC 12 reports false -Wmaybe-uninitialized in libstdc++'s <regex> (used by Catch2)
-    # when the sanitizers are on; the Release build keeps the warning.
-    -Wno-maybe-uninitialized)
+    # when the sanitizers are on; the Release build keeps the warning. Clang has no such option.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(capillary_project_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -23,6 +23,7 @@
 /// same code at rates 1.5x apart at the same moment, so a one-thread rate is reported per CPU
 /// and a two-thread rate can be set against the sum of the two (parallel efficiency).
 #include "command.hpp"
+#include "lammps_data.hpp"
 
 #include <capillary/dem/system.hpp>
 #include <capillary/errors.hpp>
@@ -35,7 +36,6 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include <sched.h>
@@ -57,11 +57,9 @@ struct options {
   std::vector<int> balance{1};
 };
 
-struct bead {
-  double d, rho, x, y, z, v[3] = {0, 0, 0}, om[3] = {0, 0, 0};
-};
+using bead = cli::lammps_bead;
 
-/// Reads a LAMMPS data file (atom_style sphere), plain or gzip (through `gzip -dc`).
+/// Reads a LAMMPS data file (lammps_data.hpp), plain or gzip (through `gzip -dc`).
 std::vector<bead> read_bed(const std::string& path) {
   { std::ifstream probe(path); if (!probe) cli::fail("cannot open --bed " + path); }
   std::string text;
@@ -80,35 +78,7 @@ std::vector<bead> read_bed(const std::string& path) {
     ss << f.rdbuf();
     text = ss.str();
   }
-  std::istringstream in(text);
-  std::string line;
-  std::vector<bead> beads;
-  std::unordered_map<long, std::size_t> by_id;
-  enum { header, atoms, velocities, other } section = header;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string::npos) continue;
-    if (line.compare(first, 5, "Atoms") == 0) { section = atoms; continue; }
-    if (line.compare(first, 10, "Velocities") == 0) { section = velocities; continue; }
-    if (std::isalpha(static_cast<unsigned char>(line[first])) && section != header) { section = other; continue; }
-    std::istringstream ls(line);
-    if (section == atoms) {
-      long id, type;
-      bead b;
-      if (!(ls >> id >> type >> b.d >> b.rho >> b.x >> b.y >> b.z)) cli::fail("bad Atoms line in " + path + ": " + line);
-      by_id[id] = beads.size();
-      beads.push_back(b);
-    } else if (section == velocities) {
-      long id;
-      double v[6];
-      if (!(ls >> id >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5])) cli::fail("bad Velocities line in " + path);
-      const auto it = by_id.find(id);
-      if (it == by_id.end()) cli::fail("Velocities for an unknown atom id in " + path);
-      for (int k = 0; k < 3; ++k) { beads[it->second].v[k] = v[k]; beads[it->second].om[k] = v[3 + k]; }
-    }
-  }
-  if (beads.empty()) cli::fail("no atoms in " + path);
-  return beads;
+  return cli::parse_lammps_data(text, path);
 }
 
 /// Whole-machine busy and total jiffies from /proc/stat.

@@ -4,7 +4,7 @@
 #include "command.hpp"
 #include "csv.hpp"
 #include "law_table.hpp"
-#include "quantity_parse.hpp"
+#include "quantity_option.hpp"
 
 #include <capillary/constants.hpp>
 #include <capillary/errors.hpp>

@@ -5,7 +5,7 @@
 #include "command.hpp"
 #include "csv.hpp"
 #include "meniscus_input.hpp"
-#include "quantity_parse.hpp"
+#include "quantity_option.hpp"
 
 #include <capillary/constants.hpp>
 #include <capillary/errors.hpp>

@@ -4,7 +4,7 @@
 ///        the water content, via predict.hpp (capillary/bond.hpp and capillary/repose.hpp).
 #include "command.hpp"
 #include "predict.hpp"
-#include "quantity_parse.hpp"
+#include "quantity_option.hpp"
 
 #include <memory>
 #include <string>

@@ -18,7 +18,7 @@
 #include "command.hpp"
 #include "capillary_commit.hpp"
 #include "law_table.hpp"
-#include "quantity_parse.hpp"
+#include "quantity_option.hpp"
 #include "repose_card.hpp"
 
 #include <capillary/dem/analysis/packing.hpp>

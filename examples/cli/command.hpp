@@ -26,7 +26,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "quantity_parse.hpp"
+#include "bad_input.hpp"
+#include "quantity_option.hpp"
 
 #include <cmath>
 #include <functional>
@@ -69,19 +70,11 @@ struct register_command {
   }
 };
 
-/// Bad input found by the CLI itself (not by the library's validate()).
-class bad_input : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// A result that cannot be printed (NaN or infinity): a bug, not the user's fault.
 class internal_error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-[[noreturn]] inline void fail(const std::string& message) { throw bad_input(message); }
 
 /// Name of the running subcommand, for message prefixes ("capillary force: ...").
 inline std::string& current_command() {

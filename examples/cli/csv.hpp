@@ -5,7 +5,7 @@
 ///        the command's result columns appended, errors naming the file and the line.
 #pragma once
 
-#include "command.hpp"
+#include "bad_input.hpp"
 #include "quantity_parse.hpp"
 
 #include <capillary/errors.hpp>
@@ -13,9 +13,11 @@
 #include <cstddef>
 #include <fstream>
 #include <iostream>
+#include <istream>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace capillary_cli {
@@ -54,23 +56,16 @@ class csv_row {
   const std::vector<std::size_t>& index_;
 };
 
-/// The CSV batch loop of the CLI. `path` is a file or "-" (stdin). The header must name every
-/// column of `required` (any order, other columns are kept and echoed); `optional` columns may
-/// be absent. Each data row is echoed with "," + row(csv_row) appended; the output header gets
+/// The CSV batch loop of the CLI on a stream; returns the output text. `source` names the
+/// input in messages (a path or "<stdin>"). The header must name every column of `required`
+/// (any order, other columns are kept and echoed); `optional` columns may be absent. Each
+/// data row is echoed with "," + row(csv_row) appended; the output header gets
 /// "," + appended_header. Blank lines are skipped, CRLF accepted. Bad input (missing column,
 /// wrong field count, an invalid value: capillary::invalid_argument or quantity_error from
-/// `row`) fails with the source and line number; nothing is printed unless every row is good.
+/// `row`) throws bad_input naming the source and line number.
 template <class RowFn>
-int run_csv_batch(const std::string& path, const std::vector<std::string>& required,
-                  const std::vector<std::string>& optional, const std::string& appended_header, RowFn&& row) {
-  std::ifstream file;
-  std::istream* in = &std::cin;
-  const std::string source = path == "-" ? std::string("<stdin>") : path;
-  if (path != "-") {
-    file.open(path);
-    if (!file) fail("invalid csv = '" + path + "': cannot open the file for reading");
-    in = &file;
-  }
+std::string read_csv_batch(std::istream& in, const std::string& source, const std::vector<std::string>& required,
+                           const std::vector<std::string>& optional, const std::string& appended_header, RowFn&& row) {
   std::string names;
   for (const std::string& c : required) names += (names.empty() ? "" : ",") + c;
   std::vector<std::string> columns = required;
@@ -79,7 +74,7 @@ int run_csv_batch(const std::string& path, const std::vector<std::string>& requi
   std::size_t n_fields = 0, line_no = 0;
   bool header_seen = false;
   std::string line, out;
-  while (std::getline(*in, line)) {
+  while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (trim(line).empty()) continue;
@@ -108,8 +103,24 @@ int run_csv_batch(const std::string& path, const std::vector<std::string>& requi
       fail(e.what() + where);
     }
   }
-  if (!header_seen) fail("invalid csv = '" + path + "': empty, expected a header " + names);
-  std::cout << out;
+  if (!header_seen) fail("invalid csv = '" + source + "': empty, expected a header " + names);
+  return out;
+}
+
+/// The CSV batch mode of the CLI: read_csv_batch() on the file `path` or on stdin ("-"),
+/// the output printed only when every row is good.
+template <class RowFn>
+int run_csv_batch(const std::string& path, const std::vector<std::string>& required,
+                  const std::vector<std::string>& optional, const std::string& appended_header, RowFn&& row) {
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  if (path != "-") {
+    file.open(path);
+    if (!file) fail("invalid csv = '" + path + "': cannot open the file for reading");
+    in = &file;
+  }
+  std::cout << read_csv_batch(*in, path == "-" ? std::string("<stdin>") : path, required, optional, appended_header,
+                              std::forward<RowFn>(row));
   return 0;
 }
 

@@ -2,6 +2,7 @@
 # region of a real file) and `capillary repose --resume` on damaged copies (exit code 2).
 if(TARGET capillary::dem)
   capillary_add_catch_test(checkpoint_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/corruption.test.cpp
+                                                   ${CMAKE_CURRENT_SOURCE_DIR}/loader.test.cpp
                            LIBS capillary::dem)
 endif()
 if(TARGET capillary_cli AND TARGET capillary::dem)

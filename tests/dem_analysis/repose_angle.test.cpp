@@ -294,6 +294,16 @@ TEST_CASE("empty and degenerate deposits give a clear error, not NaN", "[dem][an
   // Mismatched array lengths.
   CHECK_THROWS_AS(an::measure_repose_angle(one, one, zr, none), an::heap_error);
 
+  // A bead absurdly far out (a made-up checkpoint, found by the checkpoint fuzz harness):
+  // rho_max / d = 1e229 / 2e-3 radial bins overflowed the conversion to size_t (undefined
+  // behaviour, reported by the ASan + UBSan build) or asked for that many bins.
+  for (const double far : {1.22584e229, 1e12}) {
+    bad = flat;
+    bad.x[3] = far;
+    CAPTURE(far);
+    CHECK_THROWS_WITH(measure(bad), Contains("not a heap"));
+  }
+
   // A heap that metric A can fit but metric B cannot is reported, not thrown. On the 35 deg cone
   // every sector keeps 13 radial bins in the window and every flank 12 slabs (the slab centres
   // sit d/2 further in than the bin centres), so min_bins = 13 leaves A valid and B empty.

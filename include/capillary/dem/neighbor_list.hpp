@@ -57,11 +57,19 @@ struct neighbor_list {
         lo[d] = *std::min_element(x[d].begin(), x[d].end());
         hi[d] = *std::max_element(x[d].begin(), x[d].end());
       }
+      // Cells along d, clamped in floating point before the conversion to long: a particle
+      // very far away (or a non-finite position after a blow-up) must not overflow it, which
+      // is undefined behaviour. NaN: one cell; the loop below coarsens a huge grid.
+      const auto cells_along = [&](int d) -> long {
+        const double span = double((hi[d] - lo[d]) / cell);
+        if (!(span >= 0)) return 1;
+        return span < 1e12 ? long(std::floor(span)) + 1 : long(1e12);
+      };
       long nc[3];
       for (;;) {
         double total = 1;
         for (int d = 0; d < 3; ++d) {
-          nc[d] = std::max(1L, long(std::floor((hi[d] - lo[d]) / cell)) + 1);
+          nc[d] = cells_along(d);
           total *= double(nc[d]);
         }
         if (total <= 4.0 * double(n) + 64.0) break;
@@ -72,7 +80,10 @@ struct neighbor_list {
       cell_of_.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
         long c[3];
-        for (int d = 0; d < 3; ++d) c[d] = std::min(nc[d] - 1, std::max(0L, long((x[d][i] - lo[d]) * inv_cell)));
+        for (int d = 0; d < 3; ++d) {  // clamped to [0, nc - 1] before the conversion (NaN: 0)
+          const double q = double((x[d][i] - lo[d]) * inv_cell);
+          c[d] = q >= 0 ? (q < double(nc[d] - 1) ? long(q) : nc[d] - 1) : 0;
+        }
         cell_of_[i] = index((c[2] * nc[1] + c[1]) * nc[0] + c[0]);
       }
       cell_start_.assign(ncell + 1, 0);

@@ -10,11 +10,15 @@
 
 #include <capillary/require_cxx17.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -45,15 +49,24 @@ template <class T>
 /// Outcome of read_vec().
 enum class vec_read { ok, too_long, short_read };
 /// Reads an array written by put_vec() into v; `count` receives the stored count. Refuses a
-/// count above max_count before allocating (too_long).
+/// count above max_count before allocating (too_long). Reads in blocks of about 1 MiB, so that
+/// a count larger than what the stream holds (a damaged or made-up file: a few bytes claiming
+/// gigabytes) ends as short_read after allocating about what the stream did hold.
 template <class T>
 [[nodiscard]] vec_read read_vec(std::istream& is, std::vector<T>& v, std::uint64_t max_count, std::uint64_t& count) {
   static_assert(std::is_trivially_copyable_v<T>);
   if (!read(is, count)) return vec_read::short_read;
   if (count > max_count) return vec_read::too_long;
-  v.resize(std::size_t(count));
-  is.read(reinterpret_cast<char*>(v.data()), std::streamsize(count * sizeof(T)));
-  return is ? vec_read::ok : vec_read::short_read;
+  constexpr std::uint64_t block = (std::uint64_t(1) << 20) / sizeof(T) + 1;
+  v.clear();
+  for (std::uint64_t done = 0; done < count;) {
+    const std::uint64_t k = std::min(block, count - done);
+    v.resize(std::size_t(done + k));
+    is.read(reinterpret_cast<char*>(v.data() + done), std::streamsize(k * sizeof(T)));
+    if (!is) return vec_read::short_read;
+    done += k;
+  }
+  return vec_read::ok;
 }
 
 // ---- the engine's state blob ---------------------------------------------------------
@@ -135,6 +148,71 @@ void state_fields(Archive& a, System& s) {
   a(s.list_.start); a(s.list_.partner); a(s.list_.hist);
 }
 
+/// True if the byte of a bool read verbatim (inside a record) is 0 or 1: any other byte is no
+/// bool, and reading it as one is undefined behaviour. Looks at the byte, not at the bool.
+inline bool valid_bool_byte(const bool& b) noexcept {
+  unsigned char u = 0;
+  std::memcpy(&u, &b, 1);
+  return u <= 1;
+}
+
+/// Checks that the fields read by state_fields() describe a state the engine can run: every
+/// per-particle array of one length, the preconditions of system::add_particle() (finite
+/// position, positive radius and density) and finite positive masses and inverse inertias,
+/// a pair list whose offsets and partners are in range and sorted, one wall record per wall
+/// and particle, and wall kinds and flags (of walls and of pair records) of a valid value. A blob written by write_state()
+/// passes; one that does not (written by a faulty build, or made up) would make the engine
+/// read out of bounds. Throws std::runtime_error naming the first inconsistency.
+template <class System>
+void check_state(const System& s) {
+  const auto corrupt = [](const std::string& what) {
+    throw std::runtime_error("capillary::dem: corrupt DEM state blob: " + what);
+  };
+  const std::size_t n = s.r_.size();
+  for (int d = 0; d < 3; ++d)
+    for (const auto* v : {&s.x_[d], &s.v_[d], &s.w_[d], &s.f_[d], &s.t_[d], &s.x0_[d]})
+      if (v->size() != n) corrupt("particle arrays of different lengths");
+  for (const auto* v : {&s.rho_, &s.m_, &s.inv_m_, &s.inv_I_})
+    if (v->size() != n) corrupt("particle arrays of different lengths");
+  if (s.nb_prev_.size() != n) corrupt("particle arrays of different lengths");
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(std::isfinite(double(s.x_[0][i])) && std::isfinite(double(s.x_[1][i])) && std::isfinite(double(s.x_[2][i]))))
+      corrupt("particle " + std::to_string(i) + " has a non-finite position");
+    if (!(positive(double(s.r_[i])) && positive(double(s.rho_[i])) && positive(double(s.m_[i])) &&
+          positive(double(s.inv_m_[i])) && positive(double(s.inv_I_[i]))))
+      corrupt("particle " + std::to_string(i) + " has a radius, density or mass that is not positive and finite");
+  }
+  const auto& l = s.list_;
+  if (l.start.size() != n + 1 || l.start[0] != 0) corrupt("pair list offsets do not match the particles");
+  if (l.hist.size() != l.partner.size() || l.start[n] != l.partner.size()) corrupt("pair list of inconsistent length");
+  for (std::size_t i = 0; i < n; ++i)  // all offsets first: the partner loop below reads up to them
+    if (l.start[i + 1] < l.start[i] || l.start[i + 1] > l.partner.size()) corrupt("pair list offsets out of order or beyond the pairs");
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t p = l.start[i]; p < l.start[i + 1]; ++p)
+      if (l.partner[p] <= i || l.partner[p] >= n || (p > l.start[i] && l.partner[p] <= l.partner[p - 1]))
+        corrupt("pair list partner out of range or out of order");
+  }
+  // pair_state flags: bridged and touching are 0 or 1, slip two bits (the force pass adds
+  // them up as integers: any other value makes it step past its buffers)
+  const auto flags_ok = [](const auto& h) { return h.bridged <= 1 && h.touching <= 1 && h.slip <= 3; };
+  for (const auto& h : l.hist)
+    if (!flags_ok(h)) corrupt("a pair record's flags are out of range");
+  if (s.wall_rec_.hist.size() != s.walls_.size()) corrupt("wall records do not match the walls");
+  for (const auto& hs : s.wall_rec_.hist) {
+    if (hs.size() != n) corrupt("wall records do not match the particles");
+    for (const auto& h : hs)
+      if (!flags_ok(h)) corrupt("a wall record's flags are out of range");
+  }
+  for (const auto& w : s.walls_) {
+    if (!valid_bool_byte(w.active)) corrupt("a wall's active flag is not 0 or 1");
+    int kind = 0;
+    std::memcpy(&kind, &w.kind, sizeof kind);
+    if (kind != 0 && kind != 1) corrupt("a wall of unknown kind " + std::to_string(kind));
+  }
+  if (!valid_bool_byte(s.liquid_.wall_bridges)) corrupt("the liquid's wall_bridges flag is not 0 or 1");
+}
+
 /// Writes the complete state of `s` (tag, sizeof(S), state_fields(), tag).
 template <class System>
 void write_state(std::ostream& os, const System& s) {
@@ -164,6 +242,7 @@ void read_state(std::istream& is, System& s) {
   std::uint64_t end = 0;
   r(end);
   if (end != engine_magic || !is) reader::truncated();
+  check_state(s);
 }
 
 }  // namespace capillary::dem::blob

@@ -382,6 +382,8 @@ class system {
  private:
   template <class Archive, class System>
   friend void blob::state_fields(Archive&, System&);
+  template <class System>
+  friend void blob::check_state(const System&);
   using pass_data = force_pass_data<S, bound_law<Law, policy>, Rupture>;
 
   bool wet() const noexcept { return liquid_.w > 0; }

@@ -248,6 +248,11 @@ repose_result measure_repose_angle(const T* x, const T* y, const T* z, const T* 
 
   // ---- metric A: (sector, radial bin) maxima -------------------------------------------------
   const std::size_t ns = std::size_t(opt.sectors);
+  // A bead far out (beyond any heap: a made-up checkpoint) would ask for more bins than there
+  // is memory, and rho_max / d beyond size_t's range is undefined behaviour as a size_t.
+  if (!(rho_max / d <= 1e6))
+    throw heap_error("repose angle: a bead at " + std::to_string(rho_max) + " m from the axis, more than 10^6 radial "
+                     "bins of width " + std::to_string(d) + " m: not a heap");
   const std::size_t nb = std::size_t(std::floor(rho_max / d)) + 1;
   std::vector<double> zmax(ns * nb, 0.0);
   std::vector<std::size_t> cnt(ns * nb, 0);

@@ -629,6 +629,7 @@ class hollow_cylinder {
     }
     if (in.peek() != std::char_traits<char>::eof())
       throw checkpoint_error("checkpoint is corrupt: data after the engine state");
+    check_loaded();
     validate(card_);
     // Recomputes the per-particle liquid (not part of the engine blob) so that result() of a
     // finished run reads the right total; forces are restored, so the continuation is unchanged.
@@ -636,6 +637,20 @@ class hollow_cylinder {
   }
 
  private:
+  /// What load() needs beyond the checksum and the engine's own checks (blob::check_state):
+  /// records that a faulty build or a made-up file could get wrong although they add up.
+  void check_loaded() const {
+    const auto corrupt = [](const std::string& what) { throw checkpoint_error("checkpoint is corrupt: " + what); };
+    if (!blob::valid_bool_byte(card_.remove_when_clear) || !blob::valid_bool_byte(card_.liquid.wall_bridges))
+      corrupt("a flag of the card is not 0 or 1");
+    int ph = 0;
+    std::memcpy(&ph, &st_.ph, sizeof ph);
+    if (ph < int(phase::generate) || ph > int(phase::done)) corrupt("unknown phase " + std::to_string(ph));
+    for (const auto* v : {&stuck_.x, &stuck_.y, &stuck_.z, &stuck_.vx, &stuck_.vy, &stuck_.vz})
+      if (v->size() != stuck_.r.size()) corrupt("stuck-bead arrays of different lengths");
+    if (st_.ph != phase::generate && (st_.cylinder >= sys_.walls().size() || st_.base >= sys_.walls().size()))
+      corrupt("the cylinder or base wall index is out of range");
+  }
   static const cylinder_test& validated(const cylinder_test& c) {
     validate(c);
     return c;
