@@ -153,10 +153,9 @@ void write_packing_profiles(const fs::path& d, const H& h) {
 
 template <class L, class C>
 int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const std::string& preset,
-             bool from_packing = false) {
+             bool from_packing = false, double wall_before = 0) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  const double wall_before = h.state().wall_seconds;
   // the part of wall_before spent on a shared packing (--from-packing): included in wall_s
   const double packing_wall_s = from_packing ? wall_before : 0.0;
   const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
@@ -171,8 +170,8 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
   const cli::json card = cli::repose_card_json(h.card(), preset, cli::repose_law_json<L, C>(h.engine().law()));
 
   const auto save_checkpoint = [&] {
-    h.state().wall_seconds = wall_before + elapsed();
-    dio::write_file_atomically((d / "checkpoint.bin").string(), [&](std::ostream& os) { h.save(os); }, true);
+    const std::string record = cli::wall_seconds_record(wall_before + elapsed());
+    dio::write_file_atomically((d / "checkpoint.bin").string(), [&](std::ostream& os) { h.save(os, record); }, true);
   };
 
   sc::phase last = h.current_phase();
@@ -191,8 +190,8 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
     packing_json = cli::repose_packing_json(h.state());
     if (have_dir) write_packing_profiles(d, h);
     if (!o.save_packing.empty()) {
-      h.state().wall_seconds = wall_before + elapsed();  // the packing's own cost, for wall_s_packing
-      dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os); }, true);
+      const std::string record = cli::wall_seconds_record(wall_before + elapsed());  // for wall_s_packing
+      dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os, record); }, true);
       std::cerr << "capillary repose: packing written to " << o.save_packing << '\n';
     }
   });
@@ -389,13 +388,14 @@ cli::run_callback setup(CLI::App& sub) {
         using L = decltype(law);
         using C = decltype(crit);
         sc::hollow_cylinder<L, C> h;
+        std::string record;
         try {
-          h.load(blob);
+          record = h.load(blob);
         } catch (const sc::checkpoint_error& e) {
           cli::fail(p.string() + ": " + e.what());
         }
         if (h.done()) std::cerr << "capillary repose: the checkpoint is of a finished run; re-measuring it\n";
-        rc = run_test(*o, h, true, "resumed");
+        rc = run_test(*o, h, true, "resumed", false, cli::wall_seconds_of(record));
       });
       return rc;
     }
@@ -417,12 +417,13 @@ cli::run_callback setup(CLI::App& sub) {
         if (!is) cli::fail("cannot open --from-packing " + o->from_packing);
         std::stringstream blob;
         blob << is.rdbuf();
+        std::string record;
         try {
-          h.start_from_packing(blob, card);
+          record = h.start_from_packing(blob, card);
         } catch (const sc::checkpoint_error& e) {
           cli::fail(o->from_packing + ": " + e.what());
         }
-        rc = run_test(*o, h, false, o->preset, true);
+        rc = run_test(*o, h, false, o->preset, true, cli::wall_seconds_of(record));
         return;
       }
       rc = run_test(*o, h, false, o->preset);

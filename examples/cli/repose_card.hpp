@@ -8,7 +8,8 @@
 ///   `fill_height=`), its kind (the unit of a plain number), help, default and its setter;
 /// - finish_repose_card(): the settings every run has (w, seed, convention, bridges), checked;
 /// - with_repose_law(): the law called `name` with its default rupture criterion;
-/// - repose_card_json(), repose_packing_json(), repose_result_json(): the JSON objects.
+/// - repose_card_json(), repose_packing_json(), repose_result_json(): the JSON objects;
+/// - wall_seconds_record(), wall_seconds_of(): the wall-clock time kept in a checkpoint.
 #pragma once
 
 #include "command.hpp"
@@ -25,6 +26,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -272,6 +274,20 @@ inline json repose_result_json(const capillary::dem::scenario::cylinder_result& 
       {"card", card}};
   if (!a.warnings.empty()) j["warnings"] = a.warnings;
   return j;
+}
+
+/// The record the CLI keeps in a checkpoint (hollow_cylinder::save()'s caller record): the
+/// wall-clock seconds of the invocations so far, as the text "wall_s <seconds>" (%.17g, so
+/// that it reads back to the same double).
+inline std::string wall_seconds_record(double seconds) { return fmt::format("wall_s {:.17g}", seconds); }
+/// The seconds of a record written by wall_seconds_record(); 0 for any other record (a
+/// checkpoint written through the library without one: its earlier wall time is unknown).
+inline double wall_seconds_of(const std::string& record) {
+  const std::string tag = "wall_s ";
+  if (record.compare(0, tag.size(), tag) != 0) return 0;
+  char* end = nullptr;
+  const double s = std::strtod(record.c_str() + tag.size(), &end);
+  return end != nullptr && *end == '\0' && std::isfinite(s) && s >= 0 ? s : 0;
 }
 
 }  // namespace capillary_cli

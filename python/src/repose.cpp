@@ -94,10 +94,9 @@ py::dict progress_dict(const sc::progress_info& p, double wall_s) {
 }
 
 template <class L, class C>
-py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool resumed) {
+py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool resumed, double wall_before = 0) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  const double wall_before = h.state().wall_seconds;
   const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   const std::string dir = o.out.empty() ? o.resume : o.out;
   const bool have_dir = !dir.empty();
@@ -111,8 +110,8 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
   // the part of wall_before spent on a shared packing (from_packing): included in wall_s
   const double packing_wall_s = o.from_packing ? wall_before : 0.0;
   const auto save_checkpoint = [&] {
-    h.state().wall_seconds = wall_before + elapsed();
-    dio::write_file_atomically((d / "checkpoint.bin").string(), [&](std::ostream& os) { h.save(os); }, true);
+    const std::string record = cli::wall_seconds_record(wall_before + elapsed());
+    dio::write_file_atomically((d / "checkpoint.bin").string(), [&](std::ostream& os) { h.save(os, record); }, true);
   };
   sc::phase last = h.current_phase();
   h.set_phase_callback([&](sc::phase p) {
@@ -122,8 +121,8 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
   });
   if (!o.save_packing.empty())  // the settled fill, which from_packing= continues with another card
     h.set_settled_callback([&] {
-      h.state().wall_seconds = wall_before + elapsed();  // the packing's own cost, for wall_s_packing
-      dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os); }, true);
+      const std::string record = cli::wall_seconds_record(wall_before + elapsed());  // for wall_s_packing
+      dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os, record); }, true);
     });
   if (o.from_packing && have_dir) write_frame(d, "packed", h.frame());
   const bool line = o.progress.is_none();
@@ -243,12 +242,13 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     o.preset = "resumed";
     cli::with_repose_law(hdr.law, [&](auto law_tag, auto crit) {
       sc::hollow_cylinder<decltype(law_tag), decltype(crit)> h;
+      std::string record;
       try {
-        h.load(blob);
+        record = h.load(blob);
       } catch (const sc::checkpoint_error& e) {
         cli::fail(p.string() + ": " + e.what());
       }
-      result = run_test(o, h, true);
+      result = run_test(o, h, true, cli::wall_seconds_of(record));
     });
     return result;
   }
@@ -274,18 +274,19 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     using C = decltype(crit);
     const L configured = cli::detail::make_law<L>(lo);
     sc::hollow_cylinder<L, C> h(card, configured, crit);
+    std::string record;
     if (o.from_packing) {
       std::ifstream is(packing_file, std::ios::binary);
       if (!is) cli::fail("cannot open from_packing " + packing_file);
       std::stringstream blob;
       blob << is.rdbuf();
       try {
-        h.start_from_packing(blob, card);
+        record = h.start_from_packing(blob, card);
       } catch (const sc::checkpoint_error& e) {
         cli::fail(packing_file + ": " + e.what());
       }
     }
-    result = run_test(o, h, false);
+    result = run_test(o, h, false, cli::wall_seconds_of(record));
   });
   return result;
 }

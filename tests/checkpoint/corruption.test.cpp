@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A hollow-cylinder checkpoint refuses every damaged copy of itself. The file is a real one
-// (a tiny wet run stopped during the lift, saved to disk); every region of it (header, card,
-// scenario state, stuck-bead arrays, engine blob, trailer) gets bytes flipped at sampled
+// (a tiny wet run stopped during the lift, saved to disk with a caller's record); every region
+// of it (header, card, scenario state, stuck-bead arrays, engine blob, caller's record,
+// trailer) gets bytes flipped at sampled
 // offsets, and every damaged copy must be refused by both readers, load() and
 // read_checkpoint_header(), with "checkpoint is corrupt". The intact file loads (control).
 // Why this must hold: the trailer is an XXH64 of all bytes before it, so a change is missed
@@ -78,6 +79,9 @@ struct region {
   std::size_t begin, end;
 };
 
+/// The caller's record of the fixture (opaque to the scenario; returned by load() as written).
+const std::string caller_record = "wall_s 12.5";
+
 /// A real checkpoint on disk, and where its regions are (from the documented layout).
 struct fixture {
   fs::path file;
@@ -91,7 +95,7 @@ struct fixture {
     file = fs::temp_directory_path() / ("capillary_checkpoint_corruption_" + std::to_string(::getpid()) + ".bin");
     {
       std::ofstream os(file, std::ios::binary | std::ios::trunc);
-      a.save(os);
+      a.save(os, caller_record);
     }
     bytes = read_file(file);
     const std::size_t header = 8 + 4 + (4 + std::string(capillary::laws::toroidal::name).size()) +
@@ -105,9 +109,12 @@ struct fixture {
       stuck += 8 + 8 * std::size_t(n);
     }
     const std::size_t trailer = bytes.size() - 16;
-    REQUIRE(stuck < trailer);
-    regions = {{"header", 0, header},      {"card", header, card},   {"state", card, state},
-               {"stuck beads", state, stuck}, {"engine blob", stuck, trailer}, {"trailer", trailer, bytes.size()}};
+    const std::size_t record = trailer - (4 + caller_record.size());  // u32 length + bytes
+    REQUIRE(stuck < record);
+    regions = {{"header", 0, header},           {"card", header, card},
+               {"state", card, state},          {"stuck beads", state, stuck},
+               {"engine blob", stuck, record},  {"caller's record", record, trailer},
+               {"trailer", trailer, bytes.size()}};
   }
   ~fixture() {
     std::error_code ec;
@@ -166,7 +173,7 @@ TEST_CASE("checkpoint: flipped bytes in every region are refused as corrupt", "[
     cyl h;
     CHECK_THROWS_WITH(h.load(is), Catch::Matchers::Contains("checkpoint is corrupt"));
   }
-  CHECK(damaged > 6 * 3 * 16);
+  CHECK(damaged > 7 * 3 * 16);
 }
 
 TEST_CASE("checkpoint: truncated, extended and empty files are refused", "[dem][checkpoint][corruption]") {
@@ -199,4 +206,35 @@ TEST_CASE("checkpoint: foreign files and the older format are named as such", "[
   const auto old = refusals(v2);
   CHECK_THAT(old.first, Catch::Matchers::Contains("older capillary (format 2"));
   CHECK_THAT(old.second, Catch::Matchers::Contains("older capillary (format 2"));
+  // Format 3 (checksummed, the wall-clock time inside the scenario state): an intact file of
+  // an older layout, so the version field with a valid checksum, refused by its number.
+  std::string v3 = fx.bytes.substr(0, fx.bytes.size() - 8);
+  const std::uint32_t three = 3;
+  std::memcpy(v3.data() + 8, &three, 4);
+  const std::uint64_t sum = capillary::dem::io::checksum64(v3);
+  v3.append(reinterpret_cast<const char*>(&sum), 8);
+  const auto old3 = refusals(v3);
+  CHECK_THAT(old3.first, Catch::Matchers::Contains("older capillary (format 3"));
+  CHECK_THAT(old3.second, Catch::Matchers::Contains("older capillary (format 3"));
+}
+
+TEST_CASE("checkpoint: the caller's record comes back as it was written", "[dem][checkpoint]") {
+  const fixture fx;
+  {
+    std::istringstream is(fx.bytes);
+    cyl h;
+    CHECK(h.load(is) == caller_record);
+  }
+  // without one: empty; the largest allowed record, and one byte more refused when written
+  cyl a(tiny());
+  a.generate();
+  a.advance();
+  for (const std::string& rec : {std::string(), std::string(1u << 20, 'r')}) {
+    std::stringstream blob;
+    a.save(blob, rec);
+    cyl b;
+    CHECK(b.load(blob) == rec);
+  }
+  std::stringstream too_long;
+  CHECK_THROWS_AS(a.save(too_long, std::string((1u << 20) + 1, 'r')), capillary::invalid_argument);
 }

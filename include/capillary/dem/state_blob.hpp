@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file
-/// \brief Binary serialisation: the put/get helpers for trivially copyable records and
-///        arrays (shared by the engine and the scenario's checkpoint), and the layout of the
+/// \brief Binary serialisation: the put/read helpers for trivially copyable records, arrays
+///        and strings (shared by the engine and the scenario's checkpoint), and the layout of the
 ///        engine's state blob (system::serialize() / system::deserialize()).
 ///
 /// Native byte order and scalar type: a blob is read by the build that wrote it. Records are
@@ -15,6 +15,8 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -42,7 +44,12 @@ template <class T>
   is.read(reinterpret_cast<char*>(&v), sizeof(T));
   return bool(is);
 }
-/// Outcome of read_vec().
+/// Writes a string: u32 length, then its bytes.
+inline void put_string(std::ostream& os, std::string_view s) {
+  put(os, std::uint32_t(s.size()));
+  os.write(s.data(), std::streamsize(s.size()));
+}
+/// Outcome of read_vec() and read_string().
 enum class vec_read { ok, too_long, short_read };
 /// Reads an array written by put_vec() into v; `count` receives the stored count. Refuses a
 /// count above max_count before allocating (too_long).
@@ -53,6 +60,17 @@ template <class T>
   if (count > max_count) return vec_read::too_long;
   v.resize(std::size_t(count));
   is.read(reinterpret_cast<char*>(v.data()), std::streamsize(count * sizeof(T)));
+  return is ? vec_read::ok : vec_read::short_read;
+}
+
+/// Reads a string written by put_string() into s; `length` receives the stored length.
+/// Refuses a length above max_length before allocating (too_long).
+[[nodiscard]] inline vec_read read_string(std::istream& is, std::string& s, std::uint32_t max_length,
+                                          std::uint32_t& length) {
+  if (!read(is, length)) return vec_read::short_read;
+  if (length > max_length) return vec_read::too_long;
+  s.assign(length, '\0');
+  is.read(s.data(), std::streamsize(length));
   return is ? vec_read::ok : vec_read::short_read;
 }
 

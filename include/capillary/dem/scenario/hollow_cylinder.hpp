@@ -1,18 +1,19 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief The hollow-cylinder (lifted-cylinder) repose-angle test of the paper (docs/test-procedure.md):
-///        packing, wetting, lift at 2 cm/s, removal, rest, measurement.
+///        packing, wetting, lift at 2 cm/s, removal, rest, measurement. This header is the
+///        phase machine and includes the rest of the test: cylinder_test.hpp (the card and
+///        its presets), random_packing.hpp (the initial beads), cylinder_state.hpp (phases,
+///        state, results), checkpoint.hpp (the checkpoint file).
 ///
 /// Procedure (phases, in order; every decision is taken at a check point, every
 /// `check_interval` of simulated time counted from the phase start, so a run is a pure function
 /// of its card and seed, and a resumed run repeats it bitwise):
 ///  1. **generate**: radii uniform (number-uniform) in [r_min, r_max] until the next bead would
 ///     exceed the target mass (default: bulk density (1 - porosity) rho_s times the cylinder
-///     volume up to fill_height; paper Table 2 porosity 0.40). Beads are placed by random
-///     sequential addition without overlap in a column of the cylinder at solid fraction
-///     `generate_fraction` (0.30) above the base plane z = 0, and fall into place
-///     (docs/test-procedure.md section 2). A lattice start is not used: its settled packing is ordered enough to stand as a
-///     free column when the cylinder is lifted.
+///     volume up to fill_height; paper Table 2 porosity 0.40), placed by random sequential
+///     addition in a column of the cylinder (random_packing.hpp); they fall into place
+///     (docs/test-procedure.md section 2).
 ///  2. **settle** dry under gravity with the settle's own friction (`settle_fric`,
 ///     `settle_rr_fric`: the fill packs to Table 2's porosity) and local damping `settle_damping`
 ///     (docs/dem-model.md section 4: acceptable for the packing only) until at rest or
@@ -35,17 +36,21 @@
 /// max |v| < rest_vmax, both holding at every check point for `rest_hold` seconds. Beads farther
 /// than `base_radius` from the axis are removed and counted as runaway (during lift and rest).
 ///
-/// Checkpoint: save()/load() write the card, the scenario state, the stuck beads and the engine
-/// state (system::serialize) as one binary blob ending with an XXH64 checksum of the whole file;
-/// the CLI writes it atomically.
+/// Checkpoint: save()/load() write the card, the scenario state, the stuck beads, the engine
+/// state (system::serialize) and an opaque record of the caller's as one binary blob ending
+/// with an XXH64 checksum of the whole file (checkpoint.hpp); the CLI writes it atomically.
 #pragma once
+
+#include <capillary/require_cxx17.hpp>
 
 #include <capillary/dem/analysis/packing.hpp>
 #include <capillary/dem/analysis/repose_angle.hpp>
-#include <capillary/dem/io/checksum.hpp>
 #include <capillary/dem/io/particles.hpp>
 #include <capillary/dem/params.hpp>
-#include <capillary/dem/state_blob.hpp>
+#include <capillary/dem/scenario/checkpoint.hpp>
+#include <capillary/dem/scenario/cylinder_state.hpp>
+#include <capillary/dem/scenario/cylinder_test.hpp>
+#include <capillary/dem/scenario/random_packing.hpp>
 #include <capillary/dem/system.hpp>
 #include <capillary/dem/walls.hpp>
 #include <capillary/errors.hpp>
@@ -58,273 +63,13 @@
 #include <cstring>
 #include <functional>
 #include <istream>
-#include <iterator>
-#include <limits>
 #include <ostream>
-#include <random>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <type_traits>
 #include <vector>
 
 namespace capillary::dem::scenario {
-
-/// The test card: geometry, material, procedure, model and seed (SI units throughout).
-/// Trivially copyable: written verbatim into the checkpoint.
-struct cylinder_test {
-  // geometry and beads (paper Section 2 and Table 2; docs/test-procedure.md section 1)
-  double diameter = 30e-3;        ///< inner diameter D of the hollow cylinder [m]
-  double fill_height = 45e-3;     ///< H: height of the fill that sets the default target mass [m]
-  double porosity = 0.40;         ///< Table 2; bulk density = (1 - porosity) rho_s
-  double target_mass = 0;         ///< [kg]; 0 = (1 - porosity) rho_s pi D^2/4 H
-  double r_min = 1.0e-3, r_max = 1.25e-3;  ///< bead radii, uniform in [r_min, r_max] [m]
-  double rho_s = 2500;            ///< bead density [kg/m^3]
-  double base_radius = 0.15;      ///< beads beyond this distance from the axis are runaway [m]
-  // procedure (docs/test-procedure.md sections 2-4)
-  double lift_speed = 0.02;       ///< [m/s] (paper: 2.0 cm/s)
-  double clearance = 2.0;         ///< lift until bottom edge > fill top + clearance * 2 r_max
-  /// Remove the cylinder as soon as it is clear of the deposit (file comment, step 4) instead
-  /// of only at fill top + clearance: the same deposit without lifting through empty space
-  /// (about a third of the small preset's simulated time).
-  bool remove_when_clear = true;
-  double settle_damping = 0.7;    ///< local damping during settle and wet settle only
-  /// Sliding and rolling friction while the fill settles (step 2). Lower than the test's mu and
-  /// mu_r so that the beads pack to Table 2's porosity instead of freezing where they land;
-  /// the card's own mu and mu_r hold from the end of the settle on (docs/dem.md, "Packing").
-  double settle_fric = 0.075;
-  double settle_rr_fric = 0.24;
-  double settle_max_time = 2.5;   ///< cap on the dry settle [s] (the rest criterion ends it first)
-  double wet_settle_time = 0.1;   ///< wet settle before the lift [s]
-  double rest_max_time = 2.0;     ///< cap after the cylinder is removed [s]
-  double rest_ke_factor = 1e-6;   ///< at rest: KE < factor * N m_mean g d_mean
-  double rest_vmax = 1e-3;        ///< at rest: max |v| below this [m/s]
-  double rest_hold = 0.1;         ///< both must hold this long [s]
-  double check_interval = 1e-3;   ///< spacing of check points [s]
-  double generate_fraction = 0.30;  ///< solid fraction of the random initial column
-  std::uint64_t seed = 1;         ///< radii and lattice jitter
-  // the model
-  contact_params contact{};       ///< rrlinear (docs/dem-model.md; local_damping is set per phase)
-  liquid_params liquid{};         ///< w = 0: dry run
-  run_params run{};               ///< dt, gravity, skin
-
-  /// D = 30 mm, H = 45 mm: about 3,200 beads (docs/test-procedure.md section 6, the scaled case).
-  static cylinder_test small() { return cylinder_test{}; }
-  /// The paper's test at full size: D = 62 mm bore (docs/test-procedure.md section 1), 400 g of beads (~26,500),
-  /// fill about 88 mm.
-  static cylinder_test paper() {
-    cylinder_test c;
-    c.diameter = 62e-3;
-    c.fill_height = 88e-3;
-    c.target_mass = 0.400;
-    return c;
-  }
-  double bulk_density() const { return (1 - porosity) * rho_s; }
-  double mass_target() const {
-    return target_mass > 0 ? target_mass
-                           : bulk_density() * 3.14159265358979323846 * 0.25 * diameter * diameter * fill_height;
-  }
-};
-static_assert(std::is_trivially_copyable_v<cylinder_test>);
-
-/// Validates a card, its contact, liquid and run parameters included (throws
-/// capillary::invalid_argument naming the parameter).
-inline void validate(const cylinder_test& c) {
-  check::positive("diameter", c.diameter, "m");
-  check::positive("fill_height", c.fill_height, "m");
-  check::in_range("porosity", c.porosity, 0.0, 1.0, false);
-  check::non_negative("target_mass", c.target_mass, "kg");
-  check::positive("r_min", c.r_min, "m");
-  check::in_range("r_max", c.r_max, c.r_min, 1e300, false, "m");
-  if (!(2 * c.r_max < 0.5 * c.diameter)) throw invalid_argument("r_max", c.r_max, "(0, D/4)", "m");
-  check::positive("rho_s", c.rho_s, "kg/m^3");
-  check::in_range("base_radius", c.base_radius, 0.5 * c.diameter, 1e300, false, "m");
-  check::positive("lift_speed", c.lift_speed, "m/s");
-  check::non_negative("clearance", c.clearance);
-  check::in_range("settle_damping", c.settle_damping, 0.0, 1.0, false);
-  check::non_negative("settle_fric", c.settle_fric);
-  check::non_negative("settle_rr_fric", c.settle_rr_fric);
-  check::positive("settle_max_time", c.settle_max_time, "s");
-  check::non_negative("wet_settle_time", c.wet_settle_time, "s");
-  check::positive("rest_max_time", c.rest_max_time, "s");
-  check::positive("rest_ke_factor", c.rest_ke_factor);
-  check::positive("rest_vmax", c.rest_vmax, "m/s");
-  check::non_negative("rest_hold", c.rest_hold, "s");
-  check::positive("check_interval", c.check_interval, "s");
-  check::in_range("generate_fraction", c.generate_fraction, 0.01, 0.35, true);
-  check::positive("dt", c.run.dt, "s");
-  if (c.check_interval < c.run.dt) throw invalid_argument("check_interval", c.check_interval, "[dt, inf)", "s");
-  validate_params(c.contact, c.liquid, c.run);  // the engine's own checks
-}
-
-enum class phase : int { generate = 0, settle = 1, wet = 2, lift = 3, rest = 4, done = 5 };
-
-inline const char* to_string(phase p) {
-  switch (p) {
-    case phase::generate: return "generate";
-    case phase::settle: return "settle";
-    case phase::wet: return "wet";
-    case phase::lift: return "lift";
-    case phase::rest: return "rest";
-    case phase::done: return "done";
-  }
-  return "?";
-}
-
-/// Scenario state between steps (trivially copyable; part of the checkpoint).
-struct cylinder_state {
-  phase ph = phase::generate;
-  std::uint64_t phase_start_step = 0;  ///< engine step count when the phase began
-  std::uint64_t next_check_step = 0;
-  std::uint64_t rest_checks = 0;       ///< consecutive check points at rest
-  std::uint64_t clear_checks = 0;      ///< consecutive lift check points with the cylinder clear
-  std::uint64_t particles_initial = 0;
-  std::uint64_t stuck = 0, runaway = 0;
-  double packed_mass = 0;              ///< [kg]
-  double fill_top = 0;                 ///< max z_top after the dry settle [m]
-  double t_settled = 0, t_lift = 0, t_removed = 0, t_end = 0;  ///< simulated times [s]
-  std::uint8_t settle_capped = 0, rest_capped = 0;
-  /// 1 between the end of the settle and the switch to the test's friction and liquid: a
-  /// checkpoint taken then (the packing, save_packing) can start any card with the same packing.
-  std::uint8_t post_settle_pending = 0;
-  double porosity_core = 0, porosity_bulk = 0, fill_height = 0;  ///< of the settled fill
-  std::size_t cylinder = 0, base = 0;  ///< wall indices
-  double wall_seconds = 0;             ///< accumulated wall-clock time of earlier invocations
-};
-static_assert(std::is_trivially_copyable_v<cylinder_state>);
-
-/// What a check point reports (progress on stderr, periodic checkpoints).
-struct progress_info {
-  phase ph;
-  std::uint64_t steps;
-  double time, kinetic_energy, max_speed, cylinder_bottom;
-  std::size_t particles, contacts, bridges;
-};
-
-/// Result of a finished test.
-struct cylinder_result {
-  analysis::repose_result angle;
-  analysis::repose_options angle_options;
-  std::size_t particles_initial = 0, deposit = 0, stuck_to_wall = 0, runaway = 0;
-  double packed_mass = 0, fill_top = 0;
-  double porosity_core = 0, porosity_bulk = 0, fill_height = 0;  ///< settled fill (analysis/packing.hpp)
-  std::uint64_t steps = 0;
-  double simulated_s = 0, t_settled = 0, t_lift = 0, t_removed = 0;
-  bool settle_capped = false, rest_capped = false;
-  std::size_t bridges = 0, wall_bridges = 0;
-  double liquid_in_bridges = 0, total_liquid = 0;
-};
-
-/// Thrown for a checkpoint that cannot be read.
-class checkpoint_error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Header of a checkpoint file: enough to choose the law type before loading it.
-struct checkpoint_header {
-  std::string law;
-  std::string rupture;
-};
-
-namespace detail {
-inline constexpr std::uint64_t checkpoint_magic = 0x314c594348504143ull;  // "CAPHCYL1"
-/// 2: remove_when_clear, clear_checks; 3: XXH64 checksum trailer over the whole file.
-inline constexpr std::uint32_t checkpoint_version = 3;
-/// Trailer: the magic again, then the XXH64 of every byte before the checksum itself.
-inline constexpr std::size_t checkpoint_trailer_bytes = 2 * sizeof(std::uint64_t);
-
-using blob::put;
-/// Reads one record. The checksum has been verified before any record is read, so a short read
-/// means a file whose records do not add up (written by a faulty build), not a damaged one.
-template <class T>
-T get(std::istream& is) {
-  T v;
-  if (!blob::read(is, v)) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
-  return v;
-}
-inline void put_string(std::ostream& os, const std::string& s) {
-  put(os, std::uint32_t(s.size()));
-  os.write(s.data(), std::streamsize(s.size()));
-}
-inline std::string get_string(std::istream& is) {
-  const std::uint32_t n = get<std::uint32_t>(is);
-  if (n > 4096) throw checkpoint_error("checkpoint is corrupt: a name of " + std::to_string(n) + " bytes");
-  std::string s(n, '\0');
-  is.read(s.data(), std::streamsize(n));
-  if (!is) throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
-  return s;
-}
-inline void put_doubles(std::ostream& os, const std::vector<double>& v) { blob::put_vec(os, v); }
-inline void get_doubles(std::istream& is, std::vector<double>& v) {
-  std::uint64_t n = 0;
-  switch (blob::read_vec(is, v, std::uint64_t(1) << 32, n)) {
-    case blob::vec_read::ok: return;
-    case blob::vec_read::too_long:
-      throw checkpoint_error("checkpoint is corrupt: an array of " + std::to_string(n) + " values");
-    case blob::vec_read::short_read: break;
-  }
-  throw checkpoint_error("checkpoint is corrupt: a record runs past the end of the data");
-}
-template <class T>
-T peek_at(const std::string& bytes, std::size_t offset) {
-  T v;
-  std::memcpy(&v, bytes.data() + offset, sizeof(T));
-  return v;
-}
-/// Reads the rest of `is` and returns it without the trailer, after checking the trailer's
-/// checksum over the whole file. Refuses, naming the reason: an empty or too short file, a
-/// checksum mismatch (any changed, lost or added byte: "checkpoint is corrupt"), a file of an
-/// older format (no checksum), or something that is no checkpoint at all.
-inline std::string verified_checkpoint_payload(std::istream& is) {
-  std::string bytes{std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
-  const std::size_t head = sizeof(std::uint64_t) + sizeof(std::uint32_t);
-  if (bytes.empty()) throw checkpoint_error("checkpoint is corrupt: the file is empty");
-  if (bytes.size() < head + checkpoint_trailer_bytes) {
-    if (bytes.size() >= sizeof(std::uint64_t) && peek_at<std::uint64_t>(bytes, 0) != checkpoint_magic)
-      throw checkpoint_error("checkpoint: not a capillary hollow-cylinder checkpoint");
-    throw checkpoint_error("checkpoint is corrupt: only " + std::to_string(bytes.size()) + " bytes (truncated)");
-  }
-  const std::size_t n = bytes.size();
-  const bool magic_first = peek_at<std::uint64_t>(bytes, 0) == checkpoint_magic;
-  const std::uint32_t version = peek_at<std::uint32_t>(bytes, sizeof(std::uint64_t));
-  const std::string_view covered(bytes.data(), n - sizeof(std::uint64_t));
-  if (io::checksum64(covered) != peek_at<std::uint64_t>(bytes, n - sizeof(std::uint64_t))) {
-    const bool magic_trailer = peek_at<std::uint64_t>(bytes, n - checkpoint_trailer_bytes) == checkpoint_magic;
-    // formats 1 and 2 had no checksum and ended with the magic
-    if (magic_first && version < 3 && version >= 1 && peek_at<std::uint64_t>(bytes, n - 8) == checkpoint_magic)
-      throw checkpoint_error("checkpoint: written by an older capillary (format " + std::to_string(version) +
-                             ", this build reads " + std::to_string(checkpoint_version) + "); rerun from the start");
-    if (!magic_first && !magic_trailer)
-      throw checkpoint_error("checkpoint: not a capillary hollow-cylinder checkpoint");
-    throw checkpoint_error("checkpoint is corrupt: checksum mismatch (the file was changed or cut short after it "
-                           "was written)");
-  }
-  if (!magic_first) throw checkpoint_error("checkpoint: not a capillary hollow-cylinder checkpoint");
-  if (version != checkpoint_version)
-    throw checkpoint_error("checkpoint: written by another version of capillary (format " + std::to_string(version) +
-                           ", this build reads " + std::to_string(checkpoint_version) + ")");
-  bytes.resize(n - checkpoint_trailer_bytes);
-  return bytes;
-}
-/// u in [0, 1) from the top 53 bits of one draw (bit-exact across standard libraries).
-inline double unit(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
-}  // namespace detail
-
-/// Reads the law names from a checkpoint (after checking its checksum) and leaves the stream
-/// at its start.
-inline checkpoint_header read_checkpoint_header(std::istream& is) {
-  const auto pos = is.tellg();
-  std::istringstream payload(detail::verified_checkpoint_payload(is));
-  is.clear();
-  is.seekg(pos);
-  payload.seekg(std::streamoff(sizeof(std::uint64_t) + sizeof(std::uint32_t)));
-  checkpoint_header h;
-  h.law = detail::get_string(payload);
-  h.rupture = detail::get_string(payload);
-  return h;
-}
 
 /// The test, run step by step. `Law`, `Rupture`: the bridge force law and rupture criterion.
 template <class Law = laws::toroidal, class Rupture = laws::lian_rupture>
@@ -350,88 +95,15 @@ class hollow_cylinder {
   /// Builds the packing and the walls (phase generate -> settle).
   void generate() {
     if (st_.ph != phase::generate) throw std::logic_error("hollow_cylinder::generate: already generated");
-    std::mt19937_64 g(card_.seed);
-    const double Rc = 0.5 * card_.diameter, r1 = card_.r_max;
-    const double target = card_.mass_target();
-    const double pi = constants<double>::pi;
-    // Radii first: number-uniform in [r_min, r_max] until the next bead would exceed the mass.
-    std::vector<double> radii;
-    double mass = 0, vol = 0;
-    for (;;) {
-      const double r = card_.r_min + (card_.r_max - card_.r_min) * detail::unit(g);
-      const double v = 4.0 / 3.0 * pi * r * r * r;
-      if (mass + v * card_.rho_s > target) break;
-      radii.push_back(r);
-      mass += v * card_.rho_s;
-      vol += v;
-    }
-    if (radii.empty()) throw invalid_argument("target_mass", target, "at least one bead's mass", "kg");
-    // Random sequential addition without overlap in a column of the cylinder at solid fraction
-    // `generate_fraction` (a random, not a lattice, packing: a lattice stands as a free column).
-    const double R_in = Rc - 1.01 * r1;
-    double Z = vol / (card_.generate_fraction * pi * R_in * R_in) + 2 * r1;
-    const double cell = 2 * r1;
-    const int nc_xy = int(std::ceil(2 * Rc / cell)) + 1;
-    std::vector<std::vector<std::size_t>> grid;
-    std::vector<double> px, py, pz;
-    int nc_z = 0;
-    const auto key = [&](double x, double y, double z, int& cx, int& cy, int& cz) {
-      cx = std::clamp(int((x + Rc) / cell), 0, nc_xy - 1);
-      cy = std::clamp(int((y + Rc) / cell), 0, nc_xy - 1);
-      cz = std::max(int(z / cell), 0);
-    };
-    const auto ensure = [&](int cz) {
-      if (cz >= nc_z) {
-        nc_z = cz + 1;
-        grid.resize(std::size_t(nc_xy) * nc_xy * std::size_t(nc_z));
-      }
-    };
-    ensure(int(Z / cell) + 1);
-    for (std::size_t k = 0; k < radii.size(); ++k) {
-      const double r = radii[k];
-      for (int attempt = 0;; ++attempt) {
-        if (attempt > 0 && attempt % 2000 == 0) Z += 2 * r1;  // crowded: make the column taller
-        const double x = (2 * detail::unit(g) - 1) * R_in;
-        const double y = (2 * detail::unit(g) - 1) * R_in;
-        const double z = 1.01 * r1 + (Z - 2.02 * r1) * detail::unit(g);
-        if (x * x + y * y > (Rc - 1.01 * r) * (Rc - 1.01 * r)) continue;
-        int cx, cy, cz;
-        key(x, y, z, cx, cy, cz);
-        ensure(cz + 1);
-        bool ok = true;
-        for (int dz = -1; dz <= 1 && ok; ++dz)
-          for (int dy = -1; dy <= 1 && ok; ++dy)
-            for (int dx = -1; dx <= 1 && ok; ++dx) {
-              const int qx = cx + dx, qy = cy + dy, qz = cz + dz;
-              if (qx < 0 || qy < 0 || qz < 0 || qx >= nc_xy || qy >= nc_xy || qz >= nc_z) continue;
-              for (const std::size_t j : grid[(std::size_t(qz) * nc_xy + qy) * nc_xy + qx]) {
-                const double ex = px[j] - x, ey = py[j] - y, ez = pz[j] - z, rr = radii[j] + r;
-                if (ex * ex + ey * ey + ez * ez < rr * rr * 1.0001) {
-                  ok = false;
-                  break;
-                }
-              }
-            }
-        if (!ok) continue;
-        px.push_back(x);
-        py.push_back(y);
-        pz.push_back(z);
-        grid[(std::size_t(cz) * nc_xy + cy) * nc_xy + cx].push_back(k);
-        break;
-      }
-    }
-    // Add bottom to top (memory order follows height).
-    std::vector<std::size_t> order(radii.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return pz[i] < pz[j]; });
-    for (const std::size_t k : order) sys_.add_particle(vec(px[k], py[k], pz[k]), radii[k], card_.rho_s);
-    if (sys_.size() == 0) throw invalid_argument("target_mass", target, "at least one bead's mass", "kg");
+    const random_column c = random_packing(card_);
+    for (std::size_t k = 0; k < c.r.size(); ++k) sys_.add_particle(vec(c.x[k], c.y[k], c.z[k]), c.r[k], card_.rho_s);
+    const double r1 = card_.r_max;
     double top = 0;
     for (std::size_t i = 0; i < sys_.size(); ++i) top = std::max(top, double(sys_.position(2)[i]) + r1);
     st_.base = sys_.add_wall(wall<double>::floor(0.0));
-    st_.cylinder = sys_.add_wall(wall<double>::cylinder(0.0, 0.0, Rc, 0.0, top + 4 * r1));
+    st_.cylinder = sys_.add_wall(wall<double>::cylinder(0.0, 0.0, 0.5 * card_.diameter, 0.0, top + 4 * r1));
     st_.particles_initial = sys_.size();
-    st_.packed_mass = mass;
+    st_.packed_mass = c.mass;
     begin_phase(phase::settle);
   }
 
@@ -465,11 +137,11 @@ class hollow_cylinder {
   /// Continues a packing written by save() in the settled callback with `card`, which may differ
   /// from the packing's card only in what acts after the settle (friction mu and mu_r, liquid,
   /// lift, removal, rest cap, lift damping): the run is then bitwise the one `card` gives from
-  /// scratch. Throws checkpoint_error when the file is not such a packing or a field of the
-  /// packing part differs (the message names it).
-  void start_from_packing(std::istream& is, const cylinder_test& card) {
+  /// scratch. Returns the packing's caller's record (save()). Throws checkpoint_error when the
+  /// file is not such a packing or a field of the packing part differs (the message names it).
+  std::string start_from_packing(std::istream& is, const cylinder_test& card) {
     validate(card);
-    load(is);
+    std::string record = load(is);
     if (st_.post_settle_pending != 1 || st_.ph != phase::settle)
       throw checkpoint_error("checkpoint: not a settled packing (write one with the settled callback)");
     const char* field = packing_mismatch(card_, card);
@@ -483,38 +155,7 @@ class hollow_cylinder {
     if (differ(sys_.law(), law_)) sys_.set_law(law_);
     if (differ(sys_.rupture(), rupture_)) sys_.set_rupture(rupture_);
     apply_post_settle();
-  }
-
-  /// The first card field that the generation and settle read and that differs between a and b
-  /// (nullptr: the same packing).
-  static const char* packing_mismatch(const cylinder_test& a, const cylinder_test& b) {
-    const auto ne = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) != 0; };
-    if (ne(a.diameter, b.diameter)) return "diameter";
-    if (ne(a.mass_target(), b.mass_target())) return "target mass";
-    if (ne(a.r_min, b.r_min)) return "r_min";
-    if (ne(a.r_max, b.r_max)) return "r_max";
-    if (ne(a.rho_s, b.rho_s)) return "rho_s";
-    if (a.seed != b.seed) return "seed";
-    if (ne(a.settle_damping, b.settle_damping)) return "settle_damping";
-    if (ne(a.settle_max_time, b.settle_max_time)) return "settle_max_time";
-    if (ne(a.settle_fric, b.settle_fric)) return "settle_fric";
-    if (ne(a.settle_rr_fric, b.settle_rr_fric)) return "settle_rr_fric";
-    if (ne(a.rest_ke_factor, b.rest_ke_factor)) return "rest_ke_factor";
-    if (ne(a.rest_vmax, b.rest_vmax)) return "rest_vmax";
-    if (ne(a.rest_hold, b.rest_hold)) return "rest_hold";
-    if (ne(a.check_interval, b.check_interval)) return "check_interval";
-    if (ne(a.generate_fraction, b.generate_fraction)) return "generate_fraction";
-    const contact_params &p = a.contact, &q = b.contact;
-    if (ne(p.emod, q.emod)) return "emod";
-    if (ne(p.kratio, q.kratio)) return "kratio";
-    if (ne(p.dp_nratio, q.dp_nratio)) return "beta_n";
-    if (ne(p.dp_sratio, q.dp_sratio)) return "beta_s";
-    if (p.dp_mode != q.dp_mode) return "dp_mode";
-    if (ne(p.rr_kr_factor, q.rr_kr_factor)) return "rr_kr_factor";
-    if (ne(a.run.dt, b.run.dt)) return "dt";
-    if (ne(a.run.gx, b.run.gx) || ne(a.run.gy, b.run.gy) || ne(a.run.gz, b.run.gz)) return "gravity";
-    if (ne(a.run.skin, b.run.skin)) return "skin";
-    return nullptr;
+    return record;
   }
 
   /// The particles now: deposit beads tag 0, then (once removed) the stuck beads tag 1.
@@ -579,63 +220,27 @@ class hollow_cylinder {
     return r;
   }
 
-  /// Writes the complete state (see the file comment). `law_name`/`rupture_name` go into the
-  /// header so that a reader can pick the types before loading. Layout (native byte order):
-  /// magic u64, format version u32, law and rupture names (u32 length + bytes), the card and
-  /// the scenario state (verbatim), the stuck beads (7 arrays: u64 count + doubles), the
-  /// engine blob (system::serialize), then the trailer: the magic and the XXH64 (seed 0) of
-  /// every byte before it. load() and read_checkpoint_header() check the checksum first.
-  void save(std::ostream& os, const std::string& law_name = Law::name,
-            const std::string& rupture_name = Rupture::name) const {
-    using namespace detail;
-    std::ostringstream body(std::ios::binary);
-    put(body, checkpoint_magic);
-    put(body, checkpoint_version);
-    put_string(body, law_name);
-    put_string(body, rupture_name);
-    put(body, card_);
-    put(body, st_);
-    for (const auto* v : {&stuck_.x, &stuck_.y, &stuck_.z, &stuck_.r, &stuck_.vx, &stuck_.vy, &stuck_.vz})
-      put_doubles(body, *v);
-    sys_.serialize(body);
-    put(body, checkpoint_magic);
-    if (!body) throw checkpoint_error("checkpoint: write failed");
-    const std::string bytes = std::move(body).str();
-    os.write(bytes.data(), std::streamsize(bytes.size()));
-    put(os, io::checksum64(bytes));
-    if (!os) throw checkpoint_error("checkpoint: write failed");
+  /// Writes the complete state (checkpoint.hpp: card, scenario state, stuck beads, engine)
+  /// with `caller_record`, bytes of the caller's own that load() returns as they are. The law
+  /// and rupture names go into the header, so that a reader can pick the types before loading.
+  void save(std::ostream& os, std::string_view caller_record = {}) const {
+    write_checkpoint(os, names(), card_, st_, stuck_, sys_, caller_record);
   }
 
-  /// Restores a state written by save() (card, scenario state and engine state). Reads `is` to
-  /// its end; refuses a file whose checksum does not match (checkpoint_error "checkpoint is
+  /// Restores a state written by save() and returns its caller's record. Reads `is` to its
+  /// end; refuses a file whose checksum does not match (checkpoint_error "checkpoint is
   /// corrupt: ...") before it reads any record.
-  void load(std::istream& is) {
-    using namespace detail;
-    std::istringstream in(verified_checkpoint_payload(is));
-    in.seekg(std::streamoff(sizeof(std::uint64_t) + sizeof(std::uint32_t)));
-    const std::string law = get_string(in), rup = get_string(in);
-    if (law != Law::name || rup != Rupture::name)
-      throw checkpoint_error("checkpoint: written for law '" + law + "' with rupture '" + rup + "', not '" +
-                             Law::name + "' / '" + Rupture::name + "'");
-    card_ = get<cylinder_test>(in);
-    st_ = get<cylinder_state>(in);
-    for (auto* v : {&stuck_.x, &stuck_.y, &stuck_.z, &stuck_.r, &stuck_.vx, &stuck_.vy, &stuck_.vz})
-      get_doubles(in, *v);
-    stuck_.tag.assign(stuck_.r.size(), 1);
-    try {
-      sys_.deserialize(in);
-    } catch (const std::runtime_error& e) {
-      throw checkpoint_error(std::string("checkpoint is corrupt: engine state: ") + e.what());
-    }
-    if (in.peek() != std::char_traits<char>::eof())
-      throw checkpoint_error("checkpoint is corrupt: data after the engine state");
+  std::string load(std::istream& is) {
+    std::string record = read_checkpoint(is, names(), card_, st_, stuck_, sys_);
     validate(card_);
     // Recomputes the per-particle liquid (not part of the engine blob) so that result() of a
     // finished run reads the right total; forces are restored, so the continuation is unchanged.
     if (sys_.size() > 0) sys_.prepare();
+    return record;
   }
 
  private:
+  static checkpoint_header names() { return {Law::name, Rupture::name}; }
   static const cylinder_test& validated(const cylinder_test& c) {
     validate(c);
     return c;
