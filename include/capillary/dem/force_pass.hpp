@@ -101,6 +101,20 @@ struct force_pass_data {
   std::uint64_t pass;                      ///< this pass's signal value
 };
 
+/// pc[p] = pair_base() of every pair p of the list (start: each particle's first pair, one
+/// entry per particle + 1; partner: the pairs' second particles), after a rebuild or a change
+/// of the contact coefficients.
+template <class S>
+void fill_pair_coeffs(const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& partner,
+                      const particle_view<S>& pv, const contact_coeffs<S>& cc, std::vector<contact_pair_base<S>>& pc) {
+  const std::ptrdiff_t n = std::ptrdiff_t(start.size()) - 1;
+  pc.resize(partner.size());
+  CAPILLARY_DEM_PRAGMA(omp parallel for schedule(static) if (n >= parallel_min_particles))
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    for (std::uint32_t p = start[std::size_t(i)]; p < start[std::size_t(i) + 1]; ++p)
+      pc[p] = pair_base(pv, cc, std::uint32_t(i), partner[p]);
+}
+
 /// -1, 0 or 1.
 template <class S>
 S sgn(S v) noexcept {

@@ -8,6 +8,7 @@
 ///            conventions), docs/dem.md (defaults, deviations, determinism).
 /// The parts live beside it: neighbor_list.hpp (cells, the pair list and its records),
 /// wall_records.hpp (particle-wall records), interactions.hpp (the pair and wall kernels),
+/// kick_drift.hpp (the first half kick and drift, wall motion, liquid shares),
 /// force_pass.hpp (every particle's sum in one canonical order, any thread count),
 /// threads.hpp (chunks, balancer, sync slots), state_blob.hpp (serialize() /
 /// deserialize()), params.hpp (parameters and their checks).
@@ -38,6 +39,7 @@
 #include <capillary/dem/contact.hpp>
 #include <capillary/dem/force_pass.hpp>
 #include <capillary/dem/interactions.hpp>
+#include <capillary/dem/kick_drift.hpp>
 #include <capillary/dem/neighbor_list.hpp>
 #include <capillary/dem/pair_state.hpp>
 #include <capillary/dem/params.hpp>
@@ -187,49 +189,48 @@ class system {
 
   // ---- running ---------------------------------------------------------------------------
 
-  /// One velocity-Verlet step. Throws capillary::invalid_argument for an unstable dt.
-  /// One parallel region holds the first half kick and drift, one barrier for the largest
-  /// displacement, then the force pass with the second half kick; a rebuild of the list
-  /// leaves the region, rebuilds and runs the force pass in a region of its own.
+  /// One velocity-Verlet step, (1) to (5) of the file comment. Throws
+  /// capillary::invalid_argument for an unstable dt. The threads run (2), then after one
+  /// barrier (the largest displacement decides (3)) the force pass (4) with the second half
+  /// kick (5) fused into it (force_pass.hpp), all in one parallel region; a rebuild leaves
+  /// the region, rebuilds and runs (4) and (5) in a region of its own (compute_forces()).
   void step() {
     prepare();
     const std::ptrdiff_t n = std::ptrdiff_t(size());
     const S dt = S(run_.dt);
-    move_walls(dt);  // (1) walls += dt v_wall
     const S half_skin = S(0.5) * S(run_.skin);
     const S limit = half_skin * half_skin;
-    const auto pass = begin_force_pass(true);
+    move_walls(walls_, dt);  // (1) walls += dt v_wall
+    const drift_view<S> particles = drift();
+    const pass_data pass = begin_force_pass(true);
     bool rebuild = false;
     std::ptrdiff_t team = 1;
     const int want = n >= parallel_min_particles ? max_threads() : 1;
-    (void)want;
+    (void)want;  // unused without OpenMP
     CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
     {
       const auto [t, nt] = thread_slot::current();
       if (t == 0) team = nt;
       busy_clock busy(nt > 1 && partition_.balancing());  // the balancer's input
       const auto [lo, hi] = partition_.chunk(t, nt, n);
-      // (2) v += dt/2 F/m, w += dt/2 T/I, x += dt v; the largest squared displacement since
-      // the last list build
-      S maxd2 = half_kick_and_drift(lo, hi, dt);
-      update_shares(lo, hi);  // V_i/N_i of Eq. 5 for this step's bridges
-      work_.sync.maxd2(std::size_t(t)) = maxd2;
+      // (2) v += dt/2 F/m, w += dt/2 T/I, x += dt v, and V_i/N_i of Eq. 5 for this step
+      work_.sync.maxd2(std::size_t(t)) = half_kick_and_drift(particles, lo, hi, dt);
+      update_shares(lo, hi);
       busy.pause();
       CAPILLARY_DEM_PRAGMA(omp barrier)
       busy.resume();
-      for (std::ptrdiff_t k = 0; k < nt; ++k) maxd2 = work_.sync.maxd2(std::size_t(k)) > maxd2 ? work_.sync.maxd2(std::size_t(k)) : maxd2;
-      if (maxd2 > limit) {  // (3) a particle moved more than skin/2: the list needs a rebuild
+      // (3) a particle moved more than skin/2 since the last build: the list needs a rebuild
+      if (work_.sync.team_maxd2(work_.sync.maxd2(std::size_t(t)), nt) > limit) {
         if (t == 0) rebuild = true;
       } else {
-        // (4) F, T at the new positions, then (5) v += dt/2 F/m, w += dt/2 T/I
-        force_pass(pass, t, nt, lo, hi, busy);
+        force_pass(pass, t, nt, lo, hi, busy);  // (4) F, T; (5) v += dt/2 F/m, w += dt/2 T/I
         busy.pause();
         work_.sync.busy(std::size_t(t)) = busy.seconds();
       }
     }
     if (rebuild) {
       build_list();          // (3) the list at the new positions
-      compute_forces(true);  // (4) F, T at the new positions, then (5) v += dt/2 F/m, w += dt/2 T/I
+      compute_forces(true);  // (4) F, T; (5) v += dt/2 F/m, w += dt/2 T/I
     } else {
       end_force_pass();
       if (team > 1) partition_.balance(int(team), size(), [&](std::size_t t) { return work_.sync.busy(t); });
@@ -239,9 +240,7 @@ class system {
   }
 
   /// n steps.
-  void run(std::uint64_t n) {
-    for (std::uint64_t k = 0; k < n; ++k) step();
-  }
+  void run(std::uint64_t n) { for (std::uint64_t k = 0; k < n; ++k) step(); }
 
   // ---- threads (thread_partition: the results do not depend on the chunks) ----------------
 
@@ -253,8 +252,6 @@ class system {
   void set_thread_split(const std::vector<std::size_t>& bounds) { partition_.fix(bounds); }
   /// The chunk bounds of the last balanced or fixed split (empty: equal chunks).
   std::vector<std::size_t> thread_split() const { return partition_.split(); }
-  /// Steps of measurement between two re-sizings of the chunks.
-  static constexpr int balance_window = thread_partition::balance_window;
 
   // ---- state -------------------------------------------------------------------------
 
@@ -322,9 +319,9 @@ class system {
   /// Particle-particle liquid bridges.
   std::size_t bridges() const { return count_pairs([](const pair_state<S>& h) { return h.bridged != 0; }); }
   /// Touching particle-wall couples (all walls).
-  std::size_t wall_contacts() const { return count_walls([](const pair_state<S>& h) { return h.touching != 0; }); }
+  std::size_t wall_contacts() const { return wall_rec_.count([](const pair_state<S>& h) { return h.touching != 0; }); }
   /// Particle-wall liquid bridges (all walls).
-  std::size_t wall_bridges() const { return count_walls([](const pair_state<S>& h) { return h.bridged != 0; }); }
+  std::size_t wall_bridges() const { return wall_rec_.count([](const pair_state<S>& h) { return h.bridged != 0; }); }
   /// Whether particle i touches / is bridged to wall k.
   bool wall_contact(std::size_t k, index i) const { return wall_rec_.hist[k][i].touching != 0; }
   bool wall_bridge(std::size_t k, index i) const { return wall_rec_.hist[k][i].bridged != 0; }
@@ -389,58 +386,21 @@ class system {
   S solid_density(std::size_t i) const noexcept { return liquid_.rho_s > 0 ? S(liquid_.rho_s) : rho_[i]; }
 
   template <class P>
-  std::size_t count_pairs(P pred) const {
-    return std::size_t(std::count_if(list_.hist.begin(), list_.hist.end(), pred));
-  }
-  template <class P>
-  std::size_t count_walls(P pred) const { return wall_rec_.count(pred); }
+  std::size_t count_pairs(P pred) const { return std::size_t(std::count_if(list_.hist.begin(), list_.hist.end(), pred)); }
 
   // ---- the parts of a step -------------------------------------------------------------
 
-  /// Moves the walls with their velocities.
-  void move_walls(S dt) noexcept {
-    for (auto& w : walls_) {
-      w.px += dt * w.vx; w.py += dt * w.vy; w.pz += dt * w.vz;
-      w.z_bottom += dt * w.vz; w.z_top += dt * w.vz;
-    }
+  drift_view<S> drift() noexcept {
+    return {{x_[0].data(), x_[1].data(), x_[2].data()}, {v_[0].data(), v_[1].data(), v_[2].data()},
+            {w_[0].data(), w_[1].data(), w_[2].data()}, {f_[0].data(), f_[1].data(), f_[2].data()},
+            {t_[0].data(), t_[1].data(), t_[2].data()}, inv_m_.data(), inv_I_.data(),
+            {x0_[0].data(), x0_[1].data(), x0_[2].data()}};
   }
-
-  /// First half kick and drift of particles [lo, hi): v += dt/2 F/m, w += dt/2 T/I,
-  /// x += dt v. Returns their largest squared displacement since the last list build.
-  S half_kick_and_drift(std::ptrdiff_t lo, std::ptrdiff_t hi, S dt) noexcept {
-    const S hdt = S(0.5) * dt;
-    S* xs = x_[0].data(); S* ys = x_[1].data(); S* zs = x_[2].data();
-    S* vxs = v_[0].data(); S* vys = v_[1].data(); S* vzs = v_[2].data();
-    S* wxs = w_[0].data(); S* wys = w_[1].data(); S* wzs = w_[2].data();
-    const S* fxs = f_[0].data(); const S* fys = f_[1].data(); const S* fzs = f_[2].data();
-    const S* txs = t_[0].data(); const S* tys = t_[1].data(); const S* tzs = t_[2].data();
-    const S* im = inv_m_.data(); const S* iI = inv_I_.data();
-    const S* x0 = x0_[0].data(); const S* y0 = x0_[1].data(); const S* z0 = x0_[2].data();
-    S maxd2 = 0;
-    for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const S a = hdt * im[i], b = hdt * iI[i];
-      vxs[i] += a * fxs[i]; vys[i] += a * fys[i]; vzs[i] += a * fzs[i];
-      wxs[i] += b * txs[i]; wys[i] += b * tys[i]; wzs[i] += b * tzs[i];
-      xs[i] += dt * vxs[i]; ys[i] += dt * vys[i]; zs[i] += dt * vzs[i];
-      const S dx = xs[i] - x0[i], dy = ys[i] - y0[i], dz = zs[i] - z0[i];
-      const S d2 = dx * dx + dy * dy + dz * dz;
-      maxd2 = d2 > maxd2 ? d2 : maxd2;
-    }
-    return maxd2;
-  }
-
-  /// share_[i] for particles lo..hi-1: what each bridge of particle i receives from it,
-  /// the term V_i/N_i of Eq. 5 with the previous step's bridge count (a new bridge counts
-  /// itself: N >= 1; the printed convention's V_i is itself divided by N_i, docs/theory.md
-  /// erratum E2). Once per particle and step instead of twice per bridge.
+  /// V_i/N_i of Eq. 5 for this step's bridges, particles [lo, hi) (kick_drift.hpp).
   void update_shares(std::ptrdiff_t lo, std::ptrdiff_t hi) noexcept {
-    if (!wet()) return;
-    const bool printed = liquid_.convention == liquid_convention::printed;
-    for (std::ptrdiff_t i = lo; i < hi; ++i) {
-      const S ni = S(std::max<std::uint32_t>(nb_prev_[std::size_t(i)], 1u));
-      const S vi = printed ? liq_[std::size_t(i)] / ni : liq_[std::size_t(i)];
-      share_[std::size_t(i)] = vi / ni;  // Eq. 5
-    }
+    if (wet())
+      dem::update_shares(liq_.data(), nb_prev_.data(), share_.data(),
+                         liquid_.convention == liquid_convention::printed, lo, hi);
   }
 
   /// Rebuilds the neighbour list at the current positions (neighbor_list::build()).
@@ -456,19 +416,6 @@ class system {
   particle_view<S> view() const noexcept {
     return {{x_[0].data(), x_[1].data(), x_[2].data()}, {v_[0].data(), v_[1].data(), v_[2].data()},
             {w_[0].data(), w_[1].data(), w_[2].data()}, r_.data(), m_.data(), inv_m_.data(), share_.data()};
-  }
-
-  /// Fills pc_ for the current list and coefficients (after a rebuild or a parameter change).
-  void build_pair_coeffs() {
-    const std::ptrdiff_t n = std::ptrdiff_t(size());
-    pc_.resize(list_.pairs());
-    const contact_coeffs<S> cc = coeffs_;
-    const particle_view<S> pv = view();
-    CAPILLARY_DEM_PRAGMA(omp parallel for schedule(static) if (n >= parallel_min_particles))
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-      for (index p = list_.start[std::size_t(i)]; p < list_.start[std::size_t(i) + 1]; ++p)
-        pc_[p] = pair_base(pv, cc, index(i), list_.partner[p]);
-    pc_valid_ = true;
   }
 
   /// Forces, torques and bridge counts; then (when `kick`) the second half kick. Opens its
@@ -493,7 +440,10 @@ class system {
   /// Serial set-up of a force pass (derived per-pair constants, wall records, scratch, the
   /// pass number the threads signal with); returns what the threads read.
   pass_data begin_force_pass(bool kick) {
-    if (!pc_valid_) build_pair_coeffs();
+    if (!pc_valid_) {  // per-pair contact constants, after a rebuild or a parameter change
+      fill_pair_coeffs(list_.start, list_.partner, view(), coeffs_, pc_);
+      pc_valid_ = true;
+    }
     wall_rec_.prepare_pass();
     work_.begin(std::size_t(max_threads()), list_.most_pairs);
     const bool liquid_on = wet();

@@ -108,6 +108,11 @@ class sync_slots {
       if (spins > 1000) std::this_thread::yield();  // the other thread may be preempted
   }
   S& maxd2(std::size_t t) noexcept { return p_[t].maxd2; }
+  /// The largest of `own` and the maxd2 of threads 0 .. nt-1 (after a barrier).
+  S team_maxd2(S own, std::ptrdiff_t nt) const noexcept {
+    for (std::ptrdiff_t k = 0; k < nt; ++k) own = p_[std::size_t(k)].maxd2 > own ? p_[std::size_t(k)].maxd2 : own;
+    return own;
+  }
   double& busy(std::size_t t) noexcept { return p_[t].busy; }
   double busy(std::size_t t) const noexcept { return p_[t].busy; }
 
