@@ -1,5 +1,6 @@
 # Tests: Catch2 v2 through CTest. Each subdirectory with a CMakeLists.txt registers its own
-# test executables with capillary_add_catch_test(); tests mirror include/ as *.test.cpp.
+# test executables with capillary_add_catch_test() (*.test.cpp); tests/README.md maps the
+# directories to what they test.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
