@@ -65,8 +65,8 @@ if(CAPILLARY_SANITIZE)
   target_compile_options(capillary_project_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
     # GCC 12 reports false -Wmaybe-uninitialized in libstdc++'s <regex> (used by Catch2)
-    # when the sanitizers are on; the Release build keeps the warning.
-    -Wno-maybe-uninitialized)
+    # when the sanitizers are on; the Release build keeps the warning. Clang has no such option.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(capillary_project_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -56,8 +56,8 @@ if(TARGET capillary::meniscus)
   target_link_libraries(capillary_python PRIVATE capillary::meniscus)
   target_compile_definitions(capillary_python PRIVATE CAPILLARY_PY_MENISCUS=1)
 endif()
-if(TARGET capillary::dem)
-  target_link_libraries(capillary_python PRIVATE capillary::dem)
+if(TARGET capillary_repose_run)  # the scenario, compiled once for the CLI and the module
+  target_link_libraries(capillary_python PRIVATE capillary::dem capillary_repose_run)
   target_compile_definitions(capillary_python PRIVATE CAPILLARY_PY_DEM=1)
 endif()
 # The commit stamp of the CLI (examples/cli/cmd_study.cmake), or one of our own without the CLI.

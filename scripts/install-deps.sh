@@ -9,6 +9,7 @@ packages=(
   python3 python3-matplotlib python3-numpy
   liggghts libliggghts-dev libopenmpi-dev
   python3-dev pybind11-dev python3-pybind11 python3-pytest
+  clang libclang-rt-dev libomp-dev
 )
 # Optional extras, requested by name: ./scripts/install-deps.sh lammps
 packages+=("$@")

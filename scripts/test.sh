@@ -20,11 +20,18 @@ if [ "$sanitize" = 1 ]; then
   echo "== ASan + UBSan build"
   echo "   (the Python module and tests/python are not part of it: an ASan extension needs libasan"
   echo "    preloaded into python3, whose own allocations then swamp LeakSanitizer; see python/CMakeLists.txt)"
+  # Clang (installed by install-deps.sh) compiles this build in less time than GCC
+  # (docs/performance.md, "Build and test time"), and a second compiler's warnings come with it;
+  # the Release build above stays GCC. CAPILLARY_SANITIZE_CXX=g++ picks another compiler.
+  san_cxx=${CAPILLARY_SANITIZE_CXX:-clang++}
+  command -v "$san_cxx" >/dev/null || { echo "   ($san_cxx not found: the default compiler)"; san_cxx=c++; }
+  echo "   compiler: $("$san_cxx" --version | head -n 1)"
   # -O1 -g1 instead of RelWithDebInfo's -O2 -g: -O1 is what AddressSanitizer's documentation
   # asks for (the checks are the same at every level), -g1 keeps the line tables that the
   # stack traces need. It compiles in less time (docs/performance.md, "Build and test time").
   # Every test runs here too except the packaging and must-not-compile cases (below).
-  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER="$san_cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
         -DCAPILLARY_SANITIZE=ON -DCAPILLARY_WERROR=ON -DCAPILLARY_BUILD_BENCH=OFF >/dev/null
   cmake --build build-sanitize -j"$jobs"
   # Packaging and must-not-compile cases test the build system, not code: run them once above.

@@ -11,11 +11,18 @@ target_link_libraries(capillary_catch_main PUBLIC Catch2::Catch2 capillary_proje
 # expanded in the test files, at the build's own level. The last -O on the line wins.
 target_compile_options(capillary_catch_main PRIVATE -O0)
 
-# capillary_add_catch_test(<name> SOURCES a.test.cpp ... LIBS target ...)
+# capillary_add_catch_test(<name> [LIGHT] SOURCES a.test.cpp ... LIBS target ...)
 # One executable per call; every TEST_CASE becomes its own ctest entry.
+# LIGHT: tests that run in a second or so even unoptimised (no DEM runs). In the sanitizer
+# build they compile at -O0, in about half the time of -O1; AddressSanitizer and UBSan
+# instrument the same operations at every level, and at -O0 none is optimised away
+# (docs/performance.md, "Build and test time").
 function(capillary_add_catch_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "LIGHT" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:capillary_catch_main>)
+  if(ARG_LIGHT AND CAPILLARY_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)  # the last -O on the line wins
+  endif()
   target_link_libraries(${name} PRIVATE capillary::capillary Catch2::Catch2 capillary_project_flags ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_features(${name} PRIVATE cxx_std_17)

@@ -21,17 +21,15 @@ target_compile_features(capillary_cli PRIVATE cxx_std_17)
 target_link_libraries(capillary_cli PRIVATE capillary::capillary CLI11::CLI11 nlohmann_json::nlohmann_json
                                             fmt::fmt capillary_project_flags)
 
-# One compilation unit for the light files, one for cmd_repose.cpp. CLI11 2.1 (header only)
-# costs about 7 s of compile per file that includes it (18 s in the sanitizer build): the
-# files are compiled together so that it is paid once. cmd_repose.cpp, which instantiates
-# the DEM once per force law, stays on its own, so that the two units build side by side on
-# two cores (docs/performance.md, "Build and test time"). -DCAPILLARY_CLI_UNITY=OFF builds
-# file by file (quicker when editing one subcommand).
-option(CAPILLARY_CLI_UNITY "Compile the capillary CLI's light sources as one unit" ON)
+# The subcommands are compiled as one unit. CLI11 2.1 (header only) costs about 7 s of compile
+# per file that includes it (18 s in the sanitizer build): compiled together, it is paid once.
+# The DEM scenario that `capillary repose` runs is compiled in capillary_repose_run
+# (cmd_repose.cmake), whose files build beside this unit on the other cores
+# (docs/performance.md, "Build and test time"). -DCAPILLARY_CLI_UNITY=OFF builds file by
+# file (quicker when editing one subcommand).
+option(CAPILLARY_CLI_UNITY "Compile the capillary CLI's sources as one unit" ON)
 if(CAPILLARY_CLI_UNITY)
-  set(_capillary_cli_light main.cpp ${_capillary_cli_commands})
-  list(FILTER _capillary_cli_light EXCLUDE REGEX "cmd_repose\\.cpp$")
-  set_source_files_properties(${_capillary_cli_light} PROPERTIES UNITY_GROUP light)
+  set_source_files_properties(main.cpp ${_capillary_cli_commands} PROPERTIES UNITY_GROUP cli)
   set_target_properties(capillary_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 endif()
 

@@ -42,7 +42,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-namespace cli_bench_dem {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
+namespace cli_bench_dem {  // named, not anonymous: the CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 using sys_t = capillary::dem::system<double>;

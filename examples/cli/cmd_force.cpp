@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace cli_force {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
+namespace cli_force {  // named, not anonymous: the CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 using cli::trim;

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-namespace cli_laws {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
+namespace cli_laws {  // named, not anonymous: the CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 

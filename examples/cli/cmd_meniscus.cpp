@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace cli_meniscus {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
+namespace cli_meniscus {  // named, not anonymous: the CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 using cli::trim;

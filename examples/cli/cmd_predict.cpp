@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-namespace cli_predict {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
+namespace cli_predict {  // named, not anonymous: the CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 using cli::quantity_kind;

@@ -20,15 +20,12 @@
 #include "law_table.hpp"
 #include "quantity_parse.hpp"
 #include "repose_card.hpp"
+#include "repose_run.hpp"
 
-#include <capillary/dem/analysis/packing.hpp>
 #include <capillary/dem/analysis/repose_angle.hpp>
 #include <capillary/dem/io/particles.hpp>
-#include <capillary/dem/io/repose.hpp>
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 #include <capillary/errors.hpp>
-#include <capillary/laws.hpp>
-#include <capillary/liquid.hpp>
 
 #include <fmt/format.h>
 
@@ -50,7 +47,7 @@
 #  include <omp.h>
 #endif
 
-namespace {
+namespace cli_repose {  // named, not anonymous: the CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 namespace sc = capillary::dem::scenario;
@@ -88,24 +85,6 @@ struct options {
   std::deque<override_slot> overrides;
 };
 
-template <class L>
-L configured_law(const options& o) {
-  L law{};
-  if (o.lambda_opt && o.lambda_opt->count()) {
-    if constexpr (capillary::has_lambda_v<L>) {
-      capillary::check::non_negative("lambda", o.lambda);
-      law.lambda = o.lambda;
-    } else {
-      cli::warn(std::string("law '") + L::name + "' has no parameter lambda; --lambda ignored");
-    }
-  }
-  if (!o.wall_reading.empty()) {
-    if constexpr (capillary::has_wall_reading_v<L>) law.wall = cli::wall_reading_from(o.wall_reading);
-    else cli::warn(std::string("law '") + L::name + "' has no wall reading; --wall-reading ignored");
-  }
-  return law;
-}
-
 std::string render_script() {
   if (const char* e = std::getenv("CAPILLARY_RENDER_SCRIPT")) return e;
 #if defined(CAPILLARY_RENDER_SCRIPT)
@@ -115,72 +94,29 @@ std::string render_script() {
 #endif
 }
 
-void write_frame(const fs::path& dir, const std::string& name, const dio::particle_frame& f) {
-  dio::write_file_atomically((dir / ("particles_" + name + ".csv")).string(),
-                             [&](std::ostream& os) { dio::write_particles_csv(os, f); });
-  dio::write_file_atomically((dir / ("particles_" + name + ".vtk")).string(),
-                             [&](std::ostream& os) { dio::write_particles_vtk(os, f, "capillary repose " + name); });
-}
-
-/// packing.csv: solid fraction of the settled fill against height (over the core radius) and
-/// against radius (over the core's heights), analysis/packing.hpp.
-template <class H>
-void write_packing_profiles(const fs::path& d, const H& h) {
-  an::packing_options po;
-  po.bore_radius = 0.5 * h.card().diameter;
-  const auto& e = h.engine();
-  an::packing_result pk;
-  try {
-    pk = an::measure_packing(e.position(0), e.position(1), e.position(2), e.radius(), po);
-  } catch (const capillary::invalid_argument& ex) {
-    cli::warn(std::string("no packing.csv: ") + ex.what());
-    return;
-  }
-  dio::write_file_atomically((d / "packing.csv").string(), [&](std::ostream& os) {
-    os << "# core: rho < " << pk.core_radius << " m, " << pk.core_z_lo << " <= z <= " << pk.core_z_hi
-       << " m; porosity_core " << pk.porosity_core << ", porosity_bulk " << pk.porosity_bulk << ", fill_height "
-       << pk.fill_height << " m; lattice pitch " << pk.spacing << " m\n";
-    os << "profile,at_m,solid_fraction,porosity\n";
-    os.precision(10);
-    for (std::size_t k = 0; k < pk.by_height.at.size(); ++k)
-      os << "height," << pk.by_height.at[k] << ',' << pk.by_height.fraction[k] << ',' << 1 - pk.by_height.fraction[k]
-         << '\n';
-    for (std::size_t k = 0; k < pk.by_radius.at.size(); ++k)
-      os << "radius," << pk.by_radius.at[k] << ',' << pk.by_radius.fraction[k] << ',' << 1 - pk.by_radius.fraction[k]
-         << '\n';
-  });
-}
-
-template <class L, class C>
-int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const std::string& preset,
+int run_test(const options& o, cli::repose_run& h, bool resumed, const std::string& preset,
              bool from_packing = false) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  const double wall_before = h.state().wall_seconds;
+  const double wall_before = h.wall_seconds();
   // the part of wall_before spent on a shared packing (--from-packing): included in wall_s
   const double packing_wall_s = from_packing ? wall_before : 0.0;
   const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
-  const std::string dir = o.out.empty() ? o.resume : o.out;
-  const bool have_dir = !dir.empty();
-  if (have_dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) cli::fail("cannot create --out directory '" + dir + "': " + ec.message());
-  }
-  const fs::path d(dir);
-  const cli::json card = cli::repose_card_json(h.card(), preset, cli::repose_law_json<L, C>(h.engine().law()));
+  const cli::run_directory d(o.out.empty() ? o.resume : o.out, "--out");
+  const bool have_dir = d.enabled();
+  const cli::json card = cli::repose_card_json(h.card(), preset, h.law_json());
 
   const auto save_checkpoint = [&] {
-    h.state().wall_seconds = wall_before + elapsed();
-    dio::write_file_atomically((d / "checkpoint.bin").string(), [&](std::ostream& os) { h.save(os); }, true);
+    h.set_wall_seconds(wall_before + elapsed());
+    d.write_checkpoint(h);
   };
 
   sc::phase last = h.current_phase();
   h.set_phase_callback([&](sc::phase p) {
     std::cerr << fmt::format("capillary repose: phase {} at t = {:.4f} s (step {}), {} beads\n", sc::to_string(p),
-                             h.time(), h.steps(), h.engine().size());
-    if (have_dir && last == sc::phase::settle && p != sc::phase::settle) write_frame(d, "packed", h.frame());
-    if (have_dir && p == sc::phase::rest) write_frame(d, "removed", h.frame());
+                             h.time(), h.steps(), h.particles());
+    if (last == sc::phase::settle && p != sc::phase::settle) d.write_frame(h, "packed");
+    if (p == sc::phase::rest) d.write_frame(h, "removed");
     last = p;
   });
 
@@ -189,9 +125,9 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
   h.set_settled_callback([&] {
     settled_now = true;
     packing_json = cli::repose_packing_json(h.state());
-    if (have_dir) write_packing_profiles(d, h);
+    d.write_packing_profiles(h);
     if (!o.save_packing.empty()) {
-      h.state().wall_seconds = wall_before + elapsed();  // the packing's own cost, for wall_s_packing
+      h.set_wall_seconds(wall_before + elapsed());  // the packing's own cost, for wall_s_packing
       dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os); }, true);
       std::cerr << "capillary repose: packing written to " << o.save_packing << '\n';
     }
@@ -202,13 +138,13 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
   auto old_int = std::signal(SIGINT, on_signal);
   auto old_term = std::signal(SIGTERM, on_signal);
   if (!resumed && !from_packing) h.generate();
-  if (from_packing && have_dir) {  // the packing's frame and profiles (no step taken since)
-    write_frame(d, "packed", h.frame());
-    write_packing_profiles(d, h);
+  if (from_packing) {  // the packing's frame and profiles (no step taken since)
+    d.write_frame(h, "packed");
+    d.write_packing_profiles(h);
   }
   if (!resumed)
     std::cerr << fmt::format("capillary repose: {} beads, {:.4g} kg, w = {}, law {}, {} thread(s)\n",
-                             h.engine().size(), h.state().packed_mass, h.card().liquid.w, L::name,
+                             h.particles(), h.state().packed_mass, h.card().liquid.w, h.law_name(),
                              capillary::dem::max_threads());
 
   double last_progress = 0, last_ckpt = 0;
@@ -238,19 +174,21 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
             last_ckpt = now;
           }
           if (have_dir && o.frame_every > 0 && p.time >= next_frame - 1e-12) {
-            write_frame(d, fmt::format("t{:08.4f}", p.time), h.frame());
+            d.write_frame(h, fmt::format("t{:08.4f}", p.time));
             next_frame += o.frame_every;
           }
         });
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
+  h.set_phase_callback({});
+  h.set_settled_callback({});
 
   if (packing_only && settled_now && g_signal == 0) {
-    cli::json j = {{"status", "packed"}, {"packing", packing_json}, {"particles", h.engine().size()},
+    cli::json j = {{"status", "packed"}, {"packing", packing_json}, {"particles", h.particles()},
                    {"steps", h.steps()}, {"wall_s", wall_before + elapsed()}, {"card", card}};
     if (have_dir) {
-      write_frame(d, "packed", h.frame());
-      dio::write_file_atomically((d / "packing.json").string(), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+      d.write_frame(h, "packed");
+      dio::write_file_atomically(d.file("packing.json"), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
     }
     cli::print_json(j);
     return 0;
@@ -265,9 +203,9 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
                    {"wall_s", wall_before + elapsed()}};
     if (have_dir) {
       save_checkpoint();
-      j["checkpoint"] = (d / "checkpoint.bin").string();
-      j["resume"] = "capillary repose --resume " + dir;
-      std::cerr << "capillary repose: interrupted; checkpoint written to " << (d / "checkpoint.bin").string() << '\n';
+      j["checkpoint"] = d.file("checkpoint.bin");
+      j["resume"] = "capillary repose --resume " + d.path();
+      std::cerr << "capillary repose: interrupted; checkpoint written to " << d.file("checkpoint.bin") << '\n';
     } else {
       cli::warn("interrupted without --out: no checkpoint written");
     }
@@ -283,14 +221,9 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
   for (const std::string& m : a.warnings) cli::warn(m);
   if (resumed) j["resumed"] = true;
   if (have_dir) {
-    j["out"] = dir;
-    write_frame(d, "final", h.frame());
-    dio::write_file_atomically((d / "profile.csv").string(),
-                               [&](std::ostream& os) { dio::write_profile_csv(os, a, r.angle_options); });
-    dio::write_file_atomically((d / "fits.csv").string(),
-                               [&](std::ostream& os) { dio::write_fits_csv(os, a, r.angle_options); });
-    dio::write_file_atomically((d / "result.json").string(), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
-    save_checkpoint();  // the finished state (resuming it only re-prints the result)
+    j["out"] = d.path();
+    h.set_wall_seconds(wall_s);
+    d.write_results(h, r, j);
     const std::string script = render_script();
     if (!o.no_render) {
       if (script.empty() || !fs::exists(script) || !fs::exists("/usr/bin/python3")) {
@@ -300,8 +233,9 @@ int run_test(const options& o, sc::hollow_cylinder<L, C>& h, bool resumed, const
             "w = {:g} %: alpha A = {:.1f} +- {:.1f} deg, B = {:.1f} deg, C = {:.1f} deg; {} beads, {} stuck",
             h.card().liquid.w * 100, a.alpha_deg, a.alpha_std_deg, a.alpha_silhouette_deg, a.alpha_height_deg,
             r.deposit, r.stuck_to_wall);
-        const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "' --title '" + title + "' >/dev/null";
-        if (std::system(cmd.c_str()) == 0) j["png"] = (d / "deposit.png").string();
+        const std::string cmd =
+            "/usr/bin/python3 '" + script + "' '" + d.path() + "' --title '" + title + "' >/dev/null";
+        if (std::system(cmd.c_str()) == 0) j["png"] = d.file("deposit.png");
         else cli::warn("the renderer failed: " + cmd);
       }
     }
@@ -378,26 +312,14 @@ cli::run_callback setup(CLI::App& sub) {
       if (!is) cli::fail("cannot open " + p.string() + " (--resume DIR needs DIR/checkpoint.bin)");
       std::stringstream blob;
       blob << is.rdbuf();
-      sc::checkpoint_header hdr;
+      std::unique_ptr<cli::repose_run> h;
       try {
-        hdr = sc::read_checkpoint_header(blob);
+        h = cli::load_repose_run(blob);
       } catch (const sc::checkpoint_error& e) {
         cli::fail(p.string() + ": " + e.what());
       }
-      int rc = 0;
-      cli::with_repose_law(hdr.law, [&](auto law, auto crit) {
-        using L = decltype(law);
-        using C = decltype(crit);
-        sc::hollow_cylinder<L, C> h;
-        try {
-          h.load(blob);
-        } catch (const sc::checkpoint_error& e) {
-          cli::fail(p.string() + ": " + e.what());
-        }
-        if (h.done()) std::cerr << "capillary repose: the checkpoint is of a finished run; re-measuring it\n";
-        rc = run_test(*o, h, true, "resumed");
-      });
-      return rc;
+      if (h->done()) std::cerr << "capillary repose: the checkpoint is of a finished run; re-measuring it\n";
+      return run_test(*o, *h, true, "resumed");
     }
     if (!o->w_opt->count()) cli::fail("--w is required (the water content, e.g. --w 0 or --w 1%)");
     sc::cylinder_test card = o->preset == "paper" ? sc::cylinder_test::paper() : sc::cylinder_test::small();
@@ -406,32 +328,25 @@ cli::run_callback setup(CLI::App& sub) {
     const std::string w_warning = cli::finish_repose_card(card, o->seed, o->w, o->convention,
                                                           !o->no_wall_bridges, o->lift_to_fill_top);
     if (!w_warning.empty()) cli::warn(w_warning);
-    int rc = 0;
-    cli::with_repose_law(o->law, [&](auto law, auto crit) {
-      using L = decltype(law);
-      using C = decltype(crit);
-      const L configured = configured_law<L>(*o);
-      sc::hollow_cylinder<L, C> h(card, configured, crit);
-      if (!o->from_packing.empty()) {
-        std::ifstream is(o->from_packing, std::ios::binary);
-        if (!is) cli::fail("cannot open --from-packing " + o->from_packing);
-        std::stringstream blob;
-        blob << is.rdbuf();
-        try {
-          h.start_from_packing(blob, card);
-        } catch (const sc::checkpoint_error& e) {
-          cli::fail(o->from_packing + ": " + e.what());
-        }
-        rc = run_test(*o, h, false, o->preset, true);
-        return;
-      }
-      rc = run_test(*o, h, false, o->preset);
-    });
-    return rc;
+    cli::law_options lo;
+    if (o->lambda_opt->count()) lo.lambda = o->lambda;
+    if (!o->wall_reading.empty()) lo.wall = cli::wall_reading_from(o->wall_reading);
+    const std::unique_ptr<cli::repose_run> h = cli::make_repose_run(o->law, lo, card);
+    if (o->from_packing.empty()) return run_test(*o, *h, false, o->preset);
+    std::ifstream is(o->from_packing, std::ios::binary);
+    if (!is) cli::fail("cannot open --from-packing " + o->from_packing);
+    std::stringstream blob;
+    blob << is.rdbuf();
+    try {
+      h->start_from_packing(blob, card);
+    } catch (const sc::checkpoint_error& e) {
+      cli::fail(o->from_packing + ": " + e.what());
+    }
+    return run_test(*o, *h, false, o->preset, true);
   };
 }
 
 const cli::register_command reg{"repose",
                                 "Hollow-cylinder repose-angle test with the DEM (dry or wet), one JSON object", setup};
 
-}  // namespace
+}  // namespace cli_repose

@@ -42,7 +42,7 @@
 
 extern char** environ;
 
-namespace cli_study {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
+namespace cli_study {  // named, not anonymous: the CLI files are compiled as one unit (CMakeLists.txt)
 
 namespace cli = capillary_cli;
 namespace st = capillary_cli::study;

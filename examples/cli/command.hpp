@@ -24,8 +24,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
+#include "diagnostics.hpp"
 #include "quantity_parse.hpp"
 
 #include <cmath>
@@ -37,14 +37,6 @@
 #include <vector>
 
 namespace capillary_cli {
-
-/// JSON type of the CLI's output: keys stay in insertion order.
-using json = nlohmann::ordered_json;
-
-/// Exit code for bad input (parameter out of range, unknown name, unparsable value).
-inline constexpr int exit_bad_input = 2;
-/// Exit code for a result the program refuses to print (a non-finite number).
-inline constexpr int exit_internal = 1;
 
 /// What a subcommand's setup returns: the action to run once parsing succeeded.
 using run_callback = std::function<int()>;
@@ -69,76 +61,26 @@ struct register_command {
   }
 };
 
-/// Bad input found by the CLI itself (not by the library's validate()).
-class bad_input : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// A result that cannot be printed (NaN or infinity): a bug, not the user's fault.
-class internal_error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-[[noreturn]] inline void fail(const std::string& message) { throw bad_input(message); }
-
-/// Name of the running subcommand, for message prefixes ("capillary force: ...").
-inline std::string& current_command() {
-  static std::string name;
-  return name;
-}
-
-/// Replaces line breaks so that every diagnostic is exactly one line.
-inline std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
-
-inline std::string message_prefix() {
-  return current_command().empty() ? std::string("capillary: ") : "capillary " + current_command() + ": ";
-}
-
-/// A warning on stderr; the command carries on.
-inline void warn(const std::string& message) {
-  std::cerr << message_prefix() << "warning: " << one_line(message) << '\n';
-}
-
-/// The one-line error for bad input; returns exit_bad_input.
-inline int report_bad_input(const std::string& message) {
-  std::cerr << message_prefix() << one_line(message) << '\n';
-  return exit_bad_input;
-}
-
-/// Output settings shared by every command (set from global flags in main.cpp).
-struct output_settings {
-  int indent = -1;  ///< -1: one line; >= 0: pretty-printed with this indent (--pretty)
-};
-inline output_settings& output() {
-  static output_settings s;
-  return s;
-}
-
-/// Throws internal_error if `j` holds a non-finite number anywhere (nlohmann would print
-/// NaN and infinity as null; the CLI never prints them at all).
-inline void require_finite(const json& j, const std::string& path = "") {
-  if (j.is_number_float() && !std::isfinite(j.get<double>()))
-    throw internal_error("the result " + (path.empty() ? std::string("value") : path) +
-                         " is not a finite number for these inputs; nothing printed");
-  if (j.is_object())
-    for (auto it = j.begin(); it != j.end(); ++it) require_finite(it.value(), path.empty() ? it.key() : path + "." + it.key());
-  if (j.is_array())
-    for (std::size_t i = 0; i < j.size(); ++i) require_finite(j[i], path + "[" + std::to_string(i) + "]");
-}
-
-/// Writes one JSON object on stdout. nlohmann::json prints a double in its shortest form
-/// that reads back as exactly the same double (up to 17 significant digits), so no
-/// precision is lost (tests/cli checks the round trip).
-inline void print_json(const json& j) {
-  require_finite(j);
-  std::cout << j.dump(output().indent) << '\n';
+/// Adds `--flag VALUE` to `app`, storing the SI value in `target`. The unit is parsed while
+/// CLI11 parses (a spelling error is a CLI11 validation error naming the option); ranges
+/// are left to the library's validate(). `default_text` is shown in --help (e.g. "72mN/m");
+/// `target` keeps its initial value when the option is absent.
+inline CLI::Option* add_quantity(CLI::App& app, const std::string& flag, double& target, quantity_kind kind,
+                                 const std::string& help, const std::string& default_text = {}) {
+  const std::string name = flag.substr(flag.find_first_not_of('-'));
+  CLI::Validator to_si(
+      [kind, name](std::string& s) -> std::string {
+        double v = 0;
+        auto [ok, msg] = try_parse_quantity(s, kind, name, v);
+        if (!ok) return msg;
+        s = exact_text(v);
+        return {};
+      },
+      "", "unit");
+  CLI::Option* opt = app.add_option(flag, target, help + " [" + units_help(kind) + "]")->transform(to_si);
+  opt->type_name(kind == quantity_kind::number ? "NUMBER" : "VALUE[UNIT]");
+  if (!default_text.empty()) opt->default_str(default_text);
+  return opt;
 }
 
 }  // namespace capillary_cli

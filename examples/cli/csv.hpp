@@ -5,7 +5,7 @@
 ///        the command's result columns appended, errors naming the file and the line.
 #pragma once
 
-#include "command.hpp"
+#include "diagnostics.hpp"
 #include "quantity_parse.hpp"
 
 #include <capillary/errors.hpp>

@@ -11,7 +11,7 @@
 /// Evaluation is in `capillary::raw<double>` (SI).
 #pragma once
 
-#include "command.hpp"
+#include "diagnostics.hpp"
 
 #include <capillary/errors.hpp>
 #include <capillary/laws.hpp>

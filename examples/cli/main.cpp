@@ -20,7 +20,7 @@
 #  include <unistd.h>
 #endif
 
-namespace cli_main {  // named, not anonymous: the light CLI files are compiled as one unit (CMakeLists.txt)
+namespace cli_main {  // named, not anonymous: the CLI files are compiled as one unit (CMakeLists.txt)
 
 /// The DEM commands run their OpenMP threads with OMP_WAIT_POLICY=passive unless the caller
 /// chose a policy. With GCC's default (spin, then sleep) a thread waiting at the force pass's

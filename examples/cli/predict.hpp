@@ -4,7 +4,7 @@
 ///        Eq. 13) and its JSON object, shared by the CLI and the Python module.
 #pragma once
 
-#include "command.hpp"
+#include "diagnostics.hpp"
 
 #include <capillary/bond.hpp>
 #include <capillary/constants.hpp>

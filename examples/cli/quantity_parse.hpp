@@ -9,7 +9,7 @@
 /// checks (validate.hpp) reject them with the range in the message: a parse error here is
 /// about the spelling only, the range is the library's business.
 ///
-/// Use from a subcommand:
+/// Use from a subcommand (add_quantity is in command.hpp, the CLI11 side):
 ///   double gap = 0;
 ///   capillary_cli::add_quantity(sub, "--gap", gap, capillary_cli::quantity_kind::length,
 ///                               "surface-to-surface gap h")->required();
@@ -18,7 +18,6 @@
 #pragma once
 
 #include <capillary/constants.hpp>
-#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -145,28 +144,6 @@ inline std::string exact_text(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-/// Adds `--flag VALUE` to `app`, storing the SI value in `target`. The unit is parsed while
-/// CLI11 parses (a spelling error is a CLI11 validation error naming the option); ranges
-/// are left to the library's validate(). `default_text` is shown in --help (e.g. "72mN/m");
-/// `target` keeps its initial value when the option is absent.
-inline CLI::Option* add_quantity(CLI::App& app, const std::string& flag, double& target, quantity_kind kind,
-                                 const std::string& help, const std::string& default_text = {}) {
-  const std::string name = flag.substr(flag.find_first_not_of('-'));
-  CLI::Validator to_si(
-      [kind, name](std::string& s) -> std::string {
-        double v = 0;
-        auto [ok, msg] = try_parse_quantity(s, kind, name, v);
-        if (!ok) return msg;
-        s = exact_text(v);
-        return {};
-      },
-      "", "unit");
-  CLI::Option* opt = app.add_option(flag, target, help + " [" + units_help(kind) + "]")->transform(to_si);
-  opt->type_name(kind == quantity_kind::number ? "NUMBER" : "VALUE[UNIT]");
-  if (!default_text.empty()) opt->default_str(default_text);
-  return opt;
 }
 
 }  // namespace capillary_cli

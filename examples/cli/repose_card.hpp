@@ -11,7 +11,7 @@
 /// - repose_card_json(), repose_packing_json(), repose_result_json(): the JSON objects.
 #pragma once
 
-#include "command.hpp"
+#include "diagnostics.hpp"
 #include "law_table.hpp"
 #include "quantity_parse.hpp"
 

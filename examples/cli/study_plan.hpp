@@ -19,7 +19,7 @@
 /// post_settle_options) share one settled packing (hollow_cylinder::start_from_packing).
 #pragma once
 
-#include "command.hpp"
+#include "diagnostics.hpp"
 
 #include <algorithm>
 #include <cstdint>

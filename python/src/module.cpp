@@ -3,7 +3,7 @@
 /// \brief The extension module capillary._capillary; python/capillary/__init__.py re-exports it.
 #include "arguments.hpp"
 
-#include "command.hpp"
+#include "diagnostics.hpp"
 
 #include <capillary/errors.hpp>
 #include <capillary/version.hpp>

@@ -14,9 +14,9 @@
 
 #include "law_table.hpp"
 #include "repose_card.hpp"
+#include "repose_run.hpp"
 
 #include <capillary/dem/io/particles.hpp>
-#include <capillary/dem/io/repose.hpp>
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 #include <capillary/errors.hpp>
 
@@ -25,6 +25,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -41,7 +42,6 @@ namespace {
 
 namespace cli = capillary_cli;
 namespace sc = capillary::dem::scenario;
-namespace an = capillary::dem::analysis;
 namespace dio = capillary::dem::io;
 namespace fs = std::filesystem;
 using T = sc::cylinder_test;
@@ -71,13 +71,6 @@ struct run_options {
   double progress_every = 10, checkpoint_every = 300;
 };
 
-void write_frame(const fs::path& dir, const std::string& name, const dio::particle_frame& f) {
-  dio::write_file_atomically((dir / ("particles_" + name + ".csv")).string(),
-                             [&](std::ostream& os) { dio::write_particles_csv(os, f); });
-  dio::write_file_atomically((dir / ("particles_" + name + ".vtk")).string(),
-                             [&](std::ostream& os) { dio::write_particles_vtk(os, f, "capillary repose " + name); });
-}
-
 py::dict progress_dict(const sc::progress_info& p, double wall_s) {
   py::dict d;
   d["phase"] = sc::to_string(p.ph);
@@ -93,39 +86,31 @@ py::dict progress_dict(const sc::progress_info& p, double wall_s) {
   return d;
 }
 
-template <class L, class C>
-py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool resumed) {
+py::object run_test(const run_options& o, cli::repose_run& h, bool resumed) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  const double wall_before = h.state().wall_seconds;
+  const double wall_before = h.wall_seconds();
   const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
-  const std::string dir = o.out.empty() ? o.resume : o.out;
-  const bool have_dir = !dir.empty();
-  if (have_dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) cli::fail("cannot create out directory '" + dir + "': " + ec.message());
-  }
-  const fs::path d(dir);
-  const cli::json card = cli::repose_card_json(h.card(), o.preset, cli::repose_law_json<L, C>(h.engine().law()));
-  // the part of wall_before spent on a shared packing (from_packing): included in wall_s
+  const cli::run_directory d(o.out.empty() ? o.resume : o.out, "out");
+  const bool have_dir = d.enabled();
+  const cli::json card = cli::repose_card_json(h.card(), o.preset, h.law_json());
   const double packing_wall_s = o.from_packing ? wall_before : 0.0;
   const auto save_checkpoint = [&] {
-    h.state().wall_seconds = wall_before + elapsed();
-    dio::write_file_atomically((d / "checkpoint.bin").string(), [&](std::ostream& os) { h.save(os); }, true);
+    h.set_wall_seconds(wall_before + elapsed());
+    d.write_checkpoint(h);
   };
   sc::phase last = h.current_phase();
   h.set_phase_callback([&](sc::phase p) {
-    if (have_dir && last == sc::phase::settle && p != sc::phase::settle) write_frame(d, "packed", h.frame());
-    if (have_dir && p == sc::phase::rest) write_frame(d, "removed", h.frame());
+    if (last == sc::phase::settle && p != sc::phase::settle) d.write_frame(h, "packed");
+    if (p == sc::phase::rest) d.write_frame(h, "removed");
     last = p;
   });
   if (!o.save_packing.empty())  // the settled fill, which from_packing= continues with another card
     h.set_settled_callback([&] {
-      h.state().wall_seconds = wall_before + elapsed();  // the packing's own cost, for wall_s_packing
+      h.set_wall_seconds(wall_before + elapsed());  // the packing's own cost, for wall_s_packing
       dio::write_file_atomically(o.save_packing, [&](std::ostream& os) { h.save(os); }, true);
     });
-  if (o.from_packing && have_dir) write_frame(d, "packed", h.frame());
+  if (o.from_packing) d.write_frame(h, "packed");
   const bool line = o.progress.is_none();
   const bool callback = !line && PyCallable_Check(o.progress.ptr());
   if (!line && !callback && !(py::isinstance<py::bool_>(o.progress) && !o.progress.cast<bool>()))
@@ -168,7 +153,7 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
   if (!h.done()) {  // interrupted (Ctrl-C, or the progress callback raised)
     if (have_dir) {
       save_checkpoint();
-      if (line) print("capillary.repose: interrupted; checkpoint written to " + (d / "checkpoint.bin").string() + "\n");
+      if (line) print("capillary.repose: interrupted; checkpoint written to " + d.file("checkpoint.bin") + "\n");
     } else {
       warn("interrupted without out=: no checkpoint written");
     }
@@ -178,20 +163,16 @@ py::object run_test(const run_options& o, sc::hollow_cylinder<L, C>& h, bool res
     throw e;
   }
   const sc::cylinder_result r = h.result();
+  const double wall_s = wall_before + elapsed();
   cli::json j = cli::repose_result_json(
-      r, {wall_before + elapsed(), packing_wall_s, h.card().seed, capillary::dem::max_threads(), build_commit()}, card);
+      r, {wall_s, packing_wall_s, h.card().seed, capillary::dem::max_threads(), build_commit()}, card);
   if (j.contains("warnings"))
     for (const auto& m : j["warnings"]) warn(m.get<std::string>());
   if (resumed) j["resumed"] = true;
   if (have_dir) {
-    j["out"] = dir;
-    write_frame(d, "final", h.frame());
-    dio::write_file_atomically((d / "profile.csv").string(),
-                               [&](std::ostream& os) { dio::write_profile_csv(os, r.angle, r.angle_options); });
-    dio::write_file_atomically((d / "fits.csv").string(),
-                               [&](std::ostream& os) { dio::write_fits_csv(os, r.angle, r.angle_options); });
-    dio::write_file_atomically((d / "result.json").string(), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
-    save_checkpoint();
+    j["out"] = d.path();
+    h.set_wall_seconds(wall_s);
+    d.write_results(h, r, j);
   }
   return to_python(j);
 }
@@ -226,7 +207,6 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
   o.progress_every = progress_every;
   o.checkpoint_every = checkpoint_every;
   const thread_scope ts(threads);
-  py::object result;
   if (!o.resume.empty()) {
     if (card_options.size() > 0) warn("card options ignored with resume= (the checkpoint holds the card)");
     const fs::path p = fs::path(o.resume) / "checkpoint.bin";
@@ -234,23 +214,14 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     if (!is) cli::fail("cannot open " + p.string() + " (resume=DIR needs DIR/checkpoint.bin)");
     std::stringstream blob;
     blob << is.rdbuf();
-    sc::checkpoint_header hdr;
+    std::unique_ptr<cli::repose_run> h;
     try {
-      hdr = sc::read_checkpoint_header(blob);
+      h = cli::load_repose_run(blob);
     } catch (const sc::checkpoint_error& e) {
       cli::fail(p.string() + ": " + e.what());
     }
     o.preset = "resumed";
-    cli::with_repose_law(hdr.law, [&](auto law_tag, auto crit) {
-      sc::hollow_cylinder<decltype(law_tag), decltype(crit)> h;
-      try {
-        h.load(blob);
-      } catch (const sc::checkpoint_error& e) {
-        cli::fail(p.string() + ": " + e.what());
-      }
-      result = run_test(o, h, true);
-    });
-    return result;
+    return run_test(o, *h, true);
   }
   if (preset != "small" && preset != "paper") cli::fail("invalid preset = '" + preset + "': valid values are small, paper");
   o.preset = preset;
@@ -269,25 +240,19 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     if (entry.default_parameters.contains("wall")) lo.wall = reading;
     else warn("law '" + entry.name + "' has no wall reading; wall_reading ignored");
   }
-  cli::with_repose_law(law, [&](auto law_tag, auto crit) {
-    using L = decltype(law_tag);
-    using C = decltype(crit);
-    const L configured = cli::detail::make_law<L>(lo);
-    sc::hollow_cylinder<L, C> h(card, configured, crit);
-    if (o.from_packing) {
-      std::ifstream is(packing_file, std::ios::binary);
-      if (!is) cli::fail("cannot open from_packing " + packing_file);
-      std::stringstream blob;
-      blob << is.rdbuf();
-      try {
-        h.start_from_packing(blob, card);
-      } catch (const sc::checkpoint_error& e) {
-        cli::fail(packing_file + ": " + e.what());
-      }
+  const std::unique_ptr<cli::repose_run> h = cli::make_repose_run(law, lo, card);
+  if (o.from_packing) {
+    std::ifstream is(packing_file, std::ios::binary);
+    if (!is) cli::fail("cannot open from_packing " + packing_file);
+    std::stringstream blob;
+    blob << is.rdbuf();
+    try {
+      h->start_from_packing(blob, card);
+    } catch (const sc::checkpoint_error& e) {
+      cli::fail(packing_file + ": " + e.what());
     }
-    result = run_test(o, h, false);
-  });
-  return result;
+  }
+  return run_test(o, *h, false);
 }
 
 }  // namespace

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+/// \file
+/// \brief make_repose_run / load_repose_run (the dispatch over the parts) and run_directory.
+#include "repose_run.hpp"
+
+#include "repose_run_parts.hpp"
+
+#include <capillary/dem/io/particles.hpp>
+#include <capillary/dem/io/repose.hpp>
+#include <capillary/errors.hpp>
+#include <capillary/laws.hpp>
+
+#include <filesystem>
+#include <ostream>
+#include <system_error>
+#include <utility>
+
+namespace capillary_cli {
+
+namespace {
+
+namespace dio = capillary::dem::io;
+namespace an = capillary::dem::analysis;
+namespace fs = std::filesystem;
+
+template <std::size_t... K>
+std::unique_ptr<repose_run> make_in_some_part(std::index_sequence<K...>, const std::string& law,
+                                              const law_options& options, const scenario::cylinder_test& card) {
+  std::unique_ptr<repose_run> r;
+  ((r = r ? std::move(r) : make_repose_run_in_part<K>(law, options, card)), ...);
+  return r;
+}
+
+template <std::size_t... K>
+std::unique_ptr<repose_run> load_in_some_part(std::index_sequence<K...>, const std::string& law, std::istream& is) {
+  std::unique_ptr<repose_run> r;
+  ((r = r ? std::move(r) : load_repose_run_in_part<K>(law, is)), ...);
+  return r;
+}
+
+std::string valid_law_names() {
+  std::string valid;
+  capillary::for_each_type(capillary::all_laws{}, [&](auto law) {
+    valid += (valid.empty() ? "" : ", ") + std::string(decltype(law)::name);
+  });
+  return valid;
+}
+
+}  // namespace
+
+std::unique_ptr<repose_run> make_repose_run(const std::string& law, const law_options& options,
+                                            const scenario::cylinder_test& card) {
+  auto r = make_in_some_part(std::make_index_sequence<repose_run_parts>{}, law, options, card);
+  if (!r) fail("invalid law = '" + law + "': valid values are " + valid_law_names());
+  return r;
+}
+
+std::unique_ptr<repose_run> load_repose_run(std::istream& checkpoint) {
+  const scenario::checkpoint_header hdr = scenario::read_checkpoint_header(checkpoint);
+  auto r = load_in_some_part(std::make_index_sequence<repose_run_parts>{}, hdr.law, checkpoint);
+  if (!r)
+    throw scenario::checkpoint_error("checkpoint: written for law '" + hdr.law + "', which this build does not have ("
+                                     "valid: " + valid_law_names() + ")");
+  return r;
+}
+
+run_directory::run_directory(std::string dir, const std::string& option) : dir_(std::move(dir)) {
+  if (dir_.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) fail("cannot create " + option + " directory '" + dir_ + "': " + ec.message());
+}
+
+std::string run_directory::file(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+
+void run_directory::write_frame(const repose_run& r, const std::string& name) const {
+  if (!enabled()) return;
+  const dio::particle_frame f = r.frame();
+  dio::write_file_atomically(file("particles_" + name + ".csv"), [&](std::ostream& os) { dio::write_particles_csv(os, f); });
+  dio::write_file_atomically(file("particles_" + name + ".vtk"),
+                             [&](std::ostream& os) { dio::write_particles_vtk(os, f, "capillary repose " + name); });
+}
+
+void run_directory::write_packing_profiles(const repose_run& r) const {
+  if (!enabled()) return;
+  an::packing_options po;
+  po.bore_radius = 0.5 * r.card().diameter;
+  an::packing_result pk;
+  try {
+    pk = r.measure_packing(po);
+  } catch (const capillary::invalid_argument& ex) {
+    warn(std::string("no packing.csv: ") + ex.what());
+    return;
+  }
+  dio::write_file_atomically(file("packing.csv"), [&](std::ostream& os) {
+    os << "# core: rho < " << pk.core_radius << " m, " << pk.core_z_lo << " <= z <= " << pk.core_z_hi
+       << " m; porosity_core " << pk.porosity_core << ", porosity_bulk " << pk.porosity_bulk << ", fill_height "
+       << pk.fill_height << " m; lattice pitch " << pk.spacing << " m\n";
+    os << "profile,at_m,solid_fraction,porosity\n";
+    os.precision(10);
+    for (std::size_t k = 0; k < pk.by_height.at.size(); ++k)
+      os << "height," << pk.by_height.at[k] << ',' << pk.by_height.fraction[k] << ',' << 1 - pk.by_height.fraction[k]
+         << '\n';
+    for (std::size_t k = 0; k < pk.by_radius.at.size(); ++k)
+      os << "radius," << pk.by_radius.at[k] << ',' << pk.by_radius.fraction[k] << ',' << 1 - pk.by_radius.fraction[k]
+         << '\n';
+  });
+}
+
+void run_directory::write_checkpoint(const repose_run& r) const {
+  if (!enabled()) return;
+  dio::write_file_atomically(file("checkpoint.bin"), [&](std::ostream& os) { r.save(os); }, true);
+}
+
+void run_directory::write_results(const repose_run& r, const scenario::cylinder_result& res, const json& j) const {
+  if (!enabled()) return;
+  write_frame(r, "final");
+  dio::write_file_atomically(file("profile.csv"),
+                             [&](std::ostream& os) { dio::write_profile_csv(os, res.angle, res.angle_options); });
+  dio::write_file_atomically(file("fits.csv"),
+                             [&](std::ostream& os) { dio::write_fits_csv(os, res.angle, res.angle_options); });
+  dio::write_file_atomically(file("result.json"), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  write_checkpoint(r);  // the finished state (resuming it only re-prints the result)
+}
+
+}  // namespace capillary_cli
