@@ -103,11 +103,21 @@ def study_resumes_after_interrupt():
             json.dump(plan, f)
         proc = subprocess.Popen([BIN, "study", path, "--out", os.path.join(tmp, "s")], stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True)
-        # interrupt as soon as the first run is in the CSV
-        deadline = time.time() + 90
+        # interrupt as soon as the first run is in the CSV and the second has begun stepping (a
+        # phase line in its log): a signal between the two runs would leave nothing to resume
+        def second_run_started():
+            runs = os.path.join(tmp, "s", "runs")
+            for d in os.listdir(runs):
+                log = os.path.join(runs, d, "log.txt")
+                if not os.path.exists(os.path.join(runs, d, "result.json")) and os.path.exists(log):
+                    with open(log) as f:
+                        if "phase " in f.read():
+                            return True
+            return False
+        deadline = time.time() + 240
         while time.time() < deadline:
             try:
-                if len(rows(tmp)) >= 1:
+                if len(rows(tmp)) >= 1 and second_run_started():
                     break
             except (FileNotFoundError, StopIteration):
                 pass
