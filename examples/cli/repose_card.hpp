@@ -12,7 +12,7 @@
 /// - wall_seconds_record(), wall_seconds_of(): the wall-clock time kept in a checkpoint.
 #pragma once
 
-#include "command.hpp"
+#include "diagnostics.hpp"
 #include "law_table.hpp"
 #include "quantity_parse.hpp"
 
