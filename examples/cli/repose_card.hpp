@@ -7,7 +7,6 @@
 /// - repose_card_options(): every card option, once: the CLI flag (`--fill-height`; Python
 ///   `fill_height=`), its kind (the unit of a plain number), help, default and its setter;
 /// - finish_repose_card(): the settings every run has (w, seed, convention, bridges), checked;
-/// - with_repose_law(): the law called `name` with its default rupture criterion;
 /// - repose_card_json(), repose_packing_json(), repose_result_json(): the JSON objects;
 /// - wall_seconds_record(), wall_seconds_of(): the wall-clock time kept in a checkpoint.
 #pragma once
@@ -118,21 +117,6 @@ inline std::string finish_repose_card(capillary::dem::scenario::cylinder_test& c
   return {};
 }
 
-/// Calls f(law, rupture) with the law called `name` and its default rupture criterion: one
-/// instantiation of the test per law. Bad input naming the valid laws otherwise.
-template <class F>
-void with_repose_law(const std::string& name, F&& f) {
-  bool found = false;
-  std::string valid;
-  capillary::for_each_type(capillary::all_laws{}, [&](auto law) {
-    using L = decltype(law);
-    valid += (valid.empty() ? "" : ", ") + std::string(L::name);
-    if (name != L::name) return;
-    found = true;
-    f(law, typename L::default_rupture{});
-  });
-  if (!found) fail("invalid law = '" + name + "': valid values are " + valid);
-}
 
 /// {"name", "parameters", "rupture"} of the test's law.
 template <class L, class C>

@@ -280,14 +280,6 @@ void FixCapillary::post_force(int /*vflag*/) {
     while (k < p.n && p.tag[k] != key) ++k;
     return k < p.n ? k : -1;
   };
-  auto append = [&](int i, int key, const capillary::bridge<policy>& b) {
-    partner_list& now = partners_[std::size_t(i)];
-    if (now.n == max_partners) error->one(FLERR, "fix capillary: a particle has more than 32 bridges");
-    now.tag[now.n] = key;
-    now.bridge[now.n] = b;
-    ++now.n;
-    count_now_[i] += 1.0;
-  };
 
   for (int ii = 0; ii < list_->inum; ++ii) {
     const int i = list_->ilist[ii];
@@ -345,6 +337,15 @@ void FixCapillary::post_force(int /*vflag*/) {
   for (int i = 0; i < nlocal; ++i) count_prev_[std::size_t(i)] = count_now_[i];
 }
 
+void FixCapillary::append(int i, int key, const capillary::bridge<policy>& b) {
+  partner_list& now = partners_[std::size_t(i)];
+  if (now.n == max_partners) error->one(FLERR, "fix capillary: a particle has more than 32 bridges");
+  now.tag[now.n] = key;
+  now.bridge[now.n] = b;
+  ++now.n;
+  count_now_[i] += 1.0;
+}
+
 void FixCapillary::wall_bridge(int i, int k, const partner_list& old, double share_i) {
   const liquid_wall& wl = walls_[std::size_t(k)];
   const int key = -(k + 1);  // wall k's entry in the partner list (atom tags are > 0)
@@ -379,12 +380,7 @@ void FixCapillary::wall_bridge(int i, int k, const partner_list& old, double sha
   b.set_volume(V);
   b.update(gap, gap > 0.0 ? rupture_(g, fluid_, V) : 0.0);
   if (!b.exists()) return;
-  partner_list& now = partners_[std::size_t(i)];
-  if (now.n == max_partners) error->one(FLERR, "fix capillary: a particle has more than 32 bridges");
-  now.tag[now.n] = key;
-  now.bridge[now.n] = b;
-  ++now.n;
-  count_now_[i] += 1.0;
+  append(i, key, b);
   const double F = force_(g, fluid_, V);  // attractive: pulls i towards the wall
   double** f = atom->f;
   f[i][0] += F * n[0];

@@ -102,6 +102,8 @@ class FixCapillary : public LAMMPS_NS::Fix {
   };
 
   void parse(int narg, char** arg);
+  /// Enters bridge b with partner `key` (a tag, or a wall's key) in i's list; counts it in N_i.
+  void append(int i, int key, const capillary::bridge<policy>& b);
   /// Particle i's bridge with wall k (formed on contact, broken beyond the rupture distance,
   /// volume V_i / N_i); adds its force to f and its entry to i's partner list.
   void wall_bridge(int i, int k, const partner_list& old, double share_i);

@@ -6,6 +6,8 @@
 // card (about ten beads), recomputes the XXH64 trailer, and must get "checkpoint is corrupt"
 // without reading out of bounds (the ASan + UBSan build runs this too); the fuzzer's first
 // finding, a bead moved 7.9e134 m away, must load and run.
+#include "dem_analysis/tiny_card.hpp"
+
 #include <capillary/dem/io/checksum.hpp>
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 
@@ -23,29 +25,12 @@ using cyl = sc::hollow_cylinder<>;
 
 namespace {
 
-/// The card of tests/fuzz/make_checkpoint_seeds.cpp: about ten beads, wet.
-sc::cylinder_test tiny() {
-  sc::cylinder_test c;
-  c.diameter = 11e-3;
-  c.fill_height = 4e-3;
-  c.target_mass = 1.5e-4;
-  c.lift_speed = 0.10;
-  c.settle_max_time = 0.03;
-  c.wet_settle_time = 0.005;
-  c.rest_max_time = 0.02;
-  c.check_interval = 2e-3;
-  c.run.dt = 2e-5;
-  c.liquid.w = 0.01;
-  c.seed = 3;
-  return c;
-}
-
 /// A checkpoint taken during the lift, and the offsets of its card, state and stuck arrays.
 struct lift_checkpoint {
   std::string bytes;
   std::size_t card = 0, state = 0, stuck = 0;
   lift_checkpoint() {
-    cyl h(tiny());
+    cyl h(test::ten_bead_card());
     h.generate();
     REQUIRE_FALSE(h.run([&] { return h.current_phase() == sc::phase::lift && h.steps() % 200 == 0; }));
     std::ostringstream os;

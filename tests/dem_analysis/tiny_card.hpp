@@ -28,4 +28,22 @@ inline capillary::dem::scenario::cylinder_test tiny_card(double w, std::uint64_t
   return c;
 }
 
+/// About ten beads in an 11 mm cylinder, wet (w = 1 %), seed 3: a run through every phase in
+/// a fraction of a second, for checkpoint files (tests/checkpoint, the fuzz seeds).
+inline capillary::dem::scenario::cylinder_test ten_bead_card() {
+  capillary::dem::scenario::cylinder_test c;
+  c.diameter = 11e-3;
+  c.fill_height = 4e-3;
+  c.target_mass = 1.5e-4;
+  c.lift_speed = 0.10;
+  c.settle_max_time = 0.03;
+  c.wet_settle_time = 0.005;
+  c.rest_max_time = 0.02;
+  c.check_interval = 2e-3;
+  c.run.dt = 2e-5;
+  c.liquid.w = 0.01;
+  c.seed = 3;
+  return c;
+}
+
 }  // namespace test

@@ -5,6 +5,8 @@
 // cylinder moving) and one of the finished run. The same state on every run of the same build
 // (not quite the same bytes: records are written verbatim, padding included). Usage:
 // make_checkpoint_seeds DIR
+#include "dem_analysis/tiny_card.hpp"
+
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 
 #include <cstdio>
@@ -19,18 +21,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string dir = argv[1];
-  sc::cylinder_test c;
-  c.diameter = 11e-3;
-  c.fill_height = 4e-3;
-  c.target_mass = 1.5e-4;
-  c.lift_speed = 0.10;
-  c.settle_max_time = 0.03;
-  c.wet_settle_time = 0.005;
-  c.rest_max_time = 0.02;
-  c.check_interval = 2e-3;
-  c.run.dt = 2e-5;
-  c.liquid.w = 0.01;
-  c.seed = 3;
+  const sc::cylinder_test c = test::ten_bead_card();
   sc::hollow_cylinder<> h(c);
   const auto save = [&](const char* name) {
     std::ofstream os(dir + "/" + name, std::ios::binary | std::ios::trunc);
