@@ -178,19 +178,35 @@ class thread_partition {
     busy_sum_.assign(m, 0.0);
     busy_steps_ = 0;
     if (!(total > 0) || !std::isfinite(total)) return;
-    // no chunk below a quarter of the equal share: a thread that was preempted for a
-    // whole window is not starved for the next one
-    const double floor_share = 0.25 / double(m);
     std::vector<double> share(m);
-    double sum = 0;
-    for (std::size_t t = 0; t < m; ++t) sum += share[t] = std::max(speed[t] / total, floor_share);
+    for (std::size_t t = 0; t < m; ++t) share[t] = speed[t] / total;
+    floor_shares(share, 0.25 / double(m));
     split_.assign(m + 1, 0);
     double acc = 0;
     for (std::size_t t = 0; t + 1 < m; ++t) {
-      acc += share[t] / sum;
+      acc += share[t];
       split_[t + 1] = std::min(n, std::max(split_[t], std::size_t(acc * double(n) + 0.5)));
     }
     split_[m] = n;
+  }
+
+  /// No chunk below `floor` of the particles: a thread that was preempted for a whole window is
+  /// not starved for the next one. Shares (summing to 1) below the floor are raised to it and
+  /// the others scaled down in proportion, until none is left below (at most one pass per
+  /// share). Needs floor * shares <= 1.
+  static void floor_shares(std::vector<double>& share, double floor) {
+    std::vector<bool> raised(share.size(), false);
+    for (std::size_t pass = 0; pass < share.size(); ++pass) {
+      bool changed = false;
+      double fixed = 0, rest = 0;
+      for (std::size_t t = 0; t < share.size(); ++t) {
+        if (!raised[t] && share[t] < floor) raised[t] = changed = true;
+        if (raised[t]) fixed += floor; else rest += share[t];
+      }
+      if (!changed) return;
+      const double scale = rest > 0 ? (1 - fixed) / rest : 0;
+      for (std::size_t t = 0; t < share.size(); ++t) share[t] = raised[t] ? floor : share[t] * scale;
+    }
   }
 
  private:
