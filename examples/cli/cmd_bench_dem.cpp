@@ -19,9 +19,10 @@
 /// balance); its thread counts take turns on it (the step is bitwise the same for any thread
 /// count).
 /// One-thread configurations run segment k pinned to CPU k mod (CPUs available), all of them
-/// on the same CPU within a round: the two vCPUs of the project's VM were seen running the
-/// same code at rates 1.5x apart at the same moment, so a one-thread rate is reported per CPU
-/// and a two-thread rate can be set against the sum of the two (parallel efficiency).
+/// on the same CPU within a round: the vCPUs of a virtual machine can run the same code at
+/// different rates at the same moment (docs/dem.md, "Determinism and parallelism"), so a
+/// one-thread rate is reported per CPU and a two-thread rate can be set against the sum of
+/// the two (parallel efficiency).
 #include "command.hpp"
 #include "lammps_data.hpp"
 

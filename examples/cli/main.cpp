@@ -25,8 +25,8 @@ namespace cli_main {  // named, not anonymous: the CLI files are compiled as one
 /// The DEM commands run their OpenMP threads with OMP_WAIT_POLICY=passive unless the caller
 /// chose a policy. With GCC's default (spin, then sleep) a thread waiting at the force pass's
 /// hand-over spins on a core that the other thread, or another process on a shared machine,
-/// needs: measured on the 2-core VM, a loaded machine ran the paper preset at 5e5
-/// particle-steps/s with 2 spinning threads and 2.4e6 with passive ones (docs/performance.md).
+/// needs; on a loaded machine the difference is several-fold (docs/dem.md, "Result, paper
+/// preset, w = 1 %").
 /// libgomp reads the variable when it is loaded, before main, so the process replaces itself
 /// once with the variable set; if that fails it continues with the default policy.
 void prefer_passive_openmp_wait(int argc, char** argv) {

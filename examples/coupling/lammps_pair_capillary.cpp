@@ -12,6 +12,7 @@
 #include "stubs/lammps_stub.hpp"
 
 #include <capillary/bridge.hpp>
+#include <capillary/constants.hpp>
 #include <capillary/laws/lian_rupture.hpp>
 #include <capillary/laws/toroidal.hpp>
 #include <capillary/liquid.hpp>
@@ -66,7 +67,7 @@ class PairCapillary : public LAMMPS_NS::Pair {
   double init_one(int, int) override { return 2.0 * r_max + L_r_max(); }
 
   double w = 0.01, rho_w = 1000.0, r_max = 1e-3, rho_s_max = 2500.0;
-  capillary::fluid<policy> fluid{0.072, 20.0 * 3.14159265358979323846 / 180.0};
+  capillary::fluid<policy> fluid{0.072, 20.0 * capillary::constants<double>::deg};
   capillary::laws::toroidal law{};
   capillary::laws::lian_rupture rupture{};
   std::vector<double> count_prev, count_now;  // per local + ghost particle
@@ -74,7 +75,7 @@ class PairCapillary : public LAMMPS_NS::Pair {
  private:
   double liquid(int i) const {
     const double r = atom->radius[i];
-    const double rho_s = atom->rmass[i] / (4.0 / 3.0 * 3.14159265358979323846 * r * r * r);
+    const double rho_s = atom->rmass[i] / (4.0 / 3.0 * capillary::constants<double>::pi * r * r * r);
     return capillary::liquid_per_particle<policy>(r, w, rho_s, rho_w);  // Eq. 6
   }
   double share(int i) const { return liquid(i) / std::max(count_prev[std::size_t(i)], 1.0); }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Capillary-bridge tests of capillary::dem::system: formation on contact, force up to the
 // rupture distance, rupture, hysteresis, liquid partition by N_i, wall bridges.
+#include <capillary/constants.hpp>
 #include <capillary/dem/system.hpp>
 
 #include "dem/support.hpp"
@@ -18,7 +19,7 @@ using sys_d = capillary::dem::system<double>;
 using vec = sys_d::vec;
 
 namespace {
-constexpr double pi = 3.141592653589793238;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double R = 1.0e-3;
 // Very dense spheres (1e9 kg/m^3): the bridge force (1e-4 N) does not move them visibly,
 // so the gap is set by the prescribed velocity. dt stays far below the critical step.

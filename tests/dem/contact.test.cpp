@@ -2,6 +2,7 @@
 // Contact-model tests of capillary::dem::system: normal restitution, sliding and rolling
 // thresholds, rolling to rest, energy and momentum conservation, unstable dt and parameters
 // out of range refused.
+#include <capillary/constants.hpp>
 #include <capillary/dem/system.hpp>
 
 #include "dem/support.hpp"
@@ -20,7 +21,7 @@ using sys_d = capillary::dem::system<double>;
 using vec = sys_d::vec;
 
 namespace {
-constexpr double pi = 3.141592653589793238;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double R = 1.0e-3, rho = 2500.0;
 const double m = 4.0 / 3.0 * pi * R * R * R * rho;  // 1.0472e-5 kg
 

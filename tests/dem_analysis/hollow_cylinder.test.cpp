@@ -2,6 +2,7 @@
 // The hollow-cylinder scenario end to end on a tiny heap (a couple of hundred beads, a short
 // procedure), and checkpoint/resume: a run interrupted at any step, saved and loaded into a new
 // object, ends bitwise identical to the uninterrupted run.
+#include <capillary/constants.hpp>
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 
 #include "dem_analysis/tiny_card.hpp"
@@ -51,7 +52,7 @@ TEST_CASE("tiny dry heap runs end to end through every phase", "[dem][scenario]"
   REQUIRE(n0 < 400);
   // Mass: the packing stops before the next bead would exceed the target.
   CHECK(h.state().packed_mass <= h.card().mass_target());
-  CHECK(h.state().packed_mass > h.card().mass_target() - 4.0 / 3.0 * 3.14159265 * std::pow(1.25e-3, 3) * 2500);
+  CHECK(h.state().packed_mass > h.card().mass_target() - 4.0 / 3.0 * capillary::constants<double>::pi * std::pow(1.25e-3, 3) * 2500);
   REQUIRE(h.run());
   CHECK(seen == std::vector<sc::phase>{sc::phase::settle, sc::phase::lift, sc::phase::rest, sc::phase::done});
   const sc::cylinder_result r = h.result();

@@ -2,6 +2,7 @@
 // Packing density of a fill (include/capillary/dem/analysis/packing.hpp) against independent
 // closed forms: the volume of spheres lying wholly inside the core, the volume of a sphere cut
 // by a horizontal slab (spherical caps), and the solid fraction of a face-centred cubic packing.
+#include <capillary/constants.hpp>
 #include <capillary/dem/analysis/packing.hpp>
 
 #include "support/approx.hpp"
@@ -16,7 +17,7 @@ namespace an = capillary::dem::analysis;
 
 namespace {
 
-constexpr double pi = 3.141592653589793238462643383279502884;
+constexpr double pi = capillary::constants<double>::pi;
 
 struct spheres {
   std::vector<double> x, y, z, r;

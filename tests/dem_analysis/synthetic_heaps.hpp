@@ -11,6 +11,8 @@
 // entirely at least one radius below the surface; they must not change metrics A and B.
 #pragma once
 
+#include <capillary/constants.hpp>
+
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -18,7 +20,7 @@
 
 namespace synth {
 
-inline constexpr double pi = 3.14159265358979323846;
+inline constexpr double pi = capillary::constants<double>::pi;
 
 struct beads {
   std::vector<double> x, y, z, r;

@@ -43,6 +43,7 @@
 #pragma once
 
 #include <capillary/dem/analysis/line_fit.hpp>
+#include <capillary/constants.hpp>
 #include <capillary/errors.hpp>
 
 #include <algorithm>
@@ -142,7 +143,7 @@ struct repose_result {
 
 namespace detail {
 
-inline constexpr double pi = 3.14159265358979323846;
+inline constexpr double pi = constants<double>::pi;
 inline double deg(double rad) noexcept { return rad * 180.0 / pi; }
 
 /// Scan bins outward (index 0 = axis) up to the first empty bin met after leaving the cap, and
