@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief The C++ side of bench/python_force.py: the batch kernel of laws.bench.cpp
-///        (raw<batch<8>>, one fluid for all pairs) on pairs read from a file, timed in CPU time.
+///        (raw<batch<8>>, the law bound to one fluid for all pairs) on pairs read from a file,
+///        timed in CPU time.
 ///
 ///   capillary_bench_python_kernel LAW IN.bin OUT.bin REPEATS
 /// IN.bin: uint64 n, then n doubles each of r1, r2, gap, V (SI); gamma, theta in the file
 /// after them (two doubles). Prints the best CPU seconds of REPEATS passes; OUT.bin gets the n
 /// forces of the last pass (the script checks them against capillary.force).
+#include <capillary/bound_law.hpp>
 #include <capillary/laws.hpp>
 #include <capillary/simd/eigen.hpp>
 
@@ -29,13 +31,16 @@ constexpr int lanes = 8;
 using B = capillary::batch<lanes>;
 using U = capillary::raw<B>;
 
+/// The law bound to the one fluid (capillary::bind: its fluid factor, where it has one,
+/// evaluated once, as a DEM calls it), eight pairs per call.
 template <class Law>
 [[gnu::noipa]] void run(const Law& law, std::size_t n, const double* r1, const double* r2, const double* gap,
                         const double* V, const capillary::fluid<U>& f, double* out) {
+  const auto bound = capillary::bind(law, f);
   for (std::size_t i = 0; i + lanes <= n; i += lanes) {
     const B a = Eigen::Map<const B>(r1 + i), b = Eigen::Map<const B>(r2 + i), h = Eigen::Map<const B>(gap + i),
             v = Eigen::Map<const B>(V + i);
-    Eigen::Map<B>(out + i) = law.force(capillary::pair_geometry<U>::spheres(a, b, h), f, v);
+    Eigen::Map<B>(out + i) = bound.force(capillary::pair_geometry<U>::spheres(a, b, h), v);
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "law_table.hpp"
 
+#include <capillary/bound_law.hpp>
 #include <capillary/constants.hpp>
 #include <capillary/laws.hpp>
 #if defined(CAPILLARY_PY_SIMD)
@@ -63,23 +64,54 @@ void validate_each(const std::vector<column>& c, bool wall, std::size_t n) {
 /// after checking every input (bad input: validate_each()'s exception, nothing returned).
 ///
 /// With the Eigen batch policy, eight pairs per kernel call, and the check folded into the same
-/// pass (the data is read once): per array column the running minimum (and maximum where the
-/// range has a finite upper end) and the sum of x * 0, which is NaN as soon as one x is not
-/// finite. Only when that quick check fails does validate_each() look for the culprit.
+/// pass (the data is read once): the least value of the inputs (grouped by lower bound), the
+/// largest theta, and the sum of x * 0, which is NaN as soon as one x is not finite. Only when
+/// that quick check fails does validate_each() look for the culprit.
 #if defined(CAPILLARY_PY_SIMD)
 constexpr std::size_t lanes = 8;
 using batch = capillary::batch<int(lanes)>;
 
-/// What the quick input check gathers while the kernel runs: per column the least value, the
-/// largest theta, and the sum of x * 0 over every input (NaN as soon as one is not finite).
+/// What the quick input check gathers while the kernel runs, in as few registers as the ranges
+/// allow (every lower bound is 0; fewer accumulators, fewer spills in the kernel's loop): the
+/// least radius (must be > 0), the least of the other inputs (must be >= 0), the largest theta,
+/// and the sum of x * 0 over the inputs, NaN as soon as one is not finite (or a sum overflows:
+/// then validate_each() finds nothing wrong and the result stands).
 struct input_summary {
-  batch least[n_force_columns];
-  batch largest_theta = batch::Constant(-inf);
-  batch not_finite = batch::Zero();
-  input_summary() {
-    for (batch& b : least) b = batch::Constant(inf);
+  using acc = Eigen::Array2d;  ///< two lanes: one SSE register, whatever the batch width
+  acc least_radius = acc::Constant(inf);
+  acc least_other = acc::Constant(inf);
+  acc largest_theta = acc::Constant(-inf);
+  acc not_finite = acc::Zero();
+  /// Whether every input gathered lies in its range (ranges[]).
+  bool holds() const {
+    return (not_finite == 0.0).all() && least_radius.minCoeff() > 0 && least_other.minCoeff() >= 0 &&
+           largest_theta.maxCoeff() < ranges[c_theta].hi;
   }
 };
+static_assert(ranges[c_r1].lo == 0 && ranges[c_r1].open_lo && ranges[c_r2].lo == 0 && ranges[c_r2].open_lo &&
+                  ranges[c_gap].lo == 0 && !ranges[c_gap].open_lo && ranges[c_volume].lo == 0 &&
+                  !ranges[c_volume].open_lo && ranges[c_gamma].lo == 0 && !ranges[c_gamma].open_lo &&
+                  ranges[c_theta].lo == 0 && !ranges[c_theta].open_lo,
+              "input_summary groups the columns by these lower bounds");
+
+/// A batch's least, largest and sum, folded to two lanes.
+inline input_summary::acc fold_min(const batch& b) {
+  return b.segment<2>(0).min(b.segment<2>(2)).min(b.segment<2>(4).min(b.segment<2>(6)));
+}
+inline input_summary::acc fold_max(const batch& b) {
+  return b.segment<2>(0).max(b.segment<2>(2)).max(b.segment<2>(4).max(b.segment<2>(6)));
+}
+inline input_summary::acc fold_sum(const batch& b) {
+  return (b.segment<2>(0) + b.segment<2>(2)) + (b.segment<2>(4) + b.segment<2>(6));
+}
+static_assert(lanes == 8, "fold_min/fold_max/fold_sum take eight lanes");
+
+/// Adds the per-pair columns r1, r2, gap, V of one batch to the summary.
+inline void gather(input_summary& s, const batch* in) {
+  s.least_radius = s.least_radius.min(fold_min(in[c_r1].min(in[c_r2])));
+  s.least_other = s.least_other.min(fold_min(in[c_gap].min(in[c_volume])));
+  s.not_finite += fold_sum((in[c_r1] + in[c_r2] + in[c_gap] + in[c_volume]) * 0.0);
+}
 
 /// out[i] for the batches i = 0, 8, ..., < n (n a multiple of 8). Column col is read at
 /// p[col] + i * step[col] (step 0: a constant, eight copies). One loop with every call inlined
@@ -91,16 +123,33 @@ template <bool Wall, class Kernel>
   using U = capillary::raw<batch>;
   for (std::size_t i = 0; i < n; i += lanes) {
     batch in[n_force_columns];
-    for (std::size_t col = 0; col < n_force_columns; ++col) {
-      in[col] = Eigen::Map<const batch>(p[col] + i * step[col]);
-      s.least[col] = s.least[col].min(in[col]);
-      s.not_finite += in[col] * 0.0;
-    }
-    s.largest_theta = s.largest_theta.max(in[c_theta]);
+    for (std::size_t col = 0; col < n_force_columns; ++col) in[col] = Eigen::Map<const batch>(p[col] + i * step[col]);
+    gather(s, in);
+    s.least_other = s.least_other.min(fold_min(in[c_gamma].min(in[c_theta])));
+    s.not_finite += fold_sum((in[c_gamma] + in[c_theta]) * 0.0);
+    s.largest_theta = s.largest_theta.max(fold_max(in[c_theta]));
     const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[c_r1], in[c_gap])
                         : capillary::pair_geometry<U>::spheres(in[c_r1], in[c_r2], in[c_gap]);
     Eigen::Map<batch>(out + i) =
         k.template operator()<U>(g, capillary::fluid<U>{in[c_gamma], in[c_theta]}, in[c_volume]);
+  }
+}
+
+/// batches() when gamma and theta are one value for every pair: the kernel bound to that fluid
+/// (`bound`: the law's fluid factor, gamma cos(theta), evaluated once, as capillary::bound_law
+/// does for a DEM) and only the four per-pair columns read and checked (the constants were
+/// checked once, before).
+template <bool Wall, class Bound>
+[[gnu::flatten]] void batches_one_fluid(const Bound& bound, const double* const* p, const std::size_t* step,
+                                        std::size_t n, double* out, input_summary& s) {
+  using U = capillary::raw<batch>;
+  for (std::size_t i = 0; i < n; i += lanes) {
+    batch in[c_gamma];
+    for (std::size_t col = 0; col < c_gamma; ++col) in[col] = Eigen::Map<const batch>(p[col] + i * step[col]);
+    gather(s, in);
+    const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[c_r1], in[c_gap])
+                        : capillary::pair_geometry<U>::spheres(in[c_r1], in[c_r2], in[c_gap]);
+    Eigen::Map<batch>(out + i) = bound(g, in[c_volume]);
   }
 }
 #endif
@@ -128,13 +177,18 @@ void evaluate(const Kernel& k, const std::vector<column>& c, bool wall, std::siz
     step[col] = from.p ? 1 : 0;
   }
   input_summary s;
-  const std::size_t full = n - n % lanes;
+  using U = capillary::raw<batch>;
+  const bool one_fluid = !c[c_gamma].p && !c[c_theta].p;
+  const auto bound = k.template bind<U>(
+      capillary::fluid<U>{batch::Constant(c[c_gamma].c), batch::Constant(c[c_theta].c)});
   const auto run = [&](std::size_t count, double* to) {
-    if (wall) batches<true>(k, p, step, count, to, s);
+    if (one_fluid && wall) batches_one_fluid<true>(bound, p, step, count, to, s);
+    else if (one_fluid) batches_one_fluid<false>(bound, p, step, count, to, s);
+    else if (wall) batches<true>(k, p, step, count, to, s);
     else batches<false>(k, p, step, count, to, s);
   };
-  run(full, out);
-  if (full < n) {  // the tail: one batch padded with the last pair
+  run(n - n % lanes, out);
+  if (const std::size_t full = n - n % lanes; full < n) {  // the tail: one batch padded with the last pair
     double tail[n_force_columns][lanes], r[lanes];
     for (std::size_t col = 0; col < n_force_columns; ++col) {
       for (std::size_t j = 0; j < lanes; ++j) tail[col][j] = p[col][std::min(full + j, n - 1) * step[col]];
@@ -144,12 +198,7 @@ void evaluate(const Kernel& k, const std::vector<column>& c, bool wall, std::siz
     run(lanes, r);
     std::copy(r, r + (n - full), out + full);
   }
-  bool ok = (s.not_finite == 0.0).all() && s.largest_theta.maxCoeff() < ranges[c_theta].hi;
-  for (std::size_t col = 0; col < n_force_columns && ok; ++col) {
-    const double least = s.least[col].minCoeff();
-    ok = ranges[col].open_lo ? least > ranges[col].lo : least >= ranges[col].lo;
-  }
-  if (!ok) validate_each(c, wall, n);
+  if (!s.holds()) validate_each(c, wall, n);
 #else
   validate_each(c, wall, n);
   using U = capillary::raw<double>;
@@ -169,6 +218,14 @@ struct force_kernel {
                   const typename U::volume& V) const {
     return law.template force<U>(g, f, V);
   }
+  /// The force of every pair in fluid f: (g, V) -> law.force(g, f, V), with f's part evaluated
+  /// once (capillary::bind).
+  template <class U>
+  auto bind(const capillary::fluid<U>& f) const {
+    return [b = capillary::bind(law, f)](const capillary::pair_geometry<U>& g, const typename U::volume& V) {
+      return b.force(g, V);
+    };
+  }
 };
 
 template <class C>
@@ -178,6 +235,13 @@ struct distance_kernel {
   auto operator()(const capillary::pair_geometry<U>& g, const capillary::fluid<U>& f,
                   const typename U::volume& V) const {
     return crit.template distance<U>(g, f, V);
+  }
+  /// The rupture distance of every pair in fluid f: (g, V) -> crit.distance(g, f, V).
+  template <class U>
+  auto bind(const capillary::fluid<U>& f) const {
+    return [crit = crit, f](const capillary::pair_geometry<U>& g, const typename U::volume& V) {
+      return crit.template distance<U>(g, f, V);
+    };
   }
 };
 

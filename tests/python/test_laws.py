@@ -211,6 +211,44 @@ def test_other_errors():
             args[column][k] = value
             with pytest.raises(ValueError, match=text):
                 capillary.force("toroidal", **args)
+    # the same with gamma and theta as scalars: the path that binds the law to one fluid checks
+    # only the per-pair columns in its pass (the scalars before it), sphere-sphere and wall
+    for n, k in ((16, 3), (13, 12), (13, 5)):
+        for column, value, text in (("r1", 0.0, "invalid r1 = 0"), ("volume", np.nan, "invalid volume = nan"),
+                                    ("r2", np.inf, "invalid r2 = inf"), ("gap", -1e-9, "invalid gap = -1e-09"),
+                                    ("volume", -np.inf, "invalid volume = -inf")):
+            args = dict(r1=np.full(n, 1e-3), r2=np.full(n, 1e-3), gap=np.linspace(0, 1e-4, n),
+                        volume=np.full(n, 1e-11), gamma=0.072, theta=0.2)
+            args[column][k] = value
+            with pytest.raises(ValueError, match=text):
+                capillary.force("toroidal", **args)
+            if column != "r2":  # r2 is ignored against a wall
+                with pytest.raises(ValueError, match=text):
+                    capillary.force("willett_analytic", **args, wall=True)
+            if column != "gap":  # no criterion takes a gap
+                with pytest.raises(ValueError, match=text):
+                    capillary.rupture_distance("lian", args["r1"], args["r2"], args["volume"], 0.2)
+
+
+def test_one_fluid_and_per_pair_fluid_give_the_same_bits():
+    # gamma and theta given as scalars take the path that binds the law to the fluid once
+    # (fluid factor evaluated once); as arrays, the per-pair path. Same forces and distances, bit
+    # for bit, for every law and criterion, spheres and wall, with a tail (n not a multiple of 8).
+    rng = np.random.default_rng(5)
+    n = 101
+    r1, r2 = rng.uniform(0.5e-3, 2e-3, n), rng.uniform(0.5e-3, 2e-3, n)
+    gap, v = rng.uniform(0, 3e-4, n), rng.uniform(1e-12, 1e-10, n)
+    gamma, theta = 0.05, 0.3
+    for law in [l["name"] for l in capillary.laws()]:
+        for wall in (False, True):
+            one = capillary.force(law, r1, r2, gap, v, gamma, theta, wall=wall)
+            each = capillary.force(law, r1, r2, gap, v, np.full(n, gamma), np.full(n, theta), wall=wall)
+            assert np.array_equal(one, each), (law, wall)
+    for crit in [c["name"] for c in capillary.rupture_criteria()]:
+        for wall in (False, True):
+            one = capillary.rupture_distance(crit, r1, r2, v, theta, wall=wall)
+            each = capillary.rupture_distance(crit, r1, r2, v, np.full(n, theta), wall=wall)
+            assert np.array_equal(one, each), (crit, wall)
 
 
 def test_help_reads_like_the_cli():
