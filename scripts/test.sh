@@ -29,12 +29,17 @@ if [ "$sanitize" = 1 ]; then
   # -O1 -g1 instead of RelWithDebInfo's -O2 -g: -O1 is what AddressSanitizer's documentation
   # asks for (the checks are the same at every level), -g1 keeps the line tables that the
   # stack traces need. It compiles in less time (docs/performance.md, "Build and test time").
-  # Every test runs here too except the packaging and must-not-compile cases (below).
+  # Every test runs here too except the build-system cases listed below.
   cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER="$san_cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
         -DCAPILLARY_SANITIZE=ON -DCAPILLARY_WERROR=ON -DCAPILLARY_BUILD_BENCH=OFF >/dev/null
   cmake --build build-sanitize -j"$jobs"
-  # Packaging and must-not-compile cases test the build system, not code: run them once above.
+  # Left out here, run once above: the cases that test the build system, not code running:
+  # packaging (package:, package_consumers: configure and compile consumer projects against the
+  # install tree with their own flags), must-not-compile (fail:) and the C++14 refusal of every
+  # public header (cxx17_required: a compile that must stop at one #error), and the scan of the
+  # tracked files (standalone:). None of them runs code of ours that the sanitizers could check.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E '^(package|fail):'
+    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" \
+          -E '^(package|package_consumers|fail|cxx17_required|standalone):'
 fi
