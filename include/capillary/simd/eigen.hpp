@@ -9,6 +9,18 @@
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
 
+// GCC 12's AVX-512 intrinsics (-march with AVX-512) leave the result of _mm512_undefined_pd and
+// its kin uninitialized on purpose, and -Wuninitialized / -Wmaybe-uninitialized report it at
+// every Eigen packet function inlined into the caller (GCC bug 105593, fixed in GCC 13). The
+// warnings are located in the intrinsics headers, so they are silenced for those headers only:
+// included here, first, with the two warnings off; everything after sees them as before.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+#  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wuninitialized"
+#  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#  include <immintrin.h>
+#  pragma GCC diagnostic pop
+#endif
 #include <Eigen/Core>
 
 #include <cmath>
