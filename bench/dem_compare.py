@@ -10,9 +10,9 @@ cancel). Timings are never asserted anywhere: this only prints.
   bench/dem_compare.py --bed FILE --config dry=BIN:--w,0 --config wet=BIN:--w,0.01 [--rounds 8]
                        [--steps 1500] [--warmup 300] [--threads 1] [--lammps] [--json OUT] [--markdown]
 
---cpu N pins every run (LAMMPS too) to CPU N with taskset. On the project's 2-vCPU VM the
-two vCPUs were seen running the same binary at the same moment at 4.3e6 and 6.7e6
-particle-steps/s (session 4), so unpinned runs also sample which vCPU the scheduler picked.
+--cpu N pins every run (LAMMPS too) to CPU N with taskset. The vCPUs of a virtual machine can
+run the same binary at quite different rates at the same moment (docs/dem.md, "Determinism
+and parallelism"), so unpinned runs also sample which vCPU the scheduler picked.
 
 A configuration is NAME=BINARY[:EXTRA,ARGS] (extra bench-dem arguments, comma-separated; a
 --threads there overrides the common one);

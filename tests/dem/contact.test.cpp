@@ -276,7 +276,7 @@ TEST_CASE("parameters are checked without a system, as the system checks them", 
 
 TEST_CASE("cylinder wall: contact exactly when the gap is negative, also next to the radius", "[dem][contact][wall]") {
   // The force pass tests rho^2 against (R - r)^2 with a 64-eps margin before taking the
-  // square root (session 4). Expected here: the exact criterion (R - rho) - r < 0 computed in
+  // square root. Expected here: the exact criterion (R - rho) - r < 0 computed in
   // the test, for gaps from -1e-6 r to +1e-4 r, i.e. inside and outside that margin.
   const double Rc = 4e-3;
   for (const double rel : {-1e-6, -1e-12, -1e-15, 0.0, 1e-15, 1e-12, 1e-9, 1e-6, 1e-4}) {
