@@ -29,6 +29,9 @@ struct raw {
   using mass_density = T;                    ///< kg/m^3
   using acceleration = T;                    ///< m/s^2
   using mass = T;                            ///< kg
+  using energy = T;                          ///< J (a bridge's work integral, bridge_energy.hpp)
+  using velocity = T;                        ///< m/s
+  using viscosity = T;                       ///< Pa s (dynamic viscosity)
 
   /// Make a quantity of type Q from its SI value.
   template <class Q>

@@ -22,7 +22,11 @@
 ///   - `fluid_factor(f)` / `force_given(g, factor, V)` with force(g, f, V) ==
 ///     force_given(g, fluid_factor(f), V): `bound_law` computes the factor once per fluid;
 ///   - `max_gap(g, f, V)`              the gap up to which the published formula is meant
-///                                     (the conformance tests check the law on [0, max_gap]).
+///                                     (the conformance tests check the law on [0, max_gap]);
+///   - `work(g, f, V, h_end)`          the closed-form work integral of force() over the gap,
+///                                     from g.separation to h_end, as a `U::energy`
+///                                     (bridge_energy.hpp uses it instead of quadrature; the
+///                                     energy tests check it against quadrature).
 /// A rupture criterion C (an entry of `capillary::all_rupture_criteria`) must have `name`,
 /// `citation_key`, `citation` as above, a default constructor and trivial copies, and
 ///   `template <class U> U::length distance(const pair_geometry<U>&, const fluid<U>&,
@@ -129,6 +133,17 @@ struct has_max_gap<Law, U, std::void_t<decltype(std::declval<const Law&>().max_g
                                std::declval<const pair_geometry<U>&>(), std::declval<const fluid<U>&>(),
                                std::declval<const typename U::volume&>()))>> : std::true_type {};
 
+template <class Law, class U, class = void>
+struct has_work : std::false_type {};
+template <class Law, class U>
+struct has_work<Law, U, std::void_t<decltype(std::declval<const Law&>().work(
+                            std::declval<const pair_geometry<U>&>(), std::declval<const fluid<U>&>(),
+                            std::declval<const typename U::volume&>(), std::declval<const typename U::length&>()))>>
+    : std::is_same<decltype(std::declval<const Law&>().work(
+                       std::declval<const pair_geometry<U>&>(), std::declval<const fluid<U>&>(),
+                       std::declval<const typename U::volume&>(), std::declval<const typename U::length&>())),
+                   typename U::energy> {};
+
 }  // namespace law_contract_detail
 
 // ---- required ------------------------------------------------------------------------
@@ -161,5 +176,9 @@ inline constexpr bool has_fluid_factor_v = law_contract_detail::has_fluid_factor
 /// Whether L declares max_gap(g, f, V) for policy U (default raw<double>).
 template <class L, class U = raw<double>>
 inline constexpr bool has_max_gap_v = law_contract_detail::has_max_gap<L, U>::value;
+/// Whether L declares the closed-form work integral work(g, f, V, h_end) for policy U
+/// (default raw<double>), returning exactly U::energy.
+template <class L, class U = raw<double>>
+inline constexpr bool has_work_v = law_contract_detail::has_work<L, U>::value;
 
 }  // namespace capillary

@@ -90,6 +90,44 @@ struct mikami {
     using Vol = typename U::volume;
     return math::select(V > math::broadcast<Vol>(E(0)), F, math::broadcast<typename U::force>(E(0)));
   }
+
+  /// Work of force() over the gap, from g.separation to h_end (bridge_energy.hpp), closed form.
+  template <class U>
+  CAPILLARY_FN typename U::energy work(const pair_geometry<U>& g, const fluid<U>& f, const typename U::volume& V,
+                                       const typename U::length& h_end) const noexcept {
+    return antiderivative(g, f, V, h_end) - antiderivative(g, f, V, g.separation);
+  }
+
+ private:
+  /// An antiderivative P(s) of force() in the gap s (P' = F).
+  template <class U>
+  CAPILLARY_FN typename U::energy antiderivative(const pair_geometry<U>& g, const fluid<U>& f,
+                                                 const typename U::volume& V, const typename U::length& s) const noexcept {
+    using E = typename U::element;
+    using L = typename U::length;
+    using N = typename U::number;
+    constexpr E pi = constants<E>::pi;
+    // The same R, A, B, C as force().
+    const L R = harmonic_mean_radius(g);
+    const L zero_l = math::broadcast<L>(E(0));
+    const N h = N(math::max(s, zero_l) / R);
+    const N v = N(V / (R * R * R));
+    const E to_base = logarithm == log_base::decimal ? E(0.43429448190325182765) : E(1);
+    const N ln_v = to_base * math::log(v);
+    const N theta = f.contact_angle_rad();
+    const N A = E(-1.1) * math::pow(v, E(-0.53));
+    const N B = (E(-0.34) * ln_v - E(0.96)) * theta * theta - E(0.019) * ln_v + E(0.48);
+    const N C = E(0.0042) * ln_v + E(0.078);
+    const typename U::force scale = pi * R * f.surface_tension;
+    // F = scale (exp(A h* + B) + C) in h* = s / R; ds = R dh*, so for s >= 0
+    // P(s) = scale R (C h* + exp(A h* + B) / A) (A < 0 for every V > 0). Overlap (s < 0) is
+    // contact: the force is the constant F(0) there and P continues linearly.
+    const typename U::energy P_open = scale * R * N(C * h + math::exp(N(A * h + B)) / A);
+    const typename U::force F_contact = scale * (math::exp(B) + C);
+    const typename U::energy P = P_open + F_contact * math::min(s, zero_l);
+    using Vol = typename U::volume;
+    return math::select(V > math::broadcast<Vol>(E(0)), P, math::broadcast<typename U::energy>(E(0)));
+  }
 };
 
 }  // namespace capillary::laws

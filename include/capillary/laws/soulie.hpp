@@ -77,6 +77,45 @@ struct soulie {
     using Vol = typename U::volume;
     return math::select(V > math::broadcast<Vol>(E(0)), F, math::broadcast<typename U::force>(E(0)));
   }
+
+  /// Work of force() over the gap, from g.separation to h_end (bridge_energy.hpp), closed form.
+  template <class U>
+  CAPILLARY_FN typename U::energy work(const pair_geometry<U>& g, const fluid<U>& f, const typename U::volume& V,
+                                       const typename U::length& h_end) const noexcept {
+    return antiderivative(g, f, V, h_end) - antiderivative(g, f, V, g.separation);
+  }
+
+ private:
+  /// An antiderivative P(s) of force() in the gap s (P' = F).
+  template <class U>
+  CAPILLARY_FN typename U::energy antiderivative(const pair_geometry<U>& g, const fluid<U>& f,
+                                                 const typename U::volume& V, const typename U::length& s) const noexcept {
+    using E = typename U::element;
+    using L = typename U::length;
+    using N = typename U::number;
+    constexpr E pi = constants<E>::pi;
+    // The same R1, R2, a, b, c as force().
+    const L r_small = g.wall ? L(E(2) * g.r1) : math::min(g.r1, g.r2);
+    const L r_large = g.wall ? L(E(2) * g.r1) : math::max(g.r1, g.r2);
+    const L zero_l = math::broadcast<L>(E(0));
+    const N D = N(math::max(s, zero_l) / r_large);
+    const N v = N(V / (r_large * r_large * r_large));
+    const N ln_v = math::log(v);
+    const N theta = f.contact_angle_rad();
+    const N a = E(-1.1) * math::pow(v, E(-0.53));
+    const N b = (E(-0.148) * ln_v - E(0.96)) * theta * theta - E(0.0082) * ln_v + E(0.48);
+    const N c = E(0.0018) * ln_v + E(0.078);
+    const L r_geo = math::sqrt(typename U::area(r_small * r_large));
+    const typename U::force scale = pi * f.surface_tension * r_geo;
+    // Eq. 13 in D = s / R2: F = scale (c + exp(a D + b)); ds = R2 dD, so for s >= 0
+    // P(s) = scale R2 (c D + exp(a D + b) / a) (a < 0 for every V > 0). Overlap (s < 0) is
+    // contact: the force is the constant F(0) there and P continues linearly.
+    const typename U::energy P_open = scale * r_large * N(c * D + math::exp(N(a * D + b)) / a);
+    const typename U::force F_contact = scale * (c + math::exp(b));
+    const typename U::energy P = P_open + F_contact * math::min(s, zero_l);
+    using Vol = typename U::volume;
+    return math::select(V > math::broadcast<Vol>(E(0)), P, math::broadcast<typename U::energy>(E(0)));
+  }
 };
 
 }  // namespace capillary::laws

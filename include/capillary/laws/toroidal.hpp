@@ -75,6 +75,46 @@ struct toroidal {
     // No liquid, no bridge: V = 0 gives 0 also at h = 0 with lambda = 0.
     return math::select(V > math::broadcast<typename U::volume>(E(0)), F, math::broadcast<typename U::force>(E(0)));
   }
+
+  /// Work of force() over the gap, from g.separation to h_end (bridge_energy.hpp), closed form.
+  template <class U>
+  CAPILLARY_FN typename U::energy work(const pair_geometry<U>& g, const fluid<U>& f, const typename U::volume& V,
+                                       const typename U::length& h_end) const noexcept {
+    const typename U::surface_tension gc = fluid_factor(f);
+    return antiderivative(g, gc, V, h_end) - antiderivative(g, gc, V, g.separation);
+  }
+
+ private:
+  /// An antiderivative P(s) of force_given() in the gap s (P' = F, P(s) -> 0 for s -> inf).
+  template <class U>
+  CAPILLARY_FN typename U::energy antiderivative(const pair_geometry<U>& g,
+                                                 const typename U::surface_tension& gamma_cos_theta,
+                                                 const typename U::volume& V, const typename U::length& s) const noexcept {
+    using E = typename U::element;
+    using L = typename U::length;
+    constexpr E pi = constants<E>::pi;
+    const L R = harmonic_mean_radius(g);
+    const L R_in = (g.wall && wall == wall_reading::printed) ? L(g.r1) : R;
+    // Eq. 4: below h_c = lambda R the force is the constant F(h_c); P continues linearly there.
+    const L h_c = L(E(lambda) * R_in);
+    const L s_eff = math::max(s, h_c);
+    // Eq. 3, F = F0 (1 - s / sqrt(s^2 + c)) with c = 2V/(pi R), F0 = 2 pi R gamma cos(theta):
+    // d/ds sqrt(s^2 + c) = s / sqrt(s^2 + c), so P(s) = F0 (s - sqrt(s^2 + c)), written as
+    // -F0 c / (s + sqrt(s^2 + c)) (no cancellation for s >> sqrt(c)).
+    const typename U::area c = E(2) * V / (pi * R_in);
+    const L root = math::sqrt(typename U::area(s_eff * s_eff + c));
+    const typename U::force F0 = E(2) * pi * R * gamma_cos_theta;
+    const typename U::volume zero_v = math::broadcast<typename U::volume>(E(0));
+    const auto wet = V > zero_v;
+    const L denom = math::select(wet, L(s_eff + root), math::broadcast<L>(E(1)));
+    const typename U::energy above = -F0 * L(c / denom);
+    pair_geometry<U> at_clamp = g;
+    at_clamp.separation = h_c;
+    const typename U::force F_c = force_given(at_clamp, gamma_cos_theta, V);
+    const typename U::energy P = above + F_c * math::min(L(s - h_c), math::broadcast<L>(E(0)));
+    // No liquid, no force: P = 0.
+    return math::select(wet, P, math::broadcast<typename U::energy>(E(0)));
+  }
 };
 
 }  // namespace capillary::laws

@@ -66,6 +66,46 @@ struct willett_analytic {
     const N f_star = liquid * math::cos(f.contact_angle) / denom;
     return E(2) * pi * R * f.surface_tension * f_star;
   }
+
+  /// Work of force() over the gap, from g.separation to h_end (bridge_energy.hpp), closed form.
+  template <class U>
+  CAPILLARY_FN typename U::energy work(const pair_geometry<U>& g, const fluid<U>& f, const typename U::volume& V,
+                                       const typename U::length& h_end) const noexcept {
+    return antiderivative(g, f, V, h_end) - antiderivative(g, f, V, g.separation);
+  }
+
+ private:
+  /// An antiderivative P(s) of force() in the gap s (P' = F).
+  template <class U>
+  CAPILLARY_FN typename U::energy antiderivative(const pair_geometry<U>& g, const fluid<U>& f,
+                                                 const typename U::volume& V, const typename U::length& s) const noexcept {
+    using E = typename U::element;
+    using L = typename U::length;
+    using N = typename U::number;
+    using mask = typename math::math_traits<L>::mask;
+    constexpr E pi = constants<E>::pi;
+    const L R = harmonic_mean_radius(g);
+    const L zero_l = math::broadcast<L>(E(0));
+    const N zero = math::broadcast<N>(E(0));
+    const L root = math::sqrt(typename U::area(V / R));
+    const mask wet = V > math::broadcast<typename U::volume>(E(0));
+    const L one_l = math::broadcast<L>(E(1));
+    const L root_safe = math::select(wet, root, one_l);
+    const L h = math::max(s, zero_l);
+    const N x = math::select(s > zero_l, N(h / (E(2) * root_safe)), zero);
+    const typename U::force F0 = E(2) * pi * R * f.surface_tension * math::cos(f.contact_angle);
+    // Eq. 12 in x = S+ = s / (2 sqrt(V/R)): F = F0 / (1 + 2.1 x + 10 x^2), ds = 2 sqrt(V/R) dx.
+    // For a x^2 + b x + c with D = 4 a c - b^2 > 0 (here 40 - 4.41 = 35.59), the integral of
+    // 1 / (a x^2 + b x + c) is (2 / sqrt(D)) atan((2 a x + b) / sqrt(D)) (any table of
+    // integrals, e.g. Gradshteyn & Ryzhik 2.172), so for s >= 0
+    // P(s) = F0 2 sqrt(V/R) (2 / sqrt(D)) atan((20 x + 2.1) / sqrt(D)). Overlap (s < 0) is
+    // contact: the force is the constant F0 there and P continues linearly.
+    const E sqrt_d = E(5.965735495309862);  // sqrt(35.59)
+    const N arc = math::atan(N((E(20) * x + E(2.1)) / sqrt_d));
+    const typename U::energy P_open = F0 * L(E(4) / sqrt_d * root) * arc;
+    const typename U::energy P = P_open + F0 * math::min(s, zero_l);
+    return math::select(wet, P, math::broadcast<typename U::energy>(E(0)));
+  }
 };
 
 }  // namespace capillary::laws

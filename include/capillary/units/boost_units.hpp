@@ -38,6 +38,9 @@ struct si {
   using mass_density = boost::units::quantity<boost::units::si::mass_density, T>;
   using acceleration = boost::units::quantity<boost::units::si::acceleration, T>;
   using mass = boost::units::quantity<boost::units::si::mass, T>;
+  using energy = boost::units::quantity<boost::units::si::energy, T>;
+  using velocity = boost::units::quantity<boost::units::si::velocity, T>;
+  using viscosity = boost::units::quantity<boost::units::si::dynamic_viscosity, T>;
 
   template <class Q>
   static CAPILLARY_FN Q from_si(const T& v) noexcept { return Q::from_value(v); }
@@ -80,16 +83,22 @@ namespace capillary::units {
 /// SI units for building quantities: `1e-3 * units::meters`, `0.072 * units::newtons / units::meter`.
 using boost::units::si::cubic_meter;
 using boost::units::si::cubic_meters;
+using boost::units::si::joule;
+using boost::units::si::joules;
 using boost::units::si::kilogram_per_cubic_meter;
 using boost::units::si::meter;
+using boost::units::si::meter_per_second;
 using boost::units::si::meter_per_second_squared;
 using boost::units::si::meters;
+using boost::units::si::meters_per_second;
 using boost::units::si::meters_per_second_squared;
 using boost::units::si::newton;
 using boost::units::si::newtons;
 using boost::units::si::pascal;
 using boost::units::si::radian;
 using boost::units::si::radians;
+using boost::units::si::second;
+using boost::units::si::seconds;
 
 /// Named constructors for the common non-SI inputs; each states its factor once.
 template <class T = double>
@@ -108,6 +117,12 @@ template <class T = double>
 inline typename si<T>::surface_tension millinewtons_per_meter(T v) {
   return si<T>::surface_tension::from_value(v * T(1e-3));
 }
+/// A dynamic viscosity given in Pa s (water at 20 C: 1.0e-3).
+template <class T = double>
+inline typename si<T>::viscosity pascal_seconds(T v) { return si<T>::viscosity::from_value(v); }
+/// A dynamic viscosity given in mPa s (= cP; water at 20 C: about 1).
+template <class T = double>
+inline typename si<T>::viscosity millipascal_seconds(T v) { return si<T>::viscosity::from_value(v * T(1e-3)); }
 /// A plane angle given in degrees, stored in radians.
 template <class T = double>
 inline typename si<T>::angle degrees(T v) {
