@@ -18,13 +18,14 @@ void validate(const pair_geometry<U>& g) {
   check::finite("gap", double(si_value<U>(g.separation)), "m");
 }
 
-/// gamma >= 0 and 0 <= theta < 90 deg (pi/2 rad).
+/// gamma >= 0, 0 <= theta < 90 deg (pi/2 rad) and eta >= 0.
 template <class U>
 void validate(const fluid<U>& f) {
   check::non_negative("gamma", double(si_value<U>(f.surface_tension)), "N/m");
   const double theta = double(si_value<U>(f.contact_angle));
   if (!(std::isfinite(theta) && theta >= 0 && theta < constants<double>::pi / 2))
     throw invalid_argument("theta", theta / constants<double>::deg, "[0, 90)", "deg");
+  check::non_negative("viscosity", double(si_value<U>(f.viscosity)), "Pa s");
 }
 
 /// Bridge volume: finite and >= 0.
