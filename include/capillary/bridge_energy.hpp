@@ -58,7 +58,8 @@ pair_geometry<raw<double>> to_raw(const pair_geometry<U>& g) {
 }
 template <class U>
 fluid<raw<double>> to_raw(const fluid<U>& f) {
-  return {double(si_value<U>(f.surface_tension)), double(si_value<U>(f.contact_angle))};
+  return {double(si_value<U>(f.surface_tension)), double(si_value<U>(f.contact_angle)),
+          double(si_value<U>(f.viscosity)), double(si_value<U>(f.receding_contact_angle))};
 }
 
 /// Where the law's force has a kink: contact (every law) and the Eq. 4 clamp (laws with lambda;

@@ -8,6 +8,9 @@
 #include <capillary/fluid.hpp>
 #include <capillary/geometry.hpp>
 
+#include <cmath>
+#include <sstream>
+
 namespace capillary {
 
 /// Radii > 0 and a finite gap (negative = overlap, allowed).
@@ -18,7 +21,7 @@ void validate(const pair_geometry<U>& g) {
   check::finite("gap", double(si_value<U>(g.separation)), "m");
 }
 
-/// gamma >= 0, 0 <= theta < 90 deg (pi/2 rad) and eta >= 0.
+/// gamma >= 0, 0 <= theta < 90 deg (pi/2 rad), eta >= 0 and 0 <= theta_r <= theta.
 template <class U>
 void validate(const fluid<U>& f) {
   check::non_negative("gamma", double(si_value<U>(f.surface_tension)), "N/m");
@@ -26,6 +29,14 @@ void validate(const fluid<U>& f) {
   if (!(std::isfinite(theta) && theta >= 0 && theta < constants<double>::pi / 2))
     throw invalid_argument("theta", theta / constants<double>::deg, "[0, 90)", "deg");
   check::non_negative("viscosity", double(si_value<U>(f.viscosity)), "Pa s");
+  // 0 <= theta_r <= theta (hysteresis.hpp); theta_r = theta without hysteresis.
+  const double theta_r = double(si_value<U>(f.receding_contact_angle));
+  if (!(std::isfinite(theta_r) && theta_r >= 0 && theta_r <= theta)) {
+    std::ostringstream range;
+    range.precision(12);
+    range << "[0, " << theta / constants<double>::deg << "]";
+    throw invalid_argument("receding_contact_angle", theta_r / constants<double>::deg, range.str(), "deg");
+  }
 }
 
 /// Bridge volume: finite and >= 0.
