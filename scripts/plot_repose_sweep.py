@@ -8,7 +8,7 @@ alpha_std_deg, alpha_silhouette_deg, alpha_height_deg, ...). Plotted: metric A (
 error bar = its std over the 12 sectors) per seed (one marker per seed), metrics B (silhouette)
 and C (height/base) lighter, and the empirical Eq. 13 curve alpha(Bo(w)) in both Bo conventions
 of Eq. 12 ("printed", the paper's own, and "consistent"), each point from `capillary predict
---w W --convention C` (the CLI evaluates the formulas; nothing is re-implemented here). The
+--w W --bond-convention C` (the CLI evaluates the formulas; nothing is re-implemented here). The
 curves are solid where Eq. 11's bridge volume is inside the toroidal law's range (the CLI's
 `toroidal_range`) and dotted beyond. w = 0 is outside Eq. 13 (a fit to wet runs).
 The CLI binary: --capillary, else $CAPILLARY_BIN, else build/repose-sweep-cli/examples/cli/capillary,
@@ -36,7 +36,7 @@ def find_cli(explicit):
 
 
 def predict(cli, w_percent, convention):
-    out = subprocess.run([cli, "predict", "--w", f"{w_percent!r}%", "--convention", convention],
+    out = subprocess.run([cli, "predict", "--w", f"{w_percent!r}%", "--bond-convention", convention],
                          check=True, capture_output=True, text=True).stdout
     j = json.loads(out)
     return j["alpha_deg"], j["toroidal_range"]

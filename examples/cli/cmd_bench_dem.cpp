@@ -278,9 +278,14 @@ cli::run_callback setup(CLI::App& sub) {
   sub.add_option("--threads", o->threads, "OpenMP threads (0: the OpenMP default); a list (1,2) times each in turn")
       ->delimiter(',')
       ->capture_default_str();
-  sub.add_option("--w", o->w, "water content m_w/m_s (0: dry; e.g. 0.01 for 1 %); a list (0,0.01) times each in turn")
-      ->delimiter(',')
-      ->capture_default_str();
+  // --w takes units like every water content of the CLI (1% or 0.01); a list times each in turn
+  const auto w_text = std::make_shared<std::vector<std::string>>();
+  CLI::Option* w_opt =
+      sub.add_option("--w", *w_text,
+                     "water content m_w/m_s, [0, 1] (0: dry; 1% or 0.01); a list (0,1%) times each in turn [" +
+                         cli::units_help(cli::quantity_kind::fraction) + "]")
+          ->delimiter(',')
+          ->default_str("0");
   sub.add_option("--segments", o->segments,
                  "timed blocks per configuration, run in turn (default: 1, or 10 with several configurations)");
   sub.add_option("--balance", o->balance,
@@ -291,7 +296,11 @@ cli::run_callback setup(CLI::App& sub) {
              "with several --w or --threads values {configs: [...]} with the per-segment rates and ratios.\n"
              "Make the bed with bench/lammps/make_bed.sh FILE (LAMMPS); workload and model mapping:\n"
              "bench/lammps/README.md, docs/dem.md.");
-  return [o]() -> int {
+  return [o, w_text, w_opt]() -> int {
+    if (w_opt->count()) {
+      o->w.clear();
+      for (const std::string& t : *w_text) o->w.push_back(cli::parse_quantity(t, cli::quantity_kind::fraction, "w"));
+    }
     capillary::check::in_range("steps", double(o->steps), 1, 1e12, true);
     capillary::check::in_range("warmup", double(o->warmup), 0, 1e12, true);
     capillary::check::in_range("segments", double(o->segments), 0, 1e6, true);

@@ -56,30 +56,47 @@ std::string number_text(const char* what, double v) {
   return fmt::format("{}", v);
 }
 
-int run_csv(const force_options& o, const cli::configured_law& law, const cli::rupture_entry& rupture) {
+int run_csv(const force_options& o, const cli::law_entry& entry, const cli::configured_law& law,
+            const cli::rupture_entry& rupture) {
   const std::vector<std::string> columns{"r1", "r2", "gap", "volume", "gamma", "theta_deg"};
-  return cli::run_csv_batch(o.csv, columns, {}, "force_N,rupture_distance_m", [&](const cli::csv_row& c) {
-    const double r1 = cli::parse_quantity(c[0], quantity_kind::length, "r1");
-    const std::string r2_text = trim(c[1]);
-    const bool wall = r2_text.empty() || r2_text == "inf" || r2_text == "+inf" || r2_text == "Inf";
-    const double r2 = wall ? r1 : cli::parse_quantity(r2_text, quantity_kind::length, "r2");
-    const double gap = cli::parse_quantity(c[2], quantity_kind::length, "gap");
-    const double V = cli::parse_quantity(c[3], quantity_kind::volume, "volume");
-    const double gamma = cli::parse_quantity(c[4], quantity_kind::surface_tension, "gamma");
-    // theta_deg: a plain number is in degrees here.
-    const double theta =
-        cli::parse_quantity(c[5], quantity_kind::angle, "theta_deg", capillary::constants<double>::deg);
-    const cli::geometry g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, r2, gap);
-    const cli::fluid f{gamma, theta};
-    validate_force_inputs(g, f, V);
-    const evaluation e = evaluate(law, rupture, g, f, V);
-    return number_text("force_N", e.force) + "," + number_text("rupture_distance_m", e.rupture_distance);
-  });
+  std::size_t row_no = 0, outside = 0;
+  std::string first_outside;
+  const int rc = cli::run_csv_batch(
+      o.csv, columns, {}, "force_N,rupture_distance_m,bridge,force_with_rupture_N,within_validity,law,rupture",
+      [&](const cli::csv_row& c) {
+        ++row_no;
+        const double r1 = cli::parse_quantity(c[0], quantity_kind::length, "r1");
+        const std::string r2_text = trim(c[1]);
+        const bool wall = r2_text.empty() || r2_text == "inf" || r2_text == "+inf" || r2_text == "Inf";
+        const double r2 = wall ? r1 : cli::parse_quantity(r2_text, quantity_kind::length, "r2");
+        const double gap = cli::parse_quantity(c[2], quantity_kind::length, "gap");
+        const double V = cli::parse_quantity(c[3], quantity_kind::volume, "volume");
+        const double gamma = cli::parse_quantity(c[4], quantity_kind::surface_tension, "gamma");
+        // theta_deg: the column name gives the unit, so a plain number is in degrees here.
+        const double theta =
+            cli::parse_quantity(c[5], quantity_kind::angle, "theta_deg", capillary::constants<double>::deg);
+        const cli::geometry g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, r2, gap);
+        const cli::fluid f{gamma, theta};
+        validate_force_inputs(g, f, V);
+        const evaluation e = evaluate(law, rupture, g, f, V);
+        const bool bridge = gap <= e.rupture_distance;
+        const std::string why = cli::outside_validity(entry.validity_numbers, g, f, V);
+        if (!why.empty() && outside++ == 0) first_outside = "data row " + std::to_string(row_no) + ": " + why;
+        return number_text("force_N", e.force) + "," + number_text("rupture_distance_m", e.rupture_distance) + "," +
+               (bridge ? "true" : "false") + "," + number_text("force_with_rupture_N", bridge ? e.force : 0.0) + "," +
+               (why.empty() ? "true" : "false") + "," + law.name + "," + rupture.name;
+      });
+  if (outside > 0)
+    cli::warn(fmt::format("{} of {} rows outside the stated validity of law '{}' ({}), first {}: the force is "
+                          "extrapolated there (column within_validity)",
+                          outside, row_no, law.name, entry.validity, first_outside));
+  return rc;
 }
 
 // ---- single evaluation -------------------------------------------------------------------
 
-int run_single(const force_options& o, const cli::configured_law& law, const cli::rupture_entry& rupture) {
+int run_single(const force_options& o, const cli::law_entry& entry, const cli::configured_law& law,
+               const cli::rupture_entry& rupture) {
   const std::pair<const char*, CLI::Option*> required[] = {
       {"--r1", o.r1_opt}, {"--gap", o.gap_opt}, {"--volume", o.volume_opt}, {"--gamma", o.gamma_opt},
       {"--theta", o.theta_opt}};
@@ -93,23 +110,28 @@ int run_single(const force_options& o, const cli::configured_law& law, const cli
   validate_force_inputs(g, f, o.volume);
   const evaluation e = evaluate(law, rupture, g, f, o.volume);
   const bool bridge = o.gap <= e.rupture_distance;
+  const std::string why = cli::outside_validity(entry.validity_numbers, g, f, o.volume);
+  if (!why.empty())
+    cli::warn(fmt::format("{} is outside the stated validity of law '{}' ({}): the force is extrapolated", why,
+                          law.name, entry.validity));
 
-  cli::json inputs = {{"r1_m", o.r1}};
-  if (!wall) inputs["r2_m"] = o.r2;
-  inputs.update(cli::json{{"wall", wall},
-                           {"gap_m", o.gap},
-                           {"volume_m3", o.volume},
-                           {"gamma_N_per_m", o.gamma},
-                           {"theta_rad", o.theta},
-                           {"theta_deg", o.theta / capillary::constants<double>::deg}});
+  cli::json inputs = {{"r1_m", o.r1},
+                      {"r2_m", wall ? cli::json(nullptr) : cli::json(o.r2)},  // null for a wall: same keys
+                      {"wall", wall},
+                      {"gap_m", o.gap},
+                      {"volume_m3", o.volume},
+                      {"gamma_N_per_m", o.gamma},
+                      {"theta_rad", o.theta},
+                      {"theta_deg", o.theta / capillary::constants<double>::deg}};
   const cli::json j = {{"law", law.name},
-                            {"force_N", e.force},
-                            {"rupture_distance_m", e.rupture_distance},
-                            {"bridge", bridge},
-                            {"force_with_rupture_N", bridge ? e.force : 0.0},
-                            {"rupture", rupture.name},
-                            {"parameters", law.parameters},
-                            {"inputs", inputs}};
+                       {"force_N", e.force},
+                       {"rupture_distance_m", e.rupture_distance},
+                       {"bridge", bridge},
+                       {"force_with_rupture_N", bridge ? e.force : 0.0},
+                       {"within_validity", why.empty()},
+                       {"rupture", rupture.name},
+                       {"parameters", law.parameters},
+                       {"inputs", inputs}};
   cli::print_json(j);
   return 0;
 }
@@ -124,8 +146,10 @@ cli::run_callback setup(CLI::App& sub) {
   sub.footer(
       "force_N is the law's attractive force as if the bridge exists; bridge is true when\n"
       "gap <= rupture_distance_m, and force_with_rupture_N is then force_N, else 0.\n"
-      "CSV mode: header r1,r2,gap,volume,gamma,theta_deg (SI, theta in degrees; r2 empty or inf\n"
-      "for a wall); the same CSV is written to stdout with force_N,rupture_distance_m appended.\n"
+      "within_validity: the inputs are inside the law's stated validity (`capillary laws`); outside\n"
+      "it a warning is given on stderr. CSV mode: header r1,r2,gap,volume,gamma,theta_deg (SI,\n"
+      "theta_deg in degrees; r2 empty or inf for a wall); the same CSV is written to stdout with\n"
+      "force_N,rupture_distance_m,bridge,force_with_rupture_N,within_validity,law,rupture appended.\n"
       "Example: capillary force --law toroidal --r1 1mm --r2 1mm --gap 10um --volume 5nL \\\n"
       "         --gamma 72mN/m --theta 20deg");
   sub.add_option("--law", o->law, "Force law: " + law_names + " (see `capillary laws`)")->required();
@@ -156,7 +180,7 @@ cli::run_callback setup(CLI::App& sub) {
     if (o->wall_reading_opt->count()) lo.wall = cli::wall_reading_from(o->wall_reading);
     const cli::configured_law law = entry.configure(lo);
     const cli::rupture_entry& rupture = cli::find_rupture(o->rupture.empty() ? entry.default_rupture : o->rupture);
-    return o->csv_opt->count() == 0 ? run_single(*o, law, rupture) : run_csv(*o, law, rupture);
+    return o->csv_opt->count() == 0 ? run_single(*o, entry, law, rupture) : run_csv(*o, entry, law, rupture);
   };
 }
 

@@ -54,6 +54,17 @@ cli::json number_or_null(double v) { return std::isfinite(v) ? cli::json(v) : cl
 
 std::string cell(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
 
+/// Free text as one CSV cell of the unquoted format: commas become semicolons.
+std::string csv_text(std::string s) {
+  for (char& c : s)
+    if (c == ',' || c == '\n' || c == '\r') c = ';';
+  return s;
+}
+
+std::string rupture_status(const meniscus_options& o, const outcome& e) {
+  return o.no_rupture ? "not computed" : m::to_string(e.rupture_state);
+}
+
 void write_profile(const std::string& file, const m::bridge& b) {
   std::ofstream os(file);
   if (!os) cli::fail("invalid profile = '" + file + "': cannot open the file for writing");
@@ -62,14 +73,22 @@ void write_profile(const std::string& file, const m::bridge& b) {
     os << fmt::format("{},{},{},{}\n", q.s, q.r, q.z, q.alpha);
 }
 
+/// Solver options of both modes: the volume also by quadrature (volume_quadrature_m3).
+m::options cross_checked() {
+  m::options opt;
+  opt.cross_check = true;
+  return opt;
+}
+
 int run_csv(const meniscus_options& o) {
   const std::vector<std::string> columns{"r1", "r2", "gap", "volume", "gamma", "theta_deg"};
-  m::young_laplace_solver solver;
+  m::young_laplace_solver solver(cross_checked());  // as single mode: volume_quadrature_m3 too
   const double deg = capillary::constants<double>::deg;
   return cli::run_csv_batch(
       o.csv, columns, {"theta2_deg"},
       "force_N,force_contact_line_N,pressure_Pa,rupture_distance_m,half_filling_angle_1_rad,neck_radius_m,"
-      "volume_m3,status",
+      "volume_m3,status,rupture_status,half_filling_angle_2_rad,contact_radius_1_m,contact_radius_2_m,"
+      "volume_quadrature_m3,profile_integrations,message",
       [&](const cli::csv_row& c) {
         m::bridge_input b;
         b.r1 = cli::parse_quantity(c[0], quantity_kind::length, "r1");
@@ -85,7 +104,10 @@ int run_csv(const meniscus_options& o) {
         const outcome e = evaluate(solver, b, !o.no_rupture);
         return cell(e.b.force) + "," + cell(e.b.force_contact_line) + "," + cell(e.b.pressure) + "," +
                cell(e.rupture) + "," + cell(e.b.half_filling_angle1) + "," + cell(e.b.neck_radius) + "," +
-               cell(e.b.volume) + "," + m::to_string(e.b.state);
+               cell(e.b.volume) + "," + m::to_string(e.b.state) + "," + rupture_status(o, e) + "," +
+               cell(e.b.half_filling_angle2) + "," + cell(e.b.contact_radius1) + "," + cell(e.b.contact_radius2) +
+               "," + cell(e.b.volume_quadrature) + "," + std::to_string(e.b.integrations) + "," +
+               csv_text(e.b.message);
       });
 }
 
@@ -107,30 +129,27 @@ int run_single(const meniscus_options& o) {
   in.theta1 = o.theta;
   in.theta2 = o.theta2_opt->count() ? o.theta2 : o.theta;
   check_input(in);
-  m::young_laplace_solver solver(
-      [&] {
-        m::options opt;
-        opt.cross_check = true;
-        return opt;
-      }());
+  m::young_laplace_solver solver(cross_checked());
   const outcome e = evaluate(solver, in, !o.no_rupture);
   if (!o.profile.empty() && e.b.state == m::status::success) write_profile(o.profile, e.b);
   const double deg = capillary::constants<double>::deg;
-  cli::json inputs = {{"r1_m", in.r1}};
-  if (!in.wall) inputs["r2_m"] = in.r2;
-  inputs.update(cli::json{{"wall", in.wall},
-                          {"gap_m", in.gap},
-                          {"volume_m3", in.volume},
-                          {"gamma_N_per_m", in.surface_tension},
-                          {"theta_deg", in.theta1 / deg},
-                          {"theta2_deg", in.theta2 / deg}});
-  cli::json j = {{"status", m::to_string(e.b.state)}};
-  if (!e.b.message.empty()) j["message"] = e.b.message;
+  const cli::json inputs = {{"r1_m", in.r1},
+                            {"r2_m", in.wall ? cli::json(nullptr) : cli::json(in.r2)},  // null for a plate: same keys
+                            {"wall", in.wall},
+                            {"gap_m", in.gap},
+                            {"volume_m3", in.volume},
+                            {"gamma_N_per_m", in.surface_tension},
+                            {"theta_rad", in.theta1},
+                            {"theta_deg", in.theta1 / deg},
+                            {"theta2_rad", in.theta2},
+                            {"theta2_deg", in.theta2 / deg}};
+  cli::json j = {{"status", m::to_string(e.b.state)},
+                 {"message", e.b.message.empty() ? cli::json(nullptr) : cli::json(e.b.message)}};
   j.update(cli::json{{"force_N", number_or_null(e.b.force)},
                      {"force_contact_line_N", number_or_null(e.b.force_contact_line)},
                      {"pressure_Pa", number_or_null(e.b.pressure)},
                      {"rupture_distance_m", number_or_null(e.rupture)},
-                     {"rupture_status", o.no_rupture ? "not computed" : m::to_string(e.rupture_state)},
+                     {"rupture_status", rupture_status(o, e)},
                      {"half_filling_angle_1_rad", number_or_null(e.b.half_filling_angle1)},
                      {"half_filling_angle_2_rad", number_or_null(e.b.half_filling_angle2)},
                      {"neck_radius_m", number_or_null(e.b.neck_radius)},
@@ -140,7 +159,8 @@ int run_single(const meniscus_options& o) {
                      {"volume_quadrature_m3", number_or_null(e.b.volume_quadrature)},
                      {"profile_integrations", e.b.integrations},
                      {"inputs", inputs}});
-  if (!o.profile.empty()) j["profile_csv"] = e.b.state == m::status::success ? cli::json(o.profile) : cli::json(nullptr);
+  // null without --profile, or when there is no profile to write (no success)
+  j["profile_csv"] = !o.profile.empty() && e.b.state == m::status::success ? cli::json(o.profile) : cli::json(nullptr);
   cli::print_json(j);
   return 0;
 }
@@ -153,8 +173,10 @@ cli::run_callback setup(CLI::App& sub) {
       "for a pendular bridge), no_convergence, invalid_input; numbers are null unless success.\n"
       "force_N is evaluated at the neck, force_contact_line_N at the contact line on sphere 1.\n"
       "CSV mode: header r1,r2,gap,volume,gamma,theta_deg[,theta2_deg] (SI, angles in degrees; r2\n"
-      "empty or inf for a plate); the CSV is echoed with force_N,force_contact_line_N,pressure_Pa,\n"
-      "rupture_distance_m,half_filling_angle_1_rad,neck_radius_m,volume_m3,status appended.\n"
+      "empty or inf for a plate); the CSV is echoed with the JSON's result fields appended:\n"
+      "force_N,force_contact_line_N,pressure_Pa,rupture_distance_m,half_filling_angle_1_rad,\n"
+      "neck_radius_m,volume_m3,status,rupture_status,half_filling_angle_2_rad,contact_radius_1_m,\n"
+      "contact_radius_2_m,volume_quadrature_m3,profile_integrations,message (empty cell: null).\n"
       "Example: capillary meniscus --r1 1mm --r2 1mm --gap 10um --volume 5nL --theta 20deg --gamma 72mN/m");
   o->r1_opt = cli::add_quantity(sub, "--r1", o->r1, quantity_kind::length, "Radius of sphere 1");
   o->r2_opt = cli::add_quantity(sub, "--r2", o->r2, quantity_kind::length, "Radius of sphere 2 (inf: a plate)");

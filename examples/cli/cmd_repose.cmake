@@ -1,5 +1,6 @@
-# `capillary repose` needs the DEM component (Eigen, OpenMP when found). The PNG renderer is
-# scripts/render_deposit.py, found through this path (or $CAPILLARY_RENDER_SCRIPT at run time).
+# `capillary repose` needs the DEM component (Eigen, OpenMP when found). Its PNG renderer,
+# scripts/render_deposit.py, is found relative to the executable (deposit_renderer.hpp): copied
+# next to it in the build tree, installed to <datadir>/capillary beside <bindir>.
 # The scenario for every law is compiled once, into capillary_repose_run (repose_run.hpp), which
 # the Python module links too; position-independent so that the module can.
 if(TARGET capillary::dem)
@@ -12,8 +13,12 @@ if(TARGET capillary::dem)
   target_link_libraries(capillary_repose_run PUBLIC capillary::dem nlohmann_json::nlohmann_json fmt::fmt
                                              PRIVATE capillary_project_flags)
   target_link_libraries(capillary_cli PRIVATE capillary::dem capillary_repose_run)
-  target_compile_definitions(capillary_cli PRIVATE
-    CAPILLARY_RENDER_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/render_deposit.py")
+  configure_file(${PROJECT_SOURCE_DIR}/scripts/render_deposit.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/render_deposit.py COPYONLY)  # re-copied when it changes
+  if(CAPILLARY_INSTALL)
+    install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/render_deposit.py
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/capillary)
+  endif()
 else()
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cmd_repose.cpp PROPERTIES HEADER_FILE_ONLY ON)
 endif()

@@ -10,13 +10,15 @@
 ///                                  removed), final, and t<time> every --frame-every seconds
 ///   profile.csv, fits.csv          mean profile z(rho) and every fitted line (metrics A, B)
 ///   result.json                    the JSON object printed on stdout
-///   deposit.png                    side view + profile (scripts/render_deposit.py, matplotlib)
+///   deposit.png                    side view + profile (render_deposit.py, matplotlib; found as
+///                                  deposit_renderer.hpp says)
 /// SIGINT/SIGTERM: the flag is checked between steps; the checkpoint is written, a JSON object
 /// with "status": "interrupted" is printed and the exit code is 128 + the signal number (130 for
 /// SIGINT, 143 for SIGTERM). `--resume DIR` continues from DIR/checkpoint.bin (card, law and
 /// state from the file) and ends bitwise identical to the uninterrupted run.
 #include "command.hpp"
 #include "capillary_commit.hpp"
+#include "deposit_renderer.hpp"
 #include "law_table.hpp"
 #include "quantity_parse.hpp"
 #include "repose_card.hpp"
@@ -84,15 +86,6 @@ struct options {
   std::uint64_t stop_at_step = 0;  ///< testing: behave as if SIGINT arrived before this step
   std::deque<override_slot> overrides;
 };
-
-std::string render_script() {
-  if (const char* e = std::getenv("CAPILLARY_RENDER_SCRIPT")) return e;
-#if defined(CAPILLARY_RENDER_SCRIPT)
-  return CAPILLARY_RENDER_SCRIPT;
-#else
-  return {};
-#endif
-}
 
 int run_test(const options& o, cli::repose_run& h, bool resumed, const std::string& preset,
              bool from_packing = false) {
@@ -188,7 +181,7 @@ int run_test(const options& o, cli::repose_run& h, bool resumed, const std::stri
                    {"steps", h.steps()}, {"wall_s", wall_before + elapsed()}, {"card", card}};
     if (have_dir) {
       d.write_frame(h, "packed");
-      dio::write_file_atomically(d.file("packing.json"), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+      dio::write_file_atomically(d.file("packing.json"), [&](std::ostream& os) { os << cli::with_version(j).dump(2) << '\n'; });
     }
     cli::print_json(j);
     return 0;
@@ -200,11 +193,13 @@ int run_test(const options& o, cli::repose_run& h, bool resumed, const std::stri
                    {"phase", sc::to_string(h.current_phase())},
                    {"steps", h.steps()},
                    {"simulated_s", h.time()},
-                   {"wall_s", wall_before + elapsed()}};
+                   {"wall_s", wall_before + elapsed()},
+                   {"checkpoint", nullptr},
+                   {"resume", nullptr}};
     if (have_dir) {
       save_checkpoint();
       j["checkpoint"] = d.file("checkpoint.bin");
-      j["resume"] = "capillary repose --resume " + d.path();
+      j["resume"] = "capillary repose --resume " + d.path();  // for a person to read, not a shell
       std::cerr << "capillary repose: interrupted; checkpoint written to " << d.file("checkpoint.bin") << '\n';
     } else {
       cli::warn("interrupted without --out: no checkpoint written");
@@ -224,20 +219,14 @@ int run_test(const options& o, cli::repose_run& h, bool resumed, const std::stri
     j["out"] = d.path();
     h.set_wall_seconds(wall_s);
     d.write_results(h, r, j);
-    const std::string script = render_script();
     if (!o.no_render) {
-      if (script.empty() || !fs::exists(script) || !fs::exists("/usr/bin/python3")) {
-        cli::warn("no PNG: /usr/bin/python3 or scripts/render_deposit.py not found (set CAPILLARY_RENDER_SCRIPT)");
-      } else {
-        const std::string title = fmt::format(
-            "w = {:g} %: alpha A = {:.1f} +- {:.1f} deg, B = {:.1f} deg, C = {:.1f} deg; {} beads, {} stuck",
-            h.card().liquid.w * 100, a.alpha_deg, a.alpha_std_deg, a.alpha_silhouette_deg, a.alpha_height_deg,
-            r.deposit, r.stuck_to_wall);
-        const std::string cmd =
-            "/usr/bin/python3 '" + script + "' '" + d.path() + "' --title '" + title + "' >/dev/null";
-        if (std::system(cmd.c_str()) == 0) j["png"] = d.file("deposit.png");
-        else cli::warn("the renderer failed: " + cmd);
-      }
+      const std::string title = fmt::format(
+          "w = {:g} %: alpha A = {:.1f} +- {:.1f} deg, B = {:.1f} deg, C = {:.1f} deg; {} beads, {} stuck",
+          h.card().liquid.w * 100, a.alpha_deg, a.alpha_std_deg, a.alpha_silhouette_deg, a.alpha_height_deg,
+          r.deposit, r.stuck_to_wall);
+      const auto [drawn, why] = cli::render_deposit(d.path(), title);
+      if (drawn) j["png"] = d.file("deposit.png");
+      else cli::warn(why);
     }
   }
   cli::print_json(j);
@@ -252,7 +241,8 @@ cli::run_callback setup(CLI::App& sub) {
       "lifted at 2 cm/s and removed once clear; the deposit runs to rest and its angle is measured\n"
       "(metric A sector fit = alpha_deg, B silhouette, C height/base; 15-85 % height window).\n"
       "Presets: small (D = 30 mm, H = 45 mm, ~3,200 beads, minutes), paper (D = 62 mm, 400 g,\n"
-      "~26,500 beads, hours). Example: capillary repose --w 1% --out run_w1");
+      "~26,500 beads, hours). Example: capillary repose --w 1% --out run_w1\n"
+      "Deprecated spelling (still accepted, with a warning): --convention (--liquid-convention).");
   o->w_opt = cli::add_quantity(sub, "--w", o->w, quantity_kind::fraction, "Water content m_w/m_s, [0, 1]");
   sub.add_option("--preset", o->preset, "Geometry preset")->check(CLI::IsMember({"small", "paper"}))->default_str("small");
   o->seed_opt = sub.add_option("--seed", o->seed, "Seed of the packing (radii and positions)")->default_str("1");
@@ -264,20 +254,21 @@ cli::run_callback setup(CLI::App& sub) {
   o->lambda_opt =
       cli::add_quantity(sub, "--lambda", o->lambda, quantity_kind::number, "Law parameter lambda (Eq. 4)", "0.1");
   sub.add_option("--wall-reading", o->wall_reading, "Particle-wall reading of Eq. 3: harmonic or printed");
-  sub.add_option("--convention", o->convention, "Eq. 6 liquid convention (docs/theory.md E2)")
+  sub.add_option(cli::with_deprecated(sub, "--liquid-convention", "--convention"), o->convention,
+                 "Eq. 6 convention of the liquid per bridge (docs/theory.md E2)")
       ->check(CLI::IsMember({"corrected", "printed"}))
       ->default_str("corrected");
   sub.add_flag("--no-wall-bridges", o->no_wall_bridges, "No particle-wall bridges");
   sub.add_flag("--lift-to-fill-top", o->lift_to_fill_top,
                "Remove the cylinder only when its bottom is clearance above the settled fill's top "
                "(default: as soon as it is clear of the deposit)");
-  cli::add_quantity(sub, "--frame-every", o->frame_every, quantity_kind::number,
-                    "Also write a frame every this many simulated seconds (0: phase frames only)", "0");
-  cli::add_quantity(sub, "--checkpoint-every", o->checkpoint_every, quantity_kind::number,
-                    "Write checkpoint.bin every this many wall-clock seconds (0: only on a signal)", "300");
-  cli::add_quantity(sub, "--progress", o->progress_every, quantity_kind::number,
-                    "Progress line on stderr every this many wall-clock seconds", "10");
-  sub.add_flag("--no-render", o->no_render, "Do not call scripts/render_deposit.py");
+  cli::add_quantity(sub, "--frame-every", o->frame_every, quantity_kind::time,
+                    "Also write a frame every this much simulated time (0: phase frames only)", "0");
+  cli::add_quantity(sub, "--checkpoint-every", o->checkpoint_every, quantity_kind::time,
+                    "Write checkpoint.bin every this much wall-clock time (0: only on a signal)", "300s");
+  cli::add_quantity(sub, "--progress", o->progress_every, quantity_kind::time,
+                    "Progress line on stderr every this much wall-clock time", "10s");
+  sub.add_flag("--no-render", o->no_render, "Do not draw deposit.png (render_deposit.py, python3 + matplotlib)");
   sub.add_option("--save-packing", o->save_packing,
                  "Also write the settled packing to FILE (a checkpoint that --from-packing continues)");
   sub.add_option("--from-packing", o->from_packing,

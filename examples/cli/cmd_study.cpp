@@ -437,8 +437,8 @@ cli::run_callback setup(CLI::App& sub) {
   sub.add_option("--jobs", o->jobs, "Runs at a time (each with the plan's --threads)")->default_str("1");
   sub.add_option("--csv", o->csv, "Also write the CSV to this file");
   sub.add_flag("--dry-run", o->dry_run, "Print the commands that would run, run nothing");
-  cli::add_quantity(sub, "--progress", o->progress, cli::quantity_kind::number,
-                    "Status of the running runs on stderr every this many seconds", "60");
+  cli::add_quantity(sub, "--progress", o->progress, cli::quantity_kind::time,
+                    "Status of the running runs on stderr every this much wall-clock time", "60s");
   return [o]() -> int { return run_study(*o); };
 }
 

@@ -54,6 +54,42 @@ inline std::vector<command>& commands() {
   return list;
 }
 
+/// An old spelling of an option that keeps working, with a warning naming the new one
+/// (examples/cli/README.md, "Deprecated spellings"): `predict --rmin` is `--r-min`.
+struct deprecated_spelling {
+  std::string command;   ///< "predict"
+  std::string old_flag;  ///< "--rmin"
+  std::string new_flag;  ///< "--r-min"
+};
+
+/// Every deprecated spelling (main.cpp warns when one is given).
+inline std::vector<deprecated_spelling>& deprecated_spellings() {
+  static std::vector<deprecated_spelling> list;
+  return list;
+}
+
+/// "--new,--old" for CLI11 (both names of one option), with `old` recorded as deprecated.
+inline std::string with_deprecated(const CLI::App& sub, const std::string& new_flag, const std::string& old_flag) {
+  deprecated_spellings().push_back({sub.get_name(), old_flag, new_flag});
+  return new_flag + "," + old_flag;
+}
+
+/// The warning for the deprecated spellings among `args` (the words after the subcommand;
+/// "--old=value" counts), one line each; empty when none is used.
+inline std::vector<std::string> deprecation_warnings(const std::string& command, const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const deprecated_spelling& d : deprecated_spellings()) {
+    if (d.command != command) continue;
+    for (const std::string& a : args)
+      if (a == d.old_flag || a.rfind(d.old_flag + "=", 0) == 0) {
+        out.push_back(d.old_flag + " is a deprecated spelling of " + d.new_flag + "; it still works, use " +
+                      d.new_flag);
+        break;
+      }
+  }
+  return out;
+}
+
 /// A static object of this type in a cmd_*.cpp registers the subcommand.
 struct register_command {
   register_command(std::string name, std::string description, std::function<run_callback(CLI::App&)> setup) {

@@ -11,6 +11,8 @@
 
 #include "bad_input.hpp"
 
+#include <capillary/version.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -84,12 +86,21 @@ inline void require_finite(const json& j, const std::string& path = "") {
     for (std::size_t i = 0; i < j.size(); ++i) require_finite(j[i], path + "[" + std::to_string(i) + "]");
 }
 
-/// Writes one JSON object on stdout. nlohmann::json prints a double in its shortest form
-/// that reads back as exactly the same double (up to 17 significant digits), so no
-/// precision is lost (tests/cli checks the round trip).
+/// The object `j` with "version" (the program's, e.g. "0.1.0") as its first key, as every
+/// JSON object the CLI prints or writes carries it; `j` itself if it has one or is no object.
+inline json with_version(const json& j) {
+  if (!j.is_object() || j.contains("version")) return j;
+  json v = {{"version", CAPILLARY_VERSION_STRING}};
+  v.update(j);
+  return v;
+}
+
+/// Writes one JSON object on stdout, with its "version" (with_version). nlohmann::json prints
+/// a double in its shortest form that reads back as exactly the same double (up to 17
+/// significant digits), so no precision is lost (tests/cli checks the round trip).
 inline void print_json(const json& j) {
   require_finite(j);
-  std::cout << j.dump(output().indent) << '\n';
+  std::cout << with_version(j).dump(output().indent) << '\n';
 }
 
 }  // namespace capillary_cli

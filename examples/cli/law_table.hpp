@@ -17,10 +17,16 @@
 #include <capillary/laws.hpp>
 #include <capillary/validate.hpp>
 
+#include <capillary/constants.hpp>
+
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
+#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,9 +50,59 @@ struct configured_law {
   std::function<double(const geometry&, const fluid&, double)> force;
 };
 
+/// The numbers of a law's stated validity (its `validity` text), for the CLI's warning when an
+/// input is far outside it. Read from the text: "V/R^3 <= 0.1", "V/R^3 in ~[1e-4, 0.1]",
+/// "V/R2^3 ..." (R2: the radius of sphere 2), "theta <= 50 deg"; what the text does not state
+/// in these forms is not checked (a law's own range checks still apply).
+struct law_validity {
+  double volume_ratio_min = 0;                                          ///< V/R^3 lower end
+  double volume_ratio_max = std::numeric_limits<double>::infinity();  ///< V/R^3 upper end
+  bool radius_is_r2 = false;  ///< V/R2^3 (sphere 2) instead of the paper's R (Eq. 3's harmonic mean)
+  double theta_max_deg = std::numeric_limits<double>::infinity();  ///< largest contact angle [deg]
+  bool stated() const noexcept {
+    return volume_ratio_min > 0 || std::isfinite(volume_ratio_max) || std::isfinite(theta_max_deg);
+  }
+};
+
+/// The validity numbers stated in `text` (see law_validity).
+inline law_validity parse_validity(const std::string& text) {
+  law_validity v;
+  const std::string number = "([0-9.]+(?:e[-+]?[0-9]+)?)";
+  std::smatch m;
+  if (std::regex_search(text, m, std::regex("V/R(2?)\\^3 <= ~?" + number))) {
+    v.radius_is_r2 = m[1] == "2";
+    v.volume_ratio_max = std::stod(m[2]);
+  } else if (std::regex_search(text, m, std::regex("V/R(2?)\\^3 in ~?\\[" + number + ", " + number + "\\]"))) {
+    v.radius_is_r2 = m[1] == "2";
+    v.volume_ratio_min = std::stod(m[2]);
+    v.volume_ratio_max = std::stod(m[3]);
+  }
+  if (std::regex_search(text, m, std::regex("theta <=? " + number + " deg"))) v.theta_max_deg = std::stod(m[1]);
+  return v;
+}
+
+/// "" inside the law's stated validity (or where it states none), else the reason, e.g.
+/// "V/R^3 = 0.5 > 0.1, theta = 70 deg > 50 deg". R is the paper's (Eq. 3: the harmonic mean
+/// of the radii, 2 r1 for a wall); a V/R2^3 rule is not checked against a wall.
+inline std::string outside_validity(const law_validity& v, const geometry& g, const fluid& f, double V) {
+  std::string why;
+  const auto add = [&why](const std::string& s) { why += (why.empty() ? "" : ", ") + s; };
+  if (!(v.radius_is_r2 && g.wall)) {
+    const double R = v.radius_is_r2 ? g.r2 : capillary::harmonic_mean_radius(g);
+    const double ratio = V / (R * R * R);
+    const std::string name = v.radius_is_r2 ? "V/R2^3" : "V/R^3";
+    if (ratio > v.volume_ratio_max) add(fmt::format("{} = {:.4g} > {:g}", name, ratio, v.volume_ratio_max));
+    if (ratio < v.volume_ratio_min) add(fmt::format("{} = {:.4g} < {:g}", name, ratio, v.volume_ratio_min));
+  }
+  const double theta_deg = f.contact_angle / capillary::constants<double>::deg;
+  if (theta_deg > v.theta_max_deg) add(fmt::format("theta = {:.4g} deg > {:g} deg", theta_deg, v.theta_max_deg));
+  return why;
+}
+
 /// One row of the law table.
 struct law_entry {
   std::string name, citation_key, citation, validity, default_rupture;
+  law_validity validity_numbers;  ///< parse_validity(validity)
   json default_parameters = json::object();
   /// Applies the options the law has (warns about those it has not) and validates them.
   std::function<configured_law(const law_options&)> configure;
@@ -132,6 +188,7 @@ inline const std::vector<law_entry>& law_table() {
       e.citation_key = L::citation_key;
       e.citation = L::citation;
       e.validity = L::validity;
+      e.validity_numbers = parse_validity(e.validity);
       e.default_rupture = L::default_rupture::name;
       e.default_parameters = detail::parameters_of(L{});
       e.configure = &detail::configure<L>;

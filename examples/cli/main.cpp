@@ -152,6 +152,8 @@ int main(int argc, char** argv) {
   for (auto& [sub, run] : runs) {
     if (!sub->parsed()) continue;
     cli::current_command() = sub->get_name();
+    for (const std::string& w : cli::deprecation_warnings(sub->get_name(), std::vector<std::string>(argv + 1, argv + argc)))
+      cli::warn(w);
     try {
       return run();
     } catch (const capillary::invalid_argument& e) {  // the library's validation

@@ -24,7 +24,7 @@ inline constexpr double toroidal_max_volume_ratio = 0.1;
 struct predict_inputs {
   double w = 0;
   double gamma = 0.072, theta = 0, r_min = 1e-3, rho_s = 2500, rho_w = 1000, g = 9.81, lambda = 0.1, n_avg = 6;
-  std::string convention = "printed";  ///< Eq. 12 convention: "printed" or "consistent"
+  std::string bond_convention = "printed";  ///< Eq. 12 convention of X: "printed" or "consistent"
 };
 
 struct prediction {
@@ -38,14 +38,14 @@ struct prediction {
 /// Validates (throws capillary::invalid_argument or bad_input) and predicts.
 inline prediction predict(const predict_inputs& o) {
   using policy = capillary::raw<double>;
-  if (o.convention != "printed" && o.convention != "consistent")
-    fail("invalid convention = '" + o.convention + "': valid values are printed, consistent");
+  if (o.bond_convention != "printed" && o.bond_convention != "consistent")
+    fail("invalid bond-convention = '" + o.bond_convention + "': valid values are printed, consistent");
   capillary::bond_inputs<policy> in{o.gamma, o.theta, o.r_min, o.rho_s, o.rho_w, o.g, o.w};
   in.lambda = o.lambda;
   in.n_avg = o.n_avg;
   capillary::validate(in);
   const capillary::bond_convention c =
-      o.convention == "consistent" ? capillary::bond_convention::consistent : capillary::bond_convention::printed;
+      o.bond_convention == "consistent" ? capillary::bond_convention::consistent : capillary::bond_convention::printed;
   prediction p;
   p.bond = capillary::bond_number<policy>(in, c);
   p.alpha_deg = capillary::repose_angle_deg(p.bond.bond);
@@ -71,7 +71,7 @@ inline std::string range_warning(const predict_inputs& o, const prediction& p) {
 inline json to_json(const predict_inputs& o, const prediction& p) {
   return json{{"Bo", p.bond.bond},
               {"alpha_deg", p.alpha_deg},
-              {"convention", o.convention},
+              {"bond_convention", o.bond_convention},
               {"bridge_volume_m3", p.bond.bridge_volume},
               {"f_max_N", p.bond.f_max},
               {"weight_N", p.bond.weight},

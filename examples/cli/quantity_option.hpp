@@ -22,7 +22,9 @@ namespace capillary_cli {
 /// `target` keeps its initial value when the option is absent.
 inline CLI::Option* add_quantity(CLI::App& app, const std::string& flag, double& target, quantity_kind kind,
                                  const std::string& help, const std::string& default_text = {}) {
-  const std::string name = flag.substr(flag.find_first_not_of('-'));
+  // the parameter as error messages name it: the first spelling without "--" ("--r-min,--rmin": r-min)
+  const std::string first = flag.substr(0, flag.find(','));
+  const std::string name = first.substr(first.find_first_not_of('-'));
   CLI::Validator to_si(
       [kind, name](std::string& s) -> std::string {
         double v = 0;

@@ -3,9 +3,11 @@
 /// \brief Unit-aware parsing of command-line values into SI doubles (shared by every subcommand).
 ///
 /// A value is a number with an optional unit, with or without a space: "1e-3", "1mm",
-/// "1 mm", "20deg", "1%", "5nL", "72mN/m". A plain number is in SI (m, m^3, N/m, rad, a
-/// fraction, kg/m^3, m/s^2) unless the caller states another plain unit (the CSV column
-/// theta_deg is in degrees). "nan" and "inf" parse as numbers, so that the library's range
+/// "1 mm", "20deg", "1%", "5nL", "72mN/m", "10us". A plain number is in SI (m, m^3, N/m, a
+/// fraction, kg/m^3, m/s^2, s, m/s, kg, Pa) unless the caller states another plain unit (a
+/// CSV column whose name carries the unit, theta_deg: degrees). An angle is the exception:
+/// its plain number is refused (a bare 0 excepted), since "20" could mean degrees or
+/// radians; the user writes 20deg or 0.35rad. "nan" and "inf" parse as numbers, so that the library's range
 /// checks (validate.hpp) reject them with the range in the message: a parse error here is
 /// about the spelling only, the range is the library's business.
 ///
@@ -22,6 +24,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -29,7 +32,9 @@
 namespace capillary_cli {
 
 /// What a value measures; decides the accepted units.
-enum class quantity_kind { length, volume, surface_tension, angle, fraction, mass_density, acceleration, number };
+enum class quantity_kind {
+  length, volume, surface_tension, angle, fraction, mass_density, acceleration, time, speed, mass, pressure, number
+};
 
 struct unit_factor {
   const char* unit;  ///< spelling after the number
@@ -41,7 +46,7 @@ struct unit_factor {
 /// the rest are accepted spellings (synonyms and a few extra prefixes).
 struct unit_table {
   const char* kind_name;  ///< "a length"
-  const char* si_unit;    ///< "m": what a plain number means
+  const char* si_unit;    ///< "m": what a plain number means (an angle: the SI unit, though a plain number is refused)
   std::size_t primary;    ///< number of entries listed in help
   std::vector<unit_factor> units;
 };
@@ -62,6 +67,12 @@ inline const unit_table& units_of(quantity_kind k) {
   static const unit_table density{"a mass density", "kg/m^3", 2,
       {{"kg/m3", 1, 1}, {"g/cm3", 1e3, 1}, {"kg/m^3", 1, 1}, {"g/cm^3", 1e3, 1}}};
   static const unit_table accel{"an acceleration", "m/s^2", 1, {{"m/s2", 1, 1}, {"m/s^2", 1, 1}}};
+  static const unit_table time{"a time", "s", 4, {{"s", 1, 1}, {"ms", 1, 1e3}, {"us", 1, 1e6}, {"min", 60, 1},
+                                                  {"\xC2\xB5s", 1, 1e6}, {"\xCE\xBCs", 1, 1e6}, {"h", 3600, 1}}};
+  static const unit_table speed{"a speed", "m/s", 3, {{"m/s", 1, 1}, {"mm/s", 1, 1e3}, {"cm/s", 1, 1e2}}};
+  static const unit_table mass{"a mass", "kg", 2, {{"kg", 1, 1}, {"g", 1, 1e3}, {"mg", 1, 1e6}}};
+  static const unit_table pressure{"a pressure", "Pa", 4,
+      {{"Pa", 1, 1}, {"kPa", 1e3, 1}, {"MPa", 1e6, 1}, {"GPa", 1e9, 1}}};
   static const unit_table number{"a number", "a plain number", 0, {}};
   switch (k) {
     case quantity_kind::length: return length;
@@ -71,10 +82,18 @@ inline const unit_table& units_of(quantity_kind k) {
     case quantity_kind::fraction: return fraction;
     case quantity_kind::mass_density: return density;
     case quantity_kind::acceleration: return accel;
+    case quantity_kind::time: return time;
+    case quantity_kind::speed: return speed;
+    case quantity_kind::mass: return mass;
+    case quantity_kind::pressure: return pressure;
     case quantity_kind::number: break;
   }
   return number;
 }
+
+/// Whether a number without unit is accepted for this kind (an angle: no, except 0 and the
+/// non-finite values, which mean the same in every unit).
+inline bool plain_number_allowed(quantity_kind k) noexcept { return k != quantity_kind::angle; }
 
 /// "m, mm, um, nm; a plain number is in m" (for help texts and error messages).
 inline std::string units_help(quantity_kind k) {
@@ -82,15 +101,18 @@ inline std::string units_help(quantity_kind k) {
   std::string s;
   for (std::size_t i = 0; i < t.primary && i < t.units.size(); ++i) s += (i ? ", " : "") + std::string(t.units[i].unit);
   if (t.units.empty()) return "a plain number";
+  if (!plain_number_allowed(k)) return s + "; the unit is required (a plain 0 excepted)";
   return s + "; a plain number is " + (k == quantity_kind::fraction ? "" : "in ") + t.si_unit;
 }
 
 /// Parses `text` as a number with an optional unit. Returns {true, SI value} or
 /// {false, error message naming `parameter`, the text and the accepted units}.
-/// `plain_scale` multiplies a number given without unit (1 = SI).
+/// `plain_scale`: absent, a number without unit follows the kind's rule (SI; refused for an
+/// angle unless it is 0); given, a number without unit is multiplied by it (a CSV column
+/// theta_deg passes the degree; 1 = SI).
 inline std::pair<bool, std::string> try_parse_quantity(std::string_view text, quantity_kind kind,
                                                        std::string_view parameter, double& out,
-                                                       double plain_scale = 1.0) {
+                                                       std::optional<double> plain_scale = std::nullopt) {
   const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
   std::size_t b = 0, e = text.size();
   while (b < e && is_space(text[b])) ++b;
@@ -110,7 +132,9 @@ inline std::pair<bool, std::string> try_parse_quantity(std::string_view text, qu
   while (u < t.size() && is_space(t[u])) ++u;
   const std::string unit = t.substr(u);
   if (unit.empty()) {
-    out = v * plain_scale;
+    if (!plain_scale && !plain_number_allowed(kind) && v != 0 && std::isfinite(v))  // nan, inf: the range check's
+      return error("a plain number is ambiguous for an angle, write " + t + "deg or " + t + "rad");
+    out = v * plain_scale.value_or(1.0);
     return {true, {}};
   }
   for (const unit_factor& f : table.units) {
@@ -130,7 +154,7 @@ class quantity_error : public std::runtime_error {
 
 /// Throwing form of try_parse_quantity (for CSV cells and other text).
 inline double parse_quantity(std::string_view text, quantity_kind kind, std::string_view parameter,
-                             double plain_scale = 1.0) {
+                             std::optional<double> plain_scale = std::nullopt) {
   double v = 0;
   auto [ok, msg] = try_parse_quantity(text, kind, parameter, v, plain_scale);
   if (!ok) throw quantity_error(msg);

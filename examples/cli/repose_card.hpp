@@ -17,6 +17,7 @@
 
 #include <capillary/dem/analysis/repose_angle.hpp>
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
+#include <capillary/constants.hpp>
 #include <capillary/errors.hpp>
 #include <capillary/laws.hpp>
 #include <capillary/liquid.hpp>
@@ -49,22 +50,22 @@ inline const std::vector<repose_card_option>& repose_card_options() {
        [](T& c, double v) { c.diameter = v; }},
       {"fill-height", k::length, "Fill height H that sets the target mass", "45mm",
        [](T& c, double v) { c.fill_height = v; }},
-      {"mass", k::number, "Target mass of beads [kg] (overrides --fill-height)", "from D, H, porosity",
+      {"mass", k::mass, "Target mass of beads (overrides --fill-height)", "from D, H, porosity",
        [](T& c, double v) { c.target_mass = v; }},
       {"porosity", k::number, "Porosity of the fill (bulk density (1 - n) rho_s)", "0.40",
        [](T& c, double v) { c.porosity = v; }},
       {"r-min", k::length, "Smallest bead radius", "1mm", [](T& c, double v) { c.r_min = v; }},
       {"r-max", k::length, "Largest bead radius", "1.25mm", [](T& c, double v) { c.r_max = v; }},
       {"rho-s", k::mass_density, "Bead density", "2500kg/m3", [](T& c, double v) { c.rho_s = v; }},
-      {"lift-speed", k::number, "Lift speed [m/s]", "0.02", [](T& c, double v) { c.lift_speed = v; }},
-      {"dt", k::number, "Time step [s]", "1e-5", [](T& c, double v) { c.run.dt = v; }},
+      {"lift-speed", k::speed, "Lift speed", "0.02m/s", [](T& c, double v) { c.lift_speed = v; }},
+      {"dt", k::time, "Time step", "1e-5s", [](T& c, double v) { c.run.dt = v; }},
       {"g", k::acceleration, "Gravitational acceleration (downwards)", "9.81m/s2",
        [](T& c, double v) { c.run.gz = -v; }},
       {"skin", k::length, "Verlet skin", "0.45mm", [](T& c, double v) { c.run.skin = v; }},
       {"mu", k::number, "Sliding friction (Table 2)", "0.25", [](T& c, double v) { c.contact.fric = v; }},
       {"mu-r", k::number, "Rolling-resistance coefficient (Table 2)", "0.24",
        [](T& c, double v) { c.contact.rr_fric = v; }},
-      {"emod", k::number, "Effective modulus E* [Pa] (Table 2)", "1e6", [](T& c, double v) { c.contact.emod = v; }},
+      {"emod", k::pressure, "Effective modulus E* (Table 2)", "1e6Pa", [](T& c, double v) { c.contact.emod = v; }},
       {"kratio", k::number, "Normal-to-shear stiffness ratio (Table 2)", "2",
        [](T& c, double v) { c.contact.kratio = v; }},
       {"beta-n", k::number, "Normal critical-damping ratio", "0.2", [](T& c, double v) { c.contact.dp_nratio = v; }},
@@ -87,10 +88,10 @@ inline const std::vector<repose_card_option>& repose_card_options() {
        [](T& c, double v) { c.liquid.surface_tension = v; }},
       {"theta", k::angle, "Contact angle", "0deg", [](T& c, double v) { c.liquid.contact_angle = v; }},
       {"rho-w", k::mass_density, "Liquid density", "1000kg/m3", [](T& c, double v) { c.liquid.rho_w = v; }},
-      {"settle-max", k::number, "Cap on the dry settle [s]", "2.5", [](T& c, double v) { c.settle_max_time = v; }},
-      {"wet-settle", k::number, "Wet settle before the lift [s]", "0.1",
+      {"settle-max", k::time, "Cap on the dry settle", "2.5s", [](T& c, double v) { c.settle_max_time = v; }},
+      {"wet-settle", k::time, "Wet settle before the lift", "0.1s",
        [](T& c, double v) { c.wet_settle_time = v; }},
-      {"rest-max", k::number, "Cap on the rest phase after removal [s]", "2",
+      {"rest-max", k::time, "Cap on the rest phase after removal", "2s",
        [](T& c, double v) { c.rest_max_time = v; }},
       {"base-radius", k::length, "Beads beyond this radius are runaway", "150mm",
        [](T& c, double v) { c.base_radius = v; }},
@@ -173,7 +174,8 @@ inline json repose_card_json(const capillary::dem::scenario::cylinder_test& c, c
         {"rho_w_kg_per_m3", l.rho_w},
         {"gamma_N_per_m", l.surface_tension},
         {"theta_rad", l.contact_angle},
-        {"convention", l.convention == capillary::liquid_convention::printed ? "printed" : "corrected"},
+        {"theta_deg", l.contact_angle / capillary::constants<double>::deg},
+        {"liquid_convention", l.convention == capillary::liquid_convention::printed ? "printed" : "corrected"},
         {"wall_bridges", l.wall_bridges},
         {"bridges_at_start", "touching pairs only (h <= 0)"}}},
       {"run", {{"dt_s", c.run.dt}, {"g_m_per_s2", {c.run.gx, c.run.gy, c.run.gz}}, {"skin_m", c.run.skin}}},
@@ -201,12 +203,14 @@ struct repose_run_info {
   const char* commit = "";
 };
 
-/// The result of a finished run (without "resumed", "out", "png": the callers add them).
-/// The analysis' warnings are in "warnings"; the caller gives them to the user as well.
+/// The result of a finished run. Its keys are the same for every run: "resumed" (false),
+/// "out" and "png" (null) are set by the callers when they apply; the analysis' warnings are
+/// in "warnings" (an empty list when none), and the caller gives them to the user as well.
 inline json repose_result_json(const capillary::dem::scenario::cylinder_result& r, const repose_run_info& info,
                                const json& card) {
   const capillary::dem::analysis::repose_result& a = r.angle;
   json j = {
+      {"status", "finished"},
       {"alpha_deg", a.alpha_deg},
       {"alpha_std_deg", a.alpha_std_deg},
       {"alpha_silhouette_deg", a.silhouette_valid ? json(a.alpha_silhouette_deg) : json(nullptr)},
@@ -255,8 +259,11 @@ inline json repose_result_json(const capillary::dem::scenario::cylinder_result& 
         {"wall_bridges", r.wall_bridges},
         {"liquid_in_bridges_m3", r.liquid_in_bridges},
         {"total_liquid_m3", r.total_liquid}}},
+      {"warnings", a.warnings},
+      {"resumed", false},
+      {"out", nullptr},
+      {"png", nullptr},
       {"card", card}};
-  if (!a.warnings.empty()) j["warnings"] = a.warnings;
   return j;
 }
 

@@ -119,7 +119,7 @@ void run_directory::write_results(const repose_run& r, const scenario::cylinder_
                              [&](std::ostream& os) { dio::write_profile_csv(os, res.angle, res.angle_options); });
   dio::write_file_atomically(file("fits.csv"),
                              [&](std::ostream& os) { dio::write_fits_csv(os, res.angle, res.angle_options); });
-  dio::write_file_atomically(file("result.json"), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  dio::write_file_atomically(file("result.json"), [&](std::ostream& os) { os << with_version(j).dump(2) << '\n'; });
   write_checkpoint(r);  // the finished state (resuming it only re-prints the result)
 }
 

@@ -41,7 +41,7 @@ inline const std::set<std::string>& result_neutral_options() {
 /// Options read only after the settle: runs differing only in these share a packing.
 inline const std::set<std::string>& post_settle_options() {
   static const std::set<std::string> s{"w",           "gamma",        "theta",         "rho-w",
-                                       "convention",  "no-wall-bridges", "wall-reading", "lambda",
+                                       "convention",  "liquid-convention", "no-wall-bridges", "wall-reading", "lambda",
                                        "mu",          "mu-r",         "local-damping", "lift-speed",
                                        "wet-settle",  "rest-max",     "base-radius",   "lift-to-fill-top"};
   return s;

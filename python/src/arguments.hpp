@@ -68,6 +68,8 @@ class arguments {
 
 /// A Python warning (UserWarning) with this text; raises if warnings are errors.
 void warn(const std::string& message);
+/// A DeprecationWarning with this text (an old keyword that still works).
+void warn_deprecated(const std::string& message);
 
 /// A JSON value as Python objects (dict, list, float, int, bool, str, None).
 py::object to_python(const nlohmann::ordered_json& j);

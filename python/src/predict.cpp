@@ -52,7 +52,11 @@ py::object rebuild(const cli::json& first, const std::vector<std::vector<double>
 
 py::object predict(const py::object& w, const py::object& gamma, const py::object& theta, const py::object& r_min,
                    const py::object& rho_s, const py::object& rho_w, const py::object& g, const py::object& lambda,
-                   const py::object& n_avg, const std::string& convention) {
+                   const py::object& n_avg, std::string bond_convention, const py::object& convention) {
+  if (!convention.is_none()) {  // the keyword's old name (the CLI's --convention), still accepted
+    warn_deprecated("predict(convention=...) is deprecated; use bond_convention=...");
+    bond_convention = py::cast<std::string>(convention);
+  }
   const arguments a({{"w", w}, {"gamma", gamma}, {"theta", theta}, {"r_min", r_min}, {"rho_s", rho_s},
                      {"rho_w", rho_w}, {"g", g}, {"lambda", lambda}, {"n_avg", n_avg}});
   const auto inputs = [&](std::size_t i) {
@@ -66,7 +70,7 @@ py::object predict(const py::object& w, const py::object& gamma, const py::objec
     in.g = a[c_g].at(i);
     in.lambda = a[c_lambda].at(i);
     in.n_avg = a[c_n_avg].at(i);
-    in.convention = convention;
+    in.bond_convention = bond_convention;
     return in;
   };
   std::string first_warning;
@@ -116,7 +120,7 @@ void bind_predict(py::module_& m) {
   using namespace pybind11::literals;
   m.def("predict", &predict,
         "predict(w, *, gamma=0.072, theta=0.0, r_min=1e-3, rho_s=2500, rho_w=1000, g=9.81,\n"
-        "        lambda_=0.1, n_avg=6, convention='printed') -> dict\n\n"
+        "        lambda_=0.1, n_avg=6, bond_convention='printed') -> dict\n\n"
         "Bond number (paper Eqs. 8-12) and repose angle (Eq. 13) from the water content, as\n"
         "`capillary predict`: Bo = F_max / W with F_max the toroidal force (Eq. 9) of a bridge of\n"
         "the Eq. 11 volume at h = lambda R_min and W the weight of the smallest particle.\n\n"
@@ -129,15 +133,17 @@ void bind_predict(py::module_& m) {
         "g           gravitational acceleration [m/s^2]\n"
         "lambda_     minimum-gap coefficient (Eqs. 4, 9)\n"
         "n_avg       average bridges per particle N_avg (Eq. 11)\n"
-        "convention  'printed' (Eq. 12 as printed, with an extra pi in X; the Eq. 13 fit used\n"
-        "            it) or 'consistent' (Eq. 11 substituted into Eq. 10)\n\n"
-        "Returns the keys of `capillary predict`'s JSON: Bo, alpha_deg [deg], convention,\n"
+        "bond_convention  'printed' (Eq. 12 as printed, with an extra pi in X; the Eq. 13 fit\n"
+        "            used it) or 'consistent' (Eq. 11 substituted into Eq. 10); `convention=`\n"
+        "            is its deprecated old name (DeprecationWarning)\n\n"
+        "Returns the keys of `capillary predict`'s JSON but version: Bo, alpha_deg [deg], bond_convention,\n"
         "bridge_volume_m3, f_max_N, weight_N, X, eq11_volume_m3, volume_ratio, toroidal_range,\n"
         "inputs. Numeric arguments broadcast like NumPy: every number of the result is then an\n"
         "array of the broadcast shape. A volume beyond the toroidal law's range warns\n"
         "(UserWarning), as the CLI does. Example: predict(0.01)['alpha_deg'] -> 28.25...",
         "w"_a, py::kw_only(), "gamma"_a = 0.072, "theta"_a = 0.0, "r_min"_a = 1e-3, "rho_s"_a = 2500.0,
-        "rho_w"_a = 1000.0, "g"_a = 9.81, "lambda_"_a = 0.1, "n_avg"_a = 6.0, "convention"_a = "printed");
+        "rho_w"_a = 1000.0, "g"_a = 9.81, "lambda_"_a = 0.1, "n_avg"_a = 6.0, "bond_convention"_a = "printed",
+        "convention"_a = py::none());
 }
 
 }  // namespace capillary_py

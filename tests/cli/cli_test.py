@@ -44,14 +44,35 @@ def _reject_constant(c):
     raise Failure(f"{c} in JSON output")
 
 
-def _walk_finite(v, where):
+# Keys whose value is null by design when they do not apply (the key sets of an output do not
+# change with the options: examples/cli/README.md, "Conventions"); anywhere else a null would
+# be a NaN or an infinity that nlohmann::json printed.
+NULL_ALLOWED = {"r2_m", "message", "profile_csv", "png", "out", "checkpoint", "resume"}
+
+
+def _nullable(j):
+    """The keys of `j` that may be null: NULL_ALLOWED, and what `capillary meniscus` leaves
+    null by design (every number unless status is success; the rupture distance unless its
+    rupture_status is)."""
+    keys = set(NULL_ALLOWED)
+    if isinstance(j, dict) and "rupture_status" in j:
+        if j.get("status") != "success":
+            keys |= set(j)
+        if j["rupture_status"] != "success":
+            keys.add("rupture_distance_m")
+    return keys
+
+
+def _walk_finite(v, where, nullable=frozenset(NULL_ALLOWED)):
     if v is None:
+        if where.rsplit(".", 1)[-1] in nullable:
+            return
         raise Failure(f"null (a NaN or infinity printed by nlohmann::json) at {where}")
     if isinstance(v, float):
         check(math.isfinite(v), f"non-finite {v} at {where}")
     if isinstance(v, dict):
-        for k, x in v.items():
-            _walk_finite(x, f"{where}.{k}")
+        for k, x in v.items():  # `nullable` names keys of the top level
+            _walk_finite(x, f"{where}.{k}", nullable if where == "$" else frozenset(NULL_ALLOWED))
     if isinstance(v, list):
         for i, x in enumerate(v):
             _walk_finite(x, f"{where}[{i}]")
@@ -62,11 +83,20 @@ def run(*args, stdin=None):
     no NaN/infinity/null anywhere in the results, and a failure is exactly one line on stderr."""
     p = subprocess.run([BIN, *args], input=stdin, capture_output=True, text=True, timeout=60)
     if p.returncode == 0 and p.stdout.startswith("{"):
-        _walk_finite(json.loads(p.stdout, parse_constant=_reject_constant), "$")
+        j = json.loads(p.stdout, parse_constant=_reject_constant)
+        _walk_finite(j, "$", _nullable(j))
     elif p.returncode == 0 and "--csv" in args:
-        for line in p.stdout.splitlines()[1:]:
-            for cell in line.split(",")[-2:]:
-                check(math.isfinite(float(cell)), f"non-finite CSV result in {line!r}")
+        lines = p.stdout.splitlines()
+        header = lines[0].split(",")
+        numeric = [header.index(c) for c in ("force_N", "rupture_distance_m", "force_with_rupture_N") if c in header]
+        status = header.index("status") if "status" in header else None  # meniscus: empty = null
+        for line in lines[1:]:
+            cells = line.split(",")
+            for k in numeric:
+                if cells[k] == "" and status is not None and (cells[status] != "success" or (
+                        header[k] == "rupture_distance_m" and cells[header.index("rupture_status")] != "success")):
+                    continue
+                check(math.isfinite(float(cells[k])), f"non-finite CSV result in {line!r}")
     else:
         check(not NAN_WORD.search(p.stdout), f"nan in stdout of {args}: {p.stdout!r}")
     # An input may be "nan" (and the message then shows it); otherwise no "nan" on stderr.
@@ -127,6 +157,8 @@ def bond(w, gamma=0.072, theta=0.0, R=1e-3, rho_s=2500.0, rho_w=1000.0, g=9.81, 
     return bo, 13.5 + 14.6 * bo ** 0.32, X
 
 
+FORCE_CSV_COLUMNS = "force_N,rupture_distance_m,bridge,force_with_rupture_N,within_validity,law,rupture"
+
 BASE = ["force", "--law", "toroidal", "--r1", "1mm", "--r2", "1mm", "--gap", "10um", "--volume", "5nL",
         "--gamma", "72mN/m", "--theta", "20deg"]
 
@@ -147,7 +179,7 @@ def with_opt(args, flag, value):
 def predict_done_when_printed():
     # theory.md worked numbers: Bo = 1.0335, alpha = 28.25 deg (as printed), printed to 5 and 4 digits.
     j = run_json("predict", "--w", "1%")
-    check(j["convention"] == "printed", j["convention"])
+    check(j["bond_convention"] == "printed", j["bond_convention"])
     check(round(j["Bo"], 4) == 1.0335, f"Bo = {j['Bo']}")
     check(round(j["alpha_deg"], 2) == 28.25, f"alpha = {j['alpha_deg']}")
     # Independent evaluation of Eqs. 10-13 (bond() above); 1e-13: a few ulp of double, which
@@ -168,8 +200,8 @@ def predict_done_when_printed():
 @case
 def predict_done_when_consistent():
     # theory.md worked numbers: Bo = 1.9504, alpha = 31.58 deg (consistent).
-    j = run_json("predict", "--w", "1%", "--convention", "consistent")
-    check(j["convention"] == "consistent", j["convention"])
+    j = run_json("predict", "--w", "1%", "--bond-convention", "consistent")
+    check(j["bond_convention"] == "consistent", j["bond_convention"])
     check(round(j["Bo"], 4) == 1.9504, f"Bo = {j['Bo']}")
     check(round(j["alpha_deg"], 2) == 31.58, f"alpha = {j['alpha_deg']}")
     bo, alpha, _ = bond(0.01, printed=False)
@@ -180,9 +212,9 @@ def predict_done_when_consistent():
 @case
 def predict_options_and_units():
     # Non-default inputs in units, against bond() (Eqs. 10-13) with the SI values.
-    j = run_json("predict", "--w", "0.01", "--gamma", "60mN/m", "--theta", "30deg", "--rmin", "1.2mm",
+    j = run_json("predict", "--w", "0.01", "--gamma", "60mN/m", "--theta", "30deg", "--r-min", "1.2mm",
                  "--rho-s", "2.6g/cm3", "--rho-w", "998kg/m3", "--g", "9.8m/s2", "--lambda", "0.05",
-                 "--n-avg", "4", "--convention", "consistent")
+                 "--n-avg", "4", "--bond-convention", "consistent")
     bo, alpha, _ = bond(0.01, 0.060, math.radians(30), 1.2e-3, 2600, 998, 9.8, 0.05, 4, printed=False)
     close(j["Bo"], bo, 1e-13, "Bo")
     close(j["alpha_deg"], alpha, 1e-13, "alpha_deg")
@@ -231,7 +263,7 @@ def units_other_kinds():
         ("--gamma", "72mN/m", "gamma_N_per_m", 0.072), ("--gamma", "0.072N/m", "gamma_N_per_m", 0.072),
         ("--gamma", "0.072", "gamma_N_per_m", 0.072),
         ("--theta", "20deg", "theta_rad", math.pi / 9), ("--theta", "20 deg", "theta_rad", math.pi / 9),
-        ("--theta", "0.5rad", "theta_rad", 0.5), ("--theta", "0.5", "theta_rad", 0.5),
+        ("--theta", "0.5rad", "theta_rad", 0.5), ("--theta", "0", "theta_rad", 0.0),
     ]
     for flag, text, key, si in cases:
         j = run_json(*with_opt(BASE, flag, text))
@@ -260,7 +292,7 @@ def force_toroidal_reference():
     for reading in ["harmonic", "printed"]:
         j = run_json(*wall_args, "--wall-reading", reading)
         close(j["force_N"], toroidal_force(1e-3, None, 1e-5, 5e-12, 0.072, th, wall=reading), 1e-13, reading)
-        check(j["parameters"]["wall"] == reading and j["inputs"]["wall"] is True and "r2_m" not in j["inputs"], j)
+        check(j["parameters"]["wall"] == reading and j["inputs"]["wall"] is True and j["inputs"]["r2_m"] is None, j)
     # Default reading is harmonic; --r2 inf is a wall too.
     check(run_json(*wall_args)["force_N"] == run_json(*wall_args, "--wall-reading", "harmonic")["force_N"], "default")
     check(run_json(*with_opt(BASE, "--r2", "inf"))["force_N"] == run_json(*wall_args)["force_N"], "--r2 inf")
@@ -379,7 +411,7 @@ def csv_round_trip():
             rc, out, err = run("force", "--law", "toroidal", "--csv", source, stdin=stdin)
             check(rc == 0 and err == "", f"rc {rc}, stderr {err!r}")
             lines = out.splitlines()
-            check(lines[0] == "r1,r2,gap,volume,gamma,theta_deg,force_N,rupture_distance_m", lines[0])
+            check(lines[0] == "r1,r2,gap,volume,gamma,theta_deg," + FORCE_CSV_COLUMNS, lines[0])
             check(len(lines) == len(rows) + 1, out)
             for row, line in zip(rows, lines[1:]):
                 cells = line.split(",")
@@ -396,6 +428,10 @@ def csv_round_trip():
                 j = run_json(*args)
                 check(float(cells[6]) == j["force_N"] and float(cells[7]) == j["rupture_distance_m"],
                       f"CSV {cells[6:]} vs JSON {j['force_N']!r} {j['rupture_distance_m']!r}")
+                # and every other field of the JSON that the CSV carries, the same
+                check(cells[8] == json.dumps(j["bridge"]) and float(cells[9]) == j["force_with_rupture_N"] and
+                      cells[10:] == [json.dumps(j["within_validity"]), j["law"], j["rupture"]],
+                      f"CSV {cells[8:]} vs JSON {j}")
         # Options apply to every row: --wall-reading printed changes the wall rows only.
         rc, out, _ = run("force", "--law", "toroidal", "--csv", path, "--wall-reading", "printed")
         a = [l.split(",")[6] for l in out.splitlines()[1:]]
@@ -477,14 +513,14 @@ def bad_input_predict():
     expect_bad_input(["predict"], "--w")
     expect_bad_input(["predict", "--w", "1%", "--theta", "90deg"], "theta", "90", "[0, 90)")
     expect_bad_input(["predict", "--w", "1%", "--gamma", "-1"], "gamma", "-1", "[0, inf)")
-    expect_bad_input(["predict", "--w", "1%", "--rmin", "0"], "r_min", "0", "(0, inf)")
-    expect_bad_input(["predict", "--w", "1%", "--rmin", "-1mm"], "r_min", "-0.001", "(0, inf)")
+    expect_bad_input(["predict", "--w", "1%", "--r-min", "0"], "r_min", "0", "(0, inf)")
+    expect_bad_input(["predict", "--w", "1%", "--r-min", "-1mm"], "r_min", "-0.001", "(0, inf)")
     expect_bad_input(["predict", "--w", "1%", "--rho-s", "0"], "rho_s", "0", "(0, inf)")
     expect_bad_input(["predict", "--w", "1%", "--rho-w", "nan"], "rho_w", "nan")
     expect_bad_input(["predict", "--w", "1%", "--g", "0"], "g", "0", "(0, inf)")
     expect_bad_input(["predict", "--w", "1%", "--lambda", "0"], "lambda", "0", "(0, inf)")
     expect_bad_input(["predict", "--w", "1%", "--n-avg", "0.5"], "N_avg", "0.5", "[1, inf)")
-    expect_bad_input(["predict", "--w", "1%", "--convention", "other"], "convention", "other", "consistent")
+    expect_bad_input(["predict", "--w", "1%", "--bond-convention", "other"], "bond-convention", "other", "consistent")
 
 
 @case
@@ -495,8 +531,8 @@ def help_on_every_command():
         check(cmd in out, f"{cmd} missing from --help")
     for cmd, opts in [("force", ["--law", "--r1", "--r2", "--wall", "--gap", "--volume", "--gamma", "--theta",
                                   "--lambda", "--wall-reading", "--rupture", "--csv"]),
-                      ("predict", ["--w", "--gamma", "--theta", "--rmin", "--rho-s", "--rho-w", "--g", "--lambda",
-                                   "--n-avg", "--convention"]),
+                      ("predict", ["--w", "--gamma", "--theta", "--r-min", "--rho-s", "--rho-w", "--g", "--lambda",
+                                   "--n-avg", "--bond-convention"]),
                       ("laws", ["--text"])]:
         for flag in ["--help", "-h"]:
             rc, out, err = run(cmd, flag)

@@ -71,7 +71,7 @@ def study_end_to_end():
         # Bo against capillary predict with the row's parameters
         x = r[2]
         pj = json.loads(subprocess.run([BIN, "predict", "--w", x["w"], "--gamma", x["gamma_N_per_m"], "--theta",
-                                        x["theta_deg"] + "deg", "--rmin", x["r_min_m"], "--rho-s",
+                                        x["theta_deg"] + "deg", "--r-min", x["r_min_m"], "--rho-s",
                                         x["rho_s_kg_per_m3"]], capture_output=True, text=True).stdout)
         check(abs(float(x["Bo_printed"]) - pj["Bo"]) <= 1e-12 * pj["Bo"], f"Bo {x['Bo_printed']} vs {pj['Bo']}")
         check(float(x["theta_deg"]) == 30.0 or abs(float(x["theta_deg"]) - 30) < 1e-12, "theta_deg")

@@ -5,6 +5,7 @@ import json
 import os
 import subprocess
 
+import capillary
 import pytest
 
 
@@ -24,7 +25,10 @@ def run_cli(*args, stdin=None, check=True):
 
 
 def cli_json(*args):
-    return json.loads(run_cli(*args)[1])
+    """The CLI's JSON object without its "version" (the module's results carry none: capillary.__version__)."""
+    j = json.loads(run_cli(*args)[1])
+    assert j.pop("version") == capillary.__version__, j
+    return j
 
 
 def cli_error(*args):

@@ -156,12 +156,12 @@ def test_scalar_in_scalar_out():
     (dict(gap=-1e-6), ["--gap", "-1e-6"]),
     (dict(volume=-1e-9), ["--volume", "-1e-9"]),
     (dict(gamma=-0.1), ["--gamma", "-0.1"]),
-    (dict(theta=95 * DEG), ["--theta", f"{95 * DEG!r}"]),
+    (dict(theta=95 * DEG), ["--theta", f"{95 * DEG!r}rad"]),  # the CLI needs the unit; Python is SI (rad)
 ])
 def test_bad_input_raises_the_cli_message(py_args, cli_args):
     base = dict(r1=1e-3, r2=1e-3, gap=1e-5, volume=1e-11, gamma=0.072, theta=0.2)
     cli_base = {"--r1": "1e-3", "--r2": "1e-3", "--gap": "1e-5", "--volume": "1e-11", "--gamma": "0.072",
-                "--theta": "0.2"}
+                "--theta": "0.2rad"}
     cli_base[cli_args[0]] = cli_args[1]
     expected = cli_error("force", "--law", "toroidal", *itertools.chain(*cli_base.items()))
     base.update(py_args)

@@ -22,10 +22,10 @@ FIELDS = {"force": "force_N", "force_contact_line": "force_contact_line_N", "pre
 
 def cli_meniscus(r1, r2, gap, volume, gamma, theta, theta2=None, profile=None):
     args = ["meniscus", "--r1", repr(r1), "--gap", repr(gap), "--volume", repr(volume), "--gamma", repr(gamma),
-            "--theta", repr(theta)]
+            "--theta", repr(theta) + "rad"]  # the CLI needs an angle's unit; Python takes radians
     args += ["--wall"] if r2 is None else ["--r2", repr(r2)]
     if theta2 is not None:
-        args += ["--theta2", repr(theta2)]
+        args += ["--theta2", repr(theta2) + "rad"]
     if profile:
         args += ["--profile", profile]
     return cli_json(*args)
@@ -70,7 +70,7 @@ def test_bad_input_raises_the_cli_message():
     with pytest.raises(ValueError) as e:
         capillary.meniscus(1e-3, 1e-3, 1e-5, 0.0, 0.072, 0.2)
     assert str(e.value) == cli_error("meniscus", "--r1", "1e-3", "--r2", "1e-3", "--gap", "1e-5", "--volume", "0",
-                                     "--gamma", "0.072", "--theta", "0.2")
+                                     "--gamma", "0.072", "--theta", "0.2rad")
     with pytest.raises(ValueError, match="r2 is required"):
         capillary.meniscus(1e-3, None, 1e-5, 1e-12, 0.072, 0.2)
 

@@ -28,25 +28,25 @@ def test_worked_example_printed():
     p = capillary.predict(0.01)
     assert round(p["Bo"], 4) == 1.0335
     assert round(p["alpha_deg"], 2) == 28.25
-    assert p["convention"] == "printed"
+    assert p["bond_convention"] == "printed"
     assert rel_diff(p["Bo"], bond_closed_form(0.01)) <= 1e-12
     # Eq. 13
     assert rel_diff(p["alpha_deg"], 13.5 + 14.6 * bond_closed_form(0.01) ** 0.32) <= 1e-12
 
 
 @pytest.mark.filterwarnings("ignore:.*above the toroidal law's validity")  # w = 5 %: expected
-@pytest.mark.parametrize("convention", ["printed", "consistent"])
-def test_eqs_12_13_written_out_over_w_and_theta(convention):
+@pytest.mark.parametrize("bond_convention", ["printed", "consistent"])
+def test_eqs_12_13_written_out_over_w_and_theta(bond_convention):
     for w in (0.0005, 0.001, 0.005, 0.02, 0.05):
         for theta in (0.0, 0.4, 1.2):
-            p = capillary.predict(w, theta=theta, convention=convention)
-            bo = bond_closed_form(w, theta=theta, printed=convention == "printed")
+            p = capillary.predict(w, theta=theta, bond_convention=bond_convention)
+            bo = bond_closed_form(w, theta=theta, printed=bond_convention == "printed")
             assert rel_diff(p["Bo"], bo) <= 1e-12
             assert rel_diff(p["alpha_deg"], 13.5 + 14.6 * bo ** 0.32) <= 1e-12
 
 
 def test_worked_example_consistent():
-    p = capillary.predict(0.01, convention="consistent")
+    p = capillary.predict(0.01, bond_convention="consistent")
     assert round(p["Bo"], 4) == 1.9504
     assert round(p["alpha_deg"], 2) == 31.58
     assert rel_diff(p["Bo"], bond_closed_form(0.01, printed=False)) <= 1e-12
@@ -55,9 +55,9 @@ def test_worked_example_consistent():
 @pytest.mark.filterwarnings("ignore:.*above the toroidal law's validity")  # w = 5 %: expected
 @pytest.mark.parametrize("kwargs,flags", [
     ({}, []),
-    (dict(convention="consistent"), ["--convention", "consistent"]),
+    (dict(bond_convention="consistent"), ["--bond-convention", "consistent"]),
     (dict(gamma=0.05, theta=0.3, r_min=0.5e-3, rho_s=2650.0, rho_w=998.0, g=9.8, lambda_=0.05, n_avg=4.5),
-     ["--gamma", "0.05", "--theta", "0.3", "--rmin", "0.0005", "--rho-s", "2650", "--rho-w", "998", "--g", "9.8",
+     ["--gamma", "0.05", "--theta", "0.3rad", "--r-min", "0.0005", "--rho-s", "2650", "--rho-w", "998", "--g", "9.8",
       "--lambda", "0.05", "--n-avg", "4.5"]),
 ])
 def test_same_as_cli(kwargs, flags):
@@ -72,7 +72,7 @@ def test_arrays_broadcast_and_match_the_scalars():
     p = capillary.predict(w, theta=theta)
     assert p["alpha_deg"].shape == (2, 3) and p["Bo"].shape == (2, 3)
     assert p["toroidal_range"].dtype == bool and p["inputs"]["w"].shape == (2, 3)
-    assert p["convention"] == "printed"
+    assert p["bond_convention"] == "printed"
     for i in range(2):
         for j in range(3):
             one = capillary.predict(float(w[j]), theta=float(theta[i, 0]))
@@ -100,12 +100,19 @@ def test_bad_input_raises_the_cli_message():
     assert str(e.value) == cli_error("predict", "--w", "1.5")
     with pytest.raises(ValueError) as e:
         capillary.predict(0.01, r_min=-1.0)
-    assert str(e.value) == cli_error("predict", "--w", "0.01", "--rmin", "-1")
+    assert str(e.value) == cli_error("predict", "--w", "0.01", "--r-min", "-1")
     with pytest.raises(ValueError) as e:
         capillary.predict([0.01, -0.5])
     assert str(e.value) == cli_error("predict", "--w", "-0.5")
     with pytest.raises(ValueError, match="valid values are printed, consistent"):
-        capillary.predict(0.01, convention="other")
+        capillary.predict(0.01, bond_convention="other")
+
+
+def test_deprecated_convention_keyword_still_works():
+    # the old keyword (the CLI's old --convention) gives the same dict, with a DeprecationWarning
+    with pytest.warns(DeprecationWarning, match="use bond_convention"):
+        old = capillary.predict(0.01, convention="consistent")
+    assert old == capillary.predict(0.01, bond_convention="consistent")
 
 
 def test_docstring_has_units():

@@ -45,7 +45,9 @@ def strip(j):
 def cli_tiny():
     _, out, _ = run_cli("repose", "--w", repr(W), "--threads", "1", "--no-render", "--progress", "1e9",
                         *cli_flags(TINY))
-    return json.loads(out)
+    j = json.loads(out)
+    assert j.pop("version") == capillary.__version__  # the module's results carry none
+    return j
 
 
 def test_equals_cli_and_from_packing_too(cli_tiny):
@@ -106,7 +108,7 @@ def test_card_options_cover_the_cli_flags():
     _, out, _ = run_cli("repose", "--help")
     flags = set(re.findall(r"^\s+--([a-z][a-z0-9-]*)", out, re.M))
     not_card = {"help", "w", "preset", "seed", "threads", "out", "resume", "law", "lambda", "wall-reading",
-                "convention", "no-wall-bridges", "lift-to-fill-top", "frame-every", "checkpoint-every",
+                "liquid-convention", "no-wall-bridges", "lift-to-fill-top", "frame-every", "checkpoint-every",
                 "progress", "no-render", "stop-at-step", "save-packing", "from-packing", "packing-only"}
     card = {f.replace("-", "_") for f in flags - not_card}
     assert card == set(capillary._capillary._repose_card_options())
