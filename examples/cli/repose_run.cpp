@@ -79,6 +79,15 @@ void run_directory::write_frame(const repose_run& r, const std::string& name) co
   dio::write_file_atomically(file("particles_" + name + ".csv"), [&](std::ostream& os) { dio::write_particles_csv(os, f); });
   dio::write_file_atomically(file("particles_" + name + ".vtk"),
                              [&](std::ostream& os) { dio::write_particles_vtk(os, f, "capillary repose " + name); });
+  // the ParaView collection: three .vtp per frame, listed with the frame's time in run.pvd
+  const std::string particles = "particles_" + name + ".vtp", bridges = "bridges_" + name + ".vtp",
+                    walls = "walls_" + name + ".vtp";
+  dio::write_file_atomically(file(particles), [&](std::ostream& os) { dio::write_particles_vtp(os, f); });
+  dio::write_file_atomically(file(bridges), [&](std::ostream& os) { dio::write_bridges_vtp(os, f, r.bridges()); });
+  dio::write_file_atomically(file(walls),
+                             [&](std::ostream& os) { dio::write_walls_vtp(os, r.walls(), r.card().base_radius); });
+  const std::vector<dio::pvd_entry> entries = dio::add_frame(dio::read_pvd(file("run.pvd")), f.time, particles, bridges, walls);
+  dio::write_file_atomically(file("run.pvd"), [&](std::ostream& os) { dio::write_pvd(os, entries); });
 }
 
 void run_directory::write_packing_profiles(const repose_run& r) const {

@@ -17,6 +17,7 @@
 
 #include <capillary/dem/analysis/packing.hpp>
 #include <capillary/dem/io/particles.hpp>
+#include <capillary/dem/io/vtk_xml.hpp>
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
 
 #include "diagnostics.hpp"
@@ -26,6 +27,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace capillary_cli {
 
@@ -59,6 +61,10 @@ class repose_run {
                    const std::function<void(const scenario::progress_info&)>& on_check) = 0;
 
   virtual capillary::dem::io::particle_frame frame() const = 0;
+  /// The liquid bridges now, with their force (system::bridge_list(); indices of frame()).
+  virtual std::vector<capillary::dem::io::bridge_cell> bridges() const = 0;
+  /// The walls now (the base, and the cylinder where it is).
+  virtual std::vector<capillary::dem::wall<double>> walls() const = 0;
   /// Porosity and solid-fraction profiles of the beads as they are now (analysis/packing.hpp).
   virtual capillary::dem::analysis::packing_result measure_packing(
       const capillary::dem::analysis::packing_options& o) const = 0;
@@ -85,7 +91,8 @@ class run_directory {
   const std::string& path() const noexcept { return dir_; }
   std::string file(const std::string& name) const;
 
-  /// particles_<name>.csv and .vtk.
+  /// particles_<name>.csv and .vtk, and the frame of the ParaView collection run.pvd:
+  /// particles_<name>.vtp, bridges_<name>.vtp, walls_<name>.vtp (io/vtk_xml.hpp).
   void write_frame(const repose_run& r, const std::string& name) const;
   /// packing.csv: the settled fill's solid fraction against height and radius.
   void write_packing_profiles(const repose_run& r) const;

@@ -49,6 +49,10 @@ class repose_run_of final : public repose_run {
   }
 
   capillary::dem::io::particle_frame frame() const override { return h_.frame(); }
+  std::vector<capillary::dem::io::bridge_cell> bridges() const override {
+    return capillary::dem::io::bridge_cells_of(h_.engine());
+  }
+  std::vector<capillary::dem::wall<double>> walls() const override { return h_.engine().walls(); }
   capillary::dem::analysis::packing_result measure_packing(
       const capillary::dem::analysis::packing_options& o) const override {
     const auto& e = h_.engine();
