@@ -1,17 +1,20 @@
 # SPDX-License-Identifier: MIT
 """A picture of one frame of a `capillary repose --out DIR` run, made by ParaView's Python from
 DIR/run.pvd, the way a user would view it in ParaView: the beads as spheres (Glyph, scaled by
-radius), the liquid bridges as tubes coloured by their force, the cylinder and the base as
-translucent surfaces.
+radius; drawn at half their size so that the bridges between touching beads show), the liquid
+bridges as tubes coloured by their force, the cylinder and the base as translucent surfaces.
 
-Usage (Debian: apt-get install paraview, which gives pvpython):
-    pvpython --force-offscreen-rendering scripts/paraview_screenshot.py DIR OUT.png [TIME]
+Usage (Debian: apt-get install paraview, which gives pvpython; it renders through X, so on a
+headless machine start a virtual one, apt-get install xvfb):
+    Xvfb :77 -screen 0 1280x1024x24 &
+    DISPLAY=:77 pvpython scripts/paraview_screenshot.py DIR OUT.png [TIME]
 TIME: the simulated time of the frame to draw [s] (default: the last frame).
 """
+import os
 import sys
 
 from paraview.simple import (  # noqa: E402 (pvpython's module)
-    ColorBy, ExtractBlock, GetActiveViewOrCreate, GetAnimationScene, GetColorTransferFunction,
+    ColorBy, ExtractBlock, GetActiveViewOrCreate, GetAnimationScene, GetColorTransferFunction, GetScalarBar,
     Glyph, PVDReader, Render, SaveScreenshot, Show, Tube, UpdatePipeline)
 
 
@@ -19,7 +22,7 @@ def main(argv):
     if len(argv) < 3:
         print(__doc__)
         return 2
-    run_dir, png = argv[1], argv[2]
+    run_dir, png = argv[1], os.path.abspath(argv[2])  # SaveScreenshot wants an absolute path
     reader = PVDReader(FileName=run_dir + "/run.pvd")
     times = list(reader.TimestepValues) if reader.TimestepValues else [0.0]
     t = float(argv[3]) if len(argv) > 3 else times[-1]
@@ -28,7 +31,6 @@ def main(argv):
     scene.AnimationTime = t
     UpdatePipeline(time=t, proxy=reader)
     view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [1200, 900]
     view.Background = [1, 1, 1]
     try:  # ParaView >= 5.10 has a palette that would override Background
         view.UseColorPaletteForBackground = 0
@@ -47,7 +49,7 @@ def main(argv):
 
     beads = Glyph(Input=block(0), GlyphType="Sphere")
     beads.ScaleArray = ["POINTS", "radius"]
-    beads.ScaleFactor = 2.0
+    beads.ScaleFactor = 1.0  # diameter = radius: half size (2.0 is true size)
     beads.GlyphMode = "All Points"
     beads.GlyphType.ThetaResolution = 16
     beads.GlyphType.PhiResolution = 12
@@ -63,6 +65,16 @@ def main(argv):
     lut = GetColorTransferFunction("force_N")
     lut.ApplyPreset("Blue Orange (divergent)", True)
     d.SetScalarBarVisibility(view, True)
+    bar = GetScalarBar(lut, view)
+    bar.Title = "bridge force [N]"
+    bar.ComponentTitle = ""
+    bar.WindowLocation = "Any Location"
+    bar.Position = [0.88, 0.55]
+    bar.ScalarBarLength = 0.35
+    bar.ScalarBarThickness = 8
+    bar.TitleFontSize = 7
+    bar.LabelFontSize = 6
+    bar.TitleColor = bar.LabelColor = [0.1, 0.1, 0.1]
 
     walls = block(2)
     d = Show(walls, view)
@@ -70,12 +82,13 @@ def main(argv):
     d.DiffuseColor = [0.55, 0.65, 0.80]
     d.Opacity = 0.25
 
-    view.CameraPosition = [0.0, -0.16, 0.06]
-    view.CameraFocalPoint = [0.0, 0.0, 0.008]
+    Render(view)  # the first render resets the camera: place it afterwards
+    view.CameraPosition = [0.0, -0.065, 0.045]
+    view.CameraFocalPoint = [0.0, 0.0, 0.004]
     view.CameraViewUp = [0.0, 0.0, 1.0]
-    view.CameraViewAngle = 22
+    view.CameraViewAngle = 30
     Render(view)
-    SaveScreenshot(png, view, ImageResolution=[1200, 900])
+    SaveScreenshot(png, view, ImageResolution=[1000, 750])
     print(f"{png}: t = {t} s of {len(times)} frames")
     return 0
 

@@ -10,6 +10,7 @@
 #include <capillary/errors.hpp>
 #include <capillary/laws.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <ostream>
 #include <system_error>
@@ -85,7 +86,10 @@ void run_directory::write_frame(const repose_run& r, const std::string& name) co
   dio::write_file_atomically(file(particles), [&](std::ostream& os) { dio::write_particles_vtp(os, f); });
   dio::write_file_atomically(file(bridges), [&](std::ostream& os) { dio::write_bridges_vtp(os, f, r.bridges()); });
   dio::write_file_atomically(file(walls),
-                             [&](std::ostream& os) { dio::write_walls_vtp(os, r.walls(), r.card().base_radius); });
+                             [&](std::ostream& os) {
+                               // the base drawn as a disc of radius D (where a deposit lies), at most base_radius
+                               dio::write_walls_vtp(os, r.walls(), std::min(r.card().diameter, r.card().base_radius));
+                             });
   const std::vector<dio::pvd_entry> entries = dio::add_frame(dio::read_pvd(file("run.pvd")), f.time, particles, bridges, walls);
   dio::write_file_atomically(file("run.pvd"), [&](std::ostream& os) { dio::write_pvd(os, entries); });
 }
