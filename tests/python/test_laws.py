@@ -40,9 +40,10 @@ def cli_csv(law, rupture, rows, *extra):
     """(force_N, rupture_distance_m) of every row from `capillary force --csv -`."""
     _, out, _ = run_cli("force", "--law", law, "--rupture", rupture, *extra, "--csv", "-", stdin=csv_of(rows))
     lines = out.strip().splitlines()
-    assert lines[0].endswith("force_N,rupture_distance_m")
-    vals = [line.split(",")[-2:] for line in lines[1:]]
-    return np.array([float(f) for f, _ in vals]), np.array([float(d) for _, d in vals])
+    header = lines[0].split(",")
+    f, d = header.index("force_N"), header.index("rupture_distance_m")
+    cells = [line.split(",") for line in lines[1:]]
+    return np.array([float(c[f]) for c in cells]), np.array([float(c[d]) for c in cells])
 
 
 def arrays(rows):
