@@ -69,7 +69,7 @@ def main(argv):
     bar.Title = "bridge force [N]"
     bar.ComponentTitle = ""
     bar.WindowLocation = "Any Location"
-    bar.Position = [0.88, 0.55]
+    bar.Position = [0.78, 0.55]
     bar.ScalarBarLength = 0.35
     bar.ScalarBarThickness = 8
     bar.TitleFontSize = 7
