@@ -64,10 +64,13 @@ def case_csv_and_profile(cli):
                     "1e-3,1e-3,1e-3,5e-12,0.072,20\n")
         p = run(cli, "--csv", f, "--no-rupture")
         lines = p.stdout.strip().splitlines()
-        check(lines[0].endswith("force_N,force_contact_line_N,pressure_Pa,rupture_distance_m,"
-                                "half_filling_angle_1_rad,neck_radius_m,volume_m3,status"), "csv header")
-        check(lines[1].endswith(",success") and lines[2].endswith(",success"), "csv rows solved")
-        check(lines[3].endswith(",no_solution"), "impossible bridge row: status, empty numbers")
+        # the result columns first as before, then the rest of the JSON's fields (conventions_test.py)
+        check("force_N,force_contact_line_N,pressure_Pa,rupture_distance_m,half_filling_angle_1_rad,"
+              "neck_radius_m,volume_m3,status,rupture_status," in lines[0], "csv header")
+        st = lines[0].split(",").index("status")
+        status = [l.split(",")[st] for l in lines[1:4]]
+        check(status[:2] == ["success", "success"], "csv rows solved")
+        check(status[2] == "no_solution", "impossible bridge row: status, empty numbers")
         single = json.loads(run(cli, *BASE, "--no-rupture").stdout)
         check(abs(float(lines[1].split(",")[6]) / single["force_N"] - 1) < 1e-12, "csv == single force")
         prof = os.path.join(d, "p.csv")
