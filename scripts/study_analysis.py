@@ -157,13 +157,11 @@ def main():
         stds = np.array([np.std([r["alpha_deg"] for r in sweep if r["w"] == w], ddof=1)
                          if sum(r["w"] == w for r in sweep) > 1 else 0 for w in ws])
         ax.errorbar(np.array(ws) * 100, means, yerr=stds, fmt="k-", capsize=3, label="mean ± std over seeds")
-        wline = np.linspace(0.001, max(ws), 200)
-        bo_line = [r for r in sweep if r["w"] > 0]
-        if bo_line:  # Eq. 13 with Bo proportional to sqrt(w) at fixed parameters (Eqs. 8-12)
-            r0 = bo_line[0]
+        wet = sorted({r["w"]: r for r in sweep if r["w"] > 0}.values(), key=lambda r: r["w"])
+        if wet:  # Eq. 13 at each run's own Bo (the CSV's, = capillary predict): no assumed Bo(w) law
             for conv, st in (("printed", "--"), ("consistent", ":")):
-                bo = r0["Bo_" + conv] * np.sqrt(wline / r0["w"])
-                ax.plot(wline * 100, eq13(bo), st, color="C3", label=f"Eq. 13, Bo {conv}")
+                ax.plot([r["w"] * 100 for r in wet], [eq13(r["Bo_" + conv]) for r in wet], st, marker=".",
+                        color="C3", label=f"Eq. 13 at the runs' Bo {conv}")
         if len(ws) >= 6:
             reg = regimes(np.array(ws), means)
             for b in (reg["break1_w"], reg["break2_w"]):
