@@ -61,7 +61,7 @@ class repose_run {
                    const std::function<void(const scenario::progress_info&)>& on_check) = 0;
 
   virtual capillary::dem::io::particle_frame frame() const = 0;
-  /// The liquid bridges now, with their force (system::bridge_list(); indices of frame()).
+  /// The liquid bridges now, with their force (dem::bridge_list(); indices of frame()).
   virtual std::vector<capillary::dem::io::bridge_cell> bridges() const = 0;
   /// The walls now (the base, and the cylinder where it is).
   virtual std::vector<capillary::dem::wall<double>> walls() const = 0;

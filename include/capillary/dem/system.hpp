@@ -36,6 +36,7 @@
 #include <capillary/liquid.hpp>
 #include <capillary/units.hpp>
 
+#include <capillary/dem/bridge_list.hpp>
 #include <capillary/dem/contact.hpp>
 #include <capillary/dem/force_pass.hpp>
 #include <capillary/dem/interactions.hpp>
@@ -325,69 +326,6 @@ class system {
   /// Whether particle i touches / is bridged to wall k.
   bool wall_contact(std::size_t k, index i) const { return wall_rec_.hist[k][i].touching != 0; }
   bool wall_bridge(std::size_t k, index i) const { return wall_rec_.hist[k][i].bridged != 0; }
-  /// One liquid bridge as it stands after the last step (for output: io/vtk_xml.hpp).
-  struct bridge_info {
-    index i = 0;          ///< particle
-    index j = 0;          ///< the other particle (j > i), or the wall's index when `wall`
-    bool wall = false;    ///< a particle-wall bridge
-    double volume = 0;    ///< bridge volume [m^3]
-    double gap = 0;       ///< surface separation at the current positions [m] (<= 0: touching)
-    double force = 0;     ///< attractive force of the law at that gap and volume [N]
-    double contact[3] = {0, 0, 0};  ///< wall bridges: the wall point nearest the centre [m]
-  };
-  /// The liquid bridges (pairs first, in list order, then particle-wall couples by wall),
-  /// with the force the law gives at the current positions: the bridge force of the last
-  /// force pass (docs/dem-model.md section 7) evaluated after that step's drift. Read only.
-  std::vector<bridge_info> bridge_list() const {
-    std::vector<bridge_info> out;
-    using policy = raw<S>;
-    for (index i = 0; i + 1 < list_.start.size(); ++i)
-      for (index p = list_.start[i]; p < list_.start[i + 1]; ++p) {
-        const pair_state<S>& h = list_.hist[p];
-        if (!h.bridged) continue;
-        const index j = list_.partner[p];
-        const S dx = x_[0][j] - x_[0][i], dy = x_[1][j] - x_[1][i], dz = x_[2][j] - x_[2][i];
-        const S gap = std::sqrt(dx * dx + dy * dy + dz * dz) - r_[i] - r_[j];
-        bridge_info b;
-        b.i = i;
-        b.j = j;
-        b.volume = double(h.volume);
-        b.gap = double(gap);
-        b.force = double(kernel_.force(pair_geometry<policy>::spheres(r_[i], r_[j], gap), h.volume));
-        out.push_back(b);
-      }
-    for (std::size_t k = 0; k < walls_.size(); ++k) {
-      const wall<S>& w = walls_[k];
-      for (index i = 0; i < size(); ++i) {
-        const pair_state<S>& h = wall_rec_.hist[k][i];
-        if (!h.bridged) continue;
-        bridge_info b;
-        b.i = i;
-        b.j = index(k);
-        b.wall = true;
-        b.volume = double(h.volume);
-        S dist;  // centre to wall surface, as wall_force() measures it
-        if (w.kind == wall_kind::plane) {
-          dist = (x_[0][i] - w.px) * w.nx + (x_[1][i] - w.py) * w.ny + (x_[2][i] - w.pz) * w.nz;
-          b.contact[0] = double(x_[0][i] - dist * w.nx);
-          b.contact[1] = double(x_[1][i] - dist * w.ny);
-          b.contact[2] = double(x_[2][i] - dist * w.nz);
-        } else {
-          const S ex = x_[0][i] - w.px, ey = x_[1][i] - w.py, rho = std::sqrt(ex * ex + ey * ey);
-          dist = w.radius - rho;
-          const S cx = rho > S(0) ? ex / rho : S(1), cy = rho > S(0) ? ey / rho : S(0);
-          b.contact[0] = double(w.px + w.radius * cx);
-          b.contact[1] = double(w.py + w.radius * cy);
-          b.contact[2] = double(x_[2][i]);
-        }
-        const S gap = dist - r_[i];
-        b.gap = double(gap);
-        b.force = double(kernel_.force(pair_geometry<policy>::sphere_wall(r_[i], gap), h.volume));
-        out.push_back(b);
-      }
-    }
-    return out;
-  }
   /// Total liquid held in bridges (particle-particle and particle-wall) [m^3]. Not conserved
   /// under Eq. 5 (docs/dem-model.md section 7): compare with total_liquid().
   double liquid_in_bridges() const {
@@ -444,6 +382,8 @@ class system {
   friend void blob::state_fields(Archive&, System&);
   template <class System>
   friend void blob::check_state(const System&);
+  template <class System>
+  friend std::vector<bridge_info> bridge_list(const System&);
   using pass_data = force_pass_data<S, bound_law<Law, policy>, Rupture>;
 
   bool wet() const noexcept { return liquid_.w > 0; }

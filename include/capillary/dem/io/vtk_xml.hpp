@@ -21,6 +21,7 @@
 #pragma once
 
 #include <capillary/constants.hpp>
+#include <capillary/dem/bridge_list.hpp>
 #include <capillary/dem/io/particles.hpp>
 #include <capillary/dem/walls.hpp>
 
@@ -40,7 +41,7 @@
 
 namespace capillary::dem::io {
 
-/// One liquid bridge as a line cell (system::bridge_info, without the engine's types).
+/// One liquid bridge as a line cell (dem::bridge_info, without the engine's types).
 struct bridge_cell {
   std::uint32_t i = 0;     ///< particle (an index of the frame)
   std::uint32_t j = 0;     ///< other particle, or the wall's index when `wall`
@@ -49,11 +50,11 @@ struct bridge_cell {
   double contact[3] = {0, 0, 0};  ///< wall point (wall bridges)
 };
 
-/// The bridges of a system (system::bridge_list()) as bridge cells.
+/// The bridges of a system (dem::bridge_list()) as bridge cells.
 template <class System>
 std::vector<bridge_cell> bridge_cells_of(const System& sys) {
   std::vector<bridge_cell> out;
-  for (const auto& b : sys.bridge_list()) {
+  for (const auto& b : capillary::dem::bridge_list(sys)) {
     bridge_cell c;
     c.i = b.i;
     c.j = b.j;
