@@ -49,6 +49,12 @@ def run_capillary(binary, extra, args):
     cmd += extra if "--threads" in extra else ["--threads", str(args.threads)] + extra
     out = subprocess.run(pin(args) + cmd, check=True, capture_output=True, text=True).stdout
     d = json.loads(out)
+    # one shape since 0.1.0's CLI vocabulary: {..., configs: [one entry per configuration]}; a
+    # binary older than that printed the one configuration's fields at the top level
+    if "configs" in d:
+        if len(d["configs"]) != 1:
+            sys.exit(f"dem_compare: {binary} {extra} timed {len(d['configs'])} configurations; give one per --config")
+        d = dict(d, **d["configs"][0])
     return d["particle_steps_per_s"], d
 
 

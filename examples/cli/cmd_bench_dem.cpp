@@ -160,14 +160,17 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
 }
 
-/// One configuration of the paired mode: a system (shared by the thread counts of one w and balance),
-/// a thread count, and what was timed.
+/// One timed configuration: a system (shared by the thread counts of one w and balance), a
+/// thread count, and what was timed.
 struct config {
-  sys_t* sys;
-  double w;
-  int balance;
-  int threads;
+  sys_t* sys = nullptr;
+  double w = 0;
+  int balance = 0;
+  int threads = 1;
   double seconds = 0;
+  double cpu_seconds = 0;           // this process's user + sys during the configuration's blocks
+  double busy = 0, jiffies = 0;     // whole-machine busy and total jiffies during them
+  std::uint64_t rebuilds = 0;       // neighbour-list rebuilds during them
   std::vector<double> rates;  // particle-steps/s per segment
   std::vector<int> cpus;      // the CPU a one-thread segment was pinned to (-1: not pinned)
 };
@@ -184,15 +187,24 @@ void pin_to(int cpu, const cpu_set_t& all) {
   if (sched_setaffinity(0, sizeof one, &one) != 0) cli::fail("cannot pin to CPU " + std::to_string(cpu));
 }
 
-int run_paired(const options& o, const std::vector<bead>& beads) {
+/// Times every configuration (one, or the combinations of the lists) and prints one JSON object
+/// of one shape: {steps, warmup, segments, particles, loadavg_1min, cpus, configs: [...]}, every
+/// entry of `configs` with the same keys (`median_rate_by_cpu` null where no block was pinned).
+int run_timed(const options& o, const std::vector<bead>& beads) {
   std::vector<std::unique_ptr<sys_t>> systems;
   std::vector<config> configs;
   const int default_threads = capillary::dem::max_threads();  // what --threads 0 means
   for (double w : o.w)
     for (int bal : o.balance) {
       systems.push_back(make_system(beads, w, bal != 0));
-      for (int t : o.threads)
-        configs.push_back({systems.back().get(), w, bal, t > 0 ? t : default_threads, 0.0, {}, {}});
+      for (int t : o.threads) {
+        config c;
+        c.sys = systems.back().get();
+        c.w = w;
+        c.balance = bal;
+        c.threads = t > 0 ? t : default_threads;
+        configs.push_back(c);
+      }
     }
   // the CPUs this process may use, in order; the OpenMP workers already exist (make_system
   // ran a force pass with the default team) and keep the full mask.
@@ -202,8 +214,11 @@ int run_paired(const options& o, const std::vector<bead>& beads) {
   std::vector<int> cpu_list;
   for (int c = 0; c < CPU_SETSIZE; ++c)
     if (CPU_ISSET(c, &all)) cpu_list.push_back(c);
-  const long segments = o.segments > 0 ? o.segments : 10;
+  const bool several = configs.size() > 1;
+  const long segments = o.segments > 0 ? o.segments : (several ? 10 : 1);
   if (o.steps < segments) cli::fail("--steps must be at least --segments");
+  // one-thread blocks are pinned when blocks take turns (several configurations or segments)
+  const bool pin = several || segments > 1;
   for (auto& s : systems) s->run(std::uint64_t(o.warmup));
   const double n = double(beads.size());
   const std::vector<long> cuts = [&] {
@@ -215,24 +230,37 @@ int run_paired(const options& o, const std::vector<bead>& beads) {
     const long len = cuts[std::size_t(k) + 1] - cuts[std::size_t(k)];
     for (std::size_t q = 0; q < configs.size(); ++q) {
       config& c = configs[k % 2 ? configs.size() - 1 - q : q];
-      const int cpu = c.threads == 1 ? cpu_list[std::size_t(k) % cpu_list.size()] : -1;
+      const int cpu = pin && c.threads == 1 ? cpu_list[std::size_t(k) % cpu_list.size()] : -1;
       pin_to(cpu, all);
       c.cpus.push_back(cpu);
       set_threads(c.threads);
+      const std::uint64_t rebuilds0 = c.sys->rebuilds();
+      const auto [b0, j0] = cpu_sample();
+      const double cpu0 = process_cpu_seconds();
       const auto t0 = std::chrono::steady_clock::now();
       c.sys->run(std::uint64_t(len));
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      c.cpu_seconds += process_cpu_seconds() - cpu0;
+      const auto [b1, j1] = cpu_sample();
+      c.busy += b1 - b0;
+      c.jiffies += j1 - j0;
+      c.rebuilds += c.sys->rebuilds() - rebuilds0;
       c.seconds += dt;
       c.rates.push_back(n * double(len) / dt);
     }
     pin_to(-1, all);
-    std::fprintf(stderr, "bench-dem: segment %ld/%ld done\n", k + 1, segments);
+    if (segments > 1) std::fprintf(stderr, "bench-dem: segment %ld/%ld done\n", k + 1, segments);
   }
+  const int ncpu = int(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+  double load1 = 0;
+  { std::ifstream la("/proc/loadavg"); la >> load1; }
   cli::json out;
   out["steps"] = o.steps;
   out["warmup"] = o.warmup;
   out["segments"] = segments;
   out["particles"] = beads.size();
+  out["loadavg_1min"] = load1;
+  out["cpus"] = ncpu;
   cli::json list = cli::json::array();
   for (const config& c : configs) {
     cli::json e;
@@ -240,10 +268,15 @@ int run_paired(const options& o, const std::vector<bead>& beads) {
     e["threads"] = c.threads;
     e["balance"] = c.balance != 0;
     e["particle_steps_per_s"] = n * double(o.steps) / c.seconds;
+    e["ns_per_particle_step"] = 1e9 * c.seconds / (n * double(o.steps));
     e["loop_s"] = c.seconds;
+    e["process_cpu_s"] = c.cpu_seconds;
+    e["busy_cores"] = c.jiffies > 0 ? c.busy / c.jiffies * ncpu : 0.0;
+    e["rebuilds"] = c.rebuilds;
     e["segment_rates"] = c.rates;
     e["segment_cpus"] = c.cpus;
-    if (c.threads == 1) {
+    e["median_rate_by_cpu"] = nullptr;
+    if (c.threads == 1 && pin) {
       cli::json by_cpu = cli::json::object();
       for (int cpu : cpu_list) {
         std::vector<double> v;
@@ -293,8 +326,9 @@ cli::run_callback setup(CLI::App& sub) {
                  "size the threads' particle ranges by their measured speed (0: equal); a list (0,1) times each in turn")
       ->delimiter(',')
       ->capture_default_str();
-  sub.footer("Prints {particle_steps_per_s, particles, steps, warmup, threads, pairs_per_particle, ...};\n"
-             "with several --w or --threads values {configs: [...]} with the per-segment rates and ratios.\n"
+  sub.footer("Prints {steps, warmup, segments, particles, loadavg_1min, cpus, configs: [...]}: one entry per\n"
+             "configuration (w, threads, balance, particle_steps_per_s, segment_rates, ratios, ...), the\n"
+             "same keys for one configuration as for several.\n"
              "Make the bed with bench/lammps/make_bed.sh FILE (LAMMPS); workload and model mapping:\n"
              "bench/lammps/README.md, docs/dem.md.");
   return [o, w_text, w_opt]() -> int {
@@ -314,41 +348,7 @@ cli::run_callback setup(CLI::App& sub) {
 #endif
     const std::vector<bead> beads = read_bed(o->bed);
     if (o->balance.empty()) cli::fail("--balance needs a value");
-    if (o->threads.size() > 1 || o->w.size() > 1 || o->balance.size() > 1 || o->segments > 1)
-      return run_paired(*o, beads);
-    set_threads(o->threads.front());
-    const std::unique_ptr<sys_t> sp = make_system(beads, o->w.front(), o->balance.front() != 0);
-    sys_t& s = *sp;
-    s.run(std::uint64_t(o->warmup));
-    const std::uint64_t rebuilds0 = s.rebuilds();
-    const auto [b0, t0] = cpu_sample();
-    const double cpu0 = process_cpu_seconds();
-    const auto w0 = std::chrono::steady_clock::now();
-    s.run(std::uint64_t(o->steps));
-    const auto w1 = std::chrono::steady_clock::now();
-    const double cpu1 = process_cpu_seconds();
-    const auto [b1, t1] = cpu_sample();
-    const double wall = std::chrono::duration<double>(w1 - w0).count();
-    const double n = double(s.size());
-    double load1 = 0;
-    { std::ifstream la("/proc/loadavg"); la >> load1; }
-    const int ncpu = int(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
-    cli::json out;
-    out["particle_steps_per_s"] = n * double(o->steps) / wall;
-    out["steps"] = o->steps;
-    out["warmup"] = o->warmup;
-    out["threads"] = capillary::dem::max_threads();
-    describe(out, s);
-    out["rebuilds"] = s.rebuilds() - rebuilds0;
-    out["w"] = o->w.front();
-    out["balance"] = o->balance.front() != 0;
-    out["loop_s"] = wall;
-    out["process_cpu_s"] = cpu1 - cpu0;
-    out["busy_cores"] = (t1 > t0) ? (b1 - b0) / (t1 - t0) * ncpu : 0.0;
-    out["loadavg_1min"] = load1;
-    out["ns_per_particle_step"] = 1e9 * wall / (n * double(o->steps));
-    cli::print_json(out);
-    return 0;
+    return run_timed(*o, beads);
   };
 }
 

@@ -47,7 +47,7 @@ def _reject_constant(c):
 # Keys whose value is null by design when they do not apply (the key sets of an output do not
 # change with the options: examples/cli/README.md, "Conventions"); anywhere else a null would
 # be a NaN or an infinity that nlohmann::json printed.
-NULL_ALLOWED = {"r2_m", "message", "profile_csv", "png", "out", "checkpoint", "resume"}
+NULL_ALLOWED = {"r2_m", "message", "profile_csv", "png", "out", "checkpoint", "resume", "median_rate_by_cpu"}
 
 
 def _nullable(j):
@@ -640,7 +640,10 @@ def bench_dem_paired_mode():
         _tiny_bed(bed)
         common = ["bench-dem", "--bed", bed, "--warmup", "10"]
         single = run_json(*common, "--steps", "40", "--threads", "1", "--w", "0.01")
-        check(single["particles"] == 400 and single["bridges"] > 0, f"tiny bed: {single}")
+        check(single["particles"] == 400 and len(single["configs"]) == 1, f"tiny bed: {single}")
+        # one configuration has the shape of several: the same top-level and per-entry keys
+        single = single["configs"][0]
+        check(single["bridges"] > 0 and single["segment_cpus"] == [-1], f"one configuration: {single}")
         paired = run_json(*common, "--steps", "20", "--threads", "1,2", "--w", "0.01", "--segments", "4",
                           warnings=True)
         cs = paired["configs"]
@@ -660,6 +663,10 @@ def bench_dem_paired_mode():
         wd = run_json(*common, "--steps", "20", "--threads", "1", "--w", "0,0.01", "--segments", "2", warnings=True)
         for c in wd["configs"]:
             one = run_json(*common, "--steps", "20", "--threads", "1", "--w", str(c["w"]))
+            check(set(one) == set(wd) and set(one["configs"][0]) == set(c),
+                  f"key sets differ: {sorted(set(one) ^ set(wd))}, {sorted(set(one['configs'][0]) ^ set(c))}")
+            check(one["configs"][0]["median_rate_by_cpu"] is None, "one unpinned block: no per-CPU medians")
+            one = one["configs"][0]
             check(c["kinetic_energy_J"] == one["kinetic_energy_J"], f"w = {c['w']}: paired vs single KE")
             check(c["pairs_per_particle"] == one["pairs_per_particle"], f"w = {c['w']}: pairs")
         expect_bad_input(common + ["--steps", "3", "--w", "0,0.01", "--segments", "4"], "segments")

@@ -137,8 +137,8 @@ def bench_dem_water_content_takes_percent():
         bed = os.path.join(d, "bed.data")
         cli_test._tiny_bed(bed, n=50)
         common = ["bench-dem", "--bed", bed, "--warmup", "0", "--steps", "2", "--threads", "1"]
-        a = run_json(*common, "--w", "1%")
-        b = run_json(*common, "--w", "0.01")
+        a = run_json(*common, "--w", "1%")["configs"][0]
+        b = run_json(*common, "--w", "0.01")["configs"][0]
         check(a["w"] == b["w"] == 0.01 and a["kinetic_energy_J"] == b["kinetic_energy_J"], f"{a} vs {b}")
         p = run_json(*common, "--w", "0,1%", "--segments", "1", warnings=True)
         check([c["w"] for c in p["configs"]] == [0.0, 0.01], p["configs"])
