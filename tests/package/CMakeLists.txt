@@ -25,3 +25,13 @@ add_test(NAME package:add_subdirectory
           --build-options -DCAPILLARY_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCAPILLARY_BUILD_TESTS=OFF
                           -DCAPILLARY_BUILD_BENCH=OFF -DCAPILLARY_BUILD_EXAMPLES=OFF
           --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+
+# The installed CLI with the installed renderer draws a real PNG (the build tree's copy and a
+# fake renderer in a fake prefix are tested in tests/cli/conventions_test.py).
+find_program(CAPILLARY_PYTHON3 NAMES python3 HINTS /usr/bin)
+if(TARGET capillary_cli AND CAPILLARY_PYTHON3 AND CAPILLARY_INSTALL)
+  add_test(NAME package:installed_cli_draws_a_deposit_png
+    COMMAND ${CAPILLARY_PYTHON3} ${_pkg}/installed_renderer.py ${_out}/prefix)
+  set_tests_properties(package:installed_cli_draws_a_deposit_png PROPERTIES
+    FIXTURES_REQUIRED capillary_installed TIMEOUT 300 SKIP_RETURN_CODE 77 FAIL_REGULAR_EXPRESSION "FAIL ")
+endif()
