@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief capillary.laws(), capillary.force(), capillary.rupture_distance(): the CLI's law
-///        table (examples/cli/law_table.hpp) evaluated over broadcast NumPy arrays, eight
+///        table (examples/cli/law_table.hpp) evaluated over broadcast NumPy arrays, four
 ///        pairs per kernel call with the Eigen batch policy (capillary/simd/eigen.hpp) when
 ///        it is available.
 #include "arguments.hpp"
@@ -63,28 +63,33 @@ void validate_each(const std::vector<column>& c, bool wall, std::size_t n) {
 /// out[i] = k(geometry, fluid, volume) of pair i, for a law's force or a criterion's distance,
 /// after checking every input (bad input: validate_each()'s exception, nothing returned).
 ///
-/// With the Eigen batch policy, eight pairs per kernel call, and the check folded into the same
+/// With the Eigen batch policy, four pairs per kernel call, and the check folded into the same
 /// pass (the data is read once): the least value of the inputs (grouped by lower bound), the
-/// largest theta, and the sum of x * 0, which is NaN as soon as one x is not finite. Only when
-/// that quick check fails does validate_each() look for the culprit.
+/// largest theta, and the sum of the inputs, finite only if each is. Only when that quick check
+/// fails does validate_each() look for the culprit.
+///
+/// Four lanes, not the eight of the C++ benchmark's kernel: in the portable (SSE2) build a
+/// value of batch<8> takes four registers, and the kernel's values with the check's running
+/// accumulators spill to the stack; with four lanes they fit (callgrind, docs/performance.md
+/// "Python module"). Every operation is lane by lane, so the results are the same bits.
 #if defined(CAPILLARY_PY_SIMD)
-constexpr std::size_t lanes = 8;
+constexpr std::size_t lanes = 4;
 using batch = capillary::batch<int(lanes)>;
 
 /// What the quick input check gathers while the kernel runs, in as few registers as the ranges
 /// allow (every lower bound is 0; fewer accumulators, fewer spills in the kernel's loop): the
 /// least radius (must be > 0), the least of the other inputs (must be >= 0), the largest theta,
-/// and the sum of x * 0 over the inputs, NaN as soon as one is not finite (or a sum overflows:
-/// then validate_each() finds nothing wrong and the result stands).
+/// and the sum of the inputs, which is finite only if every input is (or, with every input
+/// finite, the sum overflows: then validate_each() finds nothing wrong and the result stands).
 struct input_summary {
   using acc = Eigen::Array2d;  ///< two lanes: one SSE register, whatever the batch width
   acc least_radius = acc::Constant(inf);
   acc least_other = acc::Constant(inf);
   acc largest_theta = acc::Constant(-inf);
-  acc not_finite = acc::Zero();
+  acc sum = acc::Zero();
   /// Whether every input gathered lies in its range (ranges[]).
   bool holds() const {
-    return (not_finite == 0.0).all() && least_radius.minCoeff() > 0 && least_other.minCoeff() >= 0 &&
+    return ((sum - sum) == 0.0).all() && least_radius.minCoeff() > 0 && least_other.minCoeff() >= 0 &&
            largest_theta.maxCoeff() < ranges[c_theta].hi;
   }
 };
@@ -95,26 +100,20 @@ static_assert(ranges[c_r1].lo == 0 && ranges[c_r1].open_lo && ranges[c_r2].lo ==
               "input_summary groups the columns by these lower bounds");
 
 /// A batch's least, largest and sum, folded to two lanes.
-inline input_summary::acc fold_min(const batch& b) {
-  return b.segment<2>(0).min(b.segment<2>(2)).min(b.segment<2>(4).min(b.segment<2>(6)));
-}
-inline input_summary::acc fold_max(const batch& b) {
-  return b.segment<2>(0).max(b.segment<2>(2)).max(b.segment<2>(4).max(b.segment<2>(6)));
-}
-inline input_summary::acc fold_sum(const batch& b) {
-  return (b.segment<2>(0) + b.segment<2>(2)) + (b.segment<2>(4) + b.segment<2>(6));
-}
-static_assert(lanes == 8, "fold_min/fold_max/fold_sum take eight lanes");
+inline input_summary::acc fold_min(const batch& b) { return b.segment<2>(0).min(b.segment<2>(2)); }
+inline input_summary::acc fold_max(const batch& b) { return b.segment<2>(0).max(b.segment<2>(2)); }
+inline input_summary::acc fold_sum(const batch& b) { return b.segment<2>(0) + b.segment<2>(2); }
+static_assert(lanes == 4, "fold_min/fold_max/fold_sum take four lanes");
 
 /// Adds the per-pair columns r1, r2, gap, V of one batch to the summary.
 inline void gather(input_summary& s, const batch* in) {
   s.least_radius = s.least_radius.min(fold_min(in[c_r1].min(in[c_r2])));
   s.least_other = s.least_other.min(fold_min(in[c_gap].min(in[c_volume])));
-  s.not_finite += fold_sum((in[c_r1] + in[c_r2] + in[c_gap] + in[c_volume]) * 0.0);
+  s.sum += fold_sum((in[c_r1] + in[c_r2]) + (in[c_gap] + in[c_volume]));
 }
 
-/// out[i] for the batches i = 0, 8, ..., < n (n a multiple of 8). Column col is read at
-/// p[col] + i * step[col] (step 0: a constant, eight copies). One loop with every call inlined
+/// out[i] for the batches i = 0, 4, ..., < n (n a multiple of 4). Column col is read at
+/// p[col] + i * step[col] (step 0: a constant, four copies). One loop with every call inlined
 /// ([[gnu::flatten]]): in this translation unit of many laws GCC otherwise leaves the law's
 /// helpers out of line, which cost about half of the kernel's time (docs/performance.md).
 template <bool Wall, class Kernel>
@@ -126,7 +125,7 @@ template <bool Wall, class Kernel>
     for (std::size_t col = 0; col < n_force_columns; ++col) in[col] = Eigen::Map<const batch>(p[col] + i * step[col]);
     gather(s, in);
     s.least_other = s.least_other.min(fold_min(in[c_gamma].min(in[c_theta])));
-    s.not_finite += fold_sum((in[c_gamma] + in[c_theta]) * 0.0);
+    s.sum += fold_sum(in[c_gamma] + in[c_theta]);
     s.largest_theta = s.largest_theta.max(fold_max(in[c_theta]));
     const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[c_r1], in[c_gap])
                         : capillary::pair_geometry<U>::spheres(in[c_r1], in[c_r2], in[c_gap]);
@@ -143,9 +142,18 @@ template <bool Wall, class Bound>
 [[gnu::flatten]] void batches_one_fluid(const Bound& bound, const double* const* p, const std::size_t* step,
                                         std::size_t n, double* out, input_summary& s) {
   using U = capillary::raw<batch>;
+  const double* at[c_gamma];  // advanced by pointer increments (not i * step: a multiply per column)
+  std::size_t stride[c_gamma];
+  for (std::size_t col = 0; col < c_gamma; ++col) {
+    at[col] = p[col];
+    stride[col] = lanes * step[col];
+  }
   for (std::size_t i = 0; i < n; i += lanes) {
     batch in[c_gamma];
-    for (std::size_t col = 0; col < c_gamma; ++col) in[col] = Eigen::Map<const batch>(p[col] + i * step[col]);
+    for (std::size_t col = 0; col < c_gamma; ++col) {
+      in[col] = Eigen::Map<const batch>(at[col]);
+      at[col] += stride[col];
+    }
     gather(s, in);
     const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[c_r1], in[c_gap])
                         : capillary::pair_geometry<U>::spheres(in[c_r1], in[c_r2], in[c_gap]);
@@ -157,7 +165,7 @@ template <bool Wall, class Bound>
 /// out[i] = k(geometry, fluid, volume) of pair i, for a law's force or a criterion's distance,
 /// after checking every input (bad input: validate_each()'s exception, nothing returned).
 ///
-/// With the Eigen batch policy, eight pairs per kernel call, and the check folded into the same
+/// With the Eigen batch policy, four pairs per kernel call, and the check folded into the same
 /// pass (the data is read once, input_summary); only when that quick check fails does
 /// validate_each() look for the culprit, for its message.
 template <class Kernel>
@@ -166,7 +174,7 @@ void evaluate(const Kernel& k, const std::vector<column>& c, bool wall, std::siz
     if (!c[col].p && !(wall && col == c_r2) && !ranges[col].holds(c[col].c)) validate_each(c, wall, n);
   if (n == 0) return;
 #if defined(CAPILLARY_PY_SIMD)
-  // Constants as eight copies; the ignored r2 of a wall as r1 (which is checked).
+  // Constants as four copies; the ignored r2 of a wall as r1 (which is checked).
   double constant[n_force_columns][lanes];
   const double* p[n_force_columns];
   std::size_t step[n_force_columns];

@@ -16,16 +16,19 @@ using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
 
-TEST_CASE("bound_law: toroidal declares a fluid factor, a law without one is called as is", "[laws][bound]") {
+TEST_CASE("bound_law: toroidal and willett_analytic declare a fluid factor, a law without one is called as is",
+          "[laws][bound]") {
   STATIC_REQUIRE(capillary::has_fluid_factor_v<capillary::laws::toroidal, raw<double>>);
   STATIC_REQUIRE(capillary::has_fluid_factor_v<capillary::laws::toroidal, capillary::si<double>>);
   STATIC_REQUIRE(capillary::has_fluid_factor_v<capillary::laws::toroidal, raw<capillary::batch<8>>>);
   STATIC_REQUIRE(capillary::has_fluid_factor_v<capillary::laws::lambert, raw<double>>);  // toroidal with lambda = 0
+  STATIC_REQUIRE(capillary::has_fluid_factor_v<capillary::laws::willett_analytic, raw<double>>);  // Eq. 12's gamma cos(theta)
   STATIC_REQUIRE_FALSE(capillary::has_fluid_factor_v<capillary::laws::willett_numeric, raw<double>>);
   STATIC_REQUIRE(std::is_trivially_copyable_v<capillary::bound_law<capillary::laws::toroidal, raw<double>>>);
   const capillary::laws::toroidal law{};
   const fluid<raw<double>> f{0.072, 0.3};
   CHECK(law.fluid_factor(f) == 0.072 * std::cos(0.3));
+  CHECK(capillary::laws::willett_analytic{}.fluid_factor(f) == 0.072 * std::cos(0.3));
 }
 
 TEMPLATE_LIST_TEST_CASE("bound_law: equals law.force in every policy", "[laws][bound]", capillary::all_laws) {

@@ -43,6 +43,21 @@ struct willett_analytic {
   template <class U>
   CAPILLARY_FN typename U::force force(const pair_geometry<U>& g, const fluid<U>& f,
                                        const typename U::volume& V) const noexcept {
+    return force_given(g, fluid_factor(f), V);
+  }
+
+  /// The fluid's factor of Eq. 12, gamma cos(theta): the same for every bridge of a run, so a
+  /// DEM evaluates it once (capillary::bound_law) and calls force_given().
+  template <class U>
+  CAPILLARY_FN typename U::surface_tension fluid_factor(const fluid<U>& f) const noexcept {
+    return f.surface_tension * math::cos(f.contact_angle);
+  }
+
+  /// force() with the fluid factor gamma cos(theta) given (fluid_factor()).
+  template <class U>
+  CAPILLARY_FN typename U::force force_given(const pair_geometry<U>& g,
+                                             const typename U::surface_tension& gamma_cos_theta,
+                                             const typename U::volume& V) const noexcept {
     using E = typename U::element;
     using L = typename U::length;
     using N = typename U::number;
@@ -60,11 +75,10 @@ struct willett_analytic {
     const mask open = h > zero_l;
     const mask wet = V > math::broadcast<typename U::volume>(E(0));
     const N s_plus = math::select(open, N(h / (E(2) * root)), zero);
-    // Eq. 12: F* = cos(theta) / (1 + 2.1 S+ + 10.0 S+^2)
+    // Eq. 12: F = 2 pi R gamma cos(theta) / (1 + 2.1 S+ + 10.0 S+^2)
     const N denom = one + s_plus * (E(2.1) + E(10) * s_plus);
     const N liquid = math::select(wet, one, zero);
-    const N f_star = liquid * math::cos(f.contact_angle) / denom;
-    return E(2) * pi * R * f.surface_tension * f_star;
+    return E(2) * pi * R * gamma_cos_theta * (liquid / denom);
   }
 
   /// Work of force() over the gap, from g.separation to h_end (bridge_energy.hpp), closed form.
