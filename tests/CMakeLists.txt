@@ -27,7 +27,12 @@ function(capillary_add_catch_test name)
   target_link_libraries(${name} PRIVATE capillary::capillary Catch2::Catch2 capillary_project_flags ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_features(${name} PRIVATE cxx_std_17)
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+  # OpenMP threads wait passively at barriers (as the CLI runs them, examples/cli/main.cpp):
+  # ctest runs tests side by side, so a test's default team shares the cores with other
+  # tests, and libgomp's spinning threads then hold a core that the thread they wait for needs
+  # (a DEM test of 800 steps on a tiny heap: 0.9 s passive against 7.6 s spinning, with the
+  # machine busy; docs/performance.md, "Build and test time"). Thread counts stay as they were.
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
 # capillary_add_fail_test(<name> SOURCE f.cpp LIBS ...): must-not-compile case. The file is
