@@ -30,8 +30,12 @@ if [ "$sanitize" = 1 ]; then
   # asks for (the checks are the same at every level), -g1 keeps the line tables that the
   # stack traces need. It compiles in less time (docs/performance.md, "Build and test time").
   # Every test runs here too except the build-system cases listed below.
+  # CAPILLARY_REPOSE_LAWS=toroidal: the CLI's repose (and the study through it) compiled for
+  # the default law only. Every repose test runs that law, except cli_conventions:
+  # repose_runs_every_law, which runs each of the other eight laws in the Release build above
+  # and here skips them, saying so: a large instantiation per law compiled for one short run.
   cmake -S . -B build-sanitize -DCMAKE_CXX_COMPILER="$san_cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCAPILLARY_REPOSE_LAWS=toroidal \
         -DCAPILLARY_SANITIZE=ON -DCAPILLARY_WERROR=ON -DCAPILLARY_BUILD_BENCH=OFF >/dev/null
   cmake --build build-sanitize -j"$jobs"
   # Left out here, run once above: the cases that test the build system, not code running:

@@ -13,6 +13,16 @@ if(TARGET capillary::dem)
   target_link_libraries(capillary_repose_run PUBLIC capillary::dem nlohmann_json::nlohmann_json fmt::fmt
                                              PRIVATE capillary_project_flags)
   target_link_libraries(capillary_cli PRIVATE capillary::dem capillary_repose_run)
+  # The laws whose run is compiled (repose_run_parts.hpp): each law's DEM and scenario is a
+  # large instantiation, and a build whose tests run `repose` with one law only (the sanitizer
+  # build of scripts/test.sh) need not compile the others.
+  set(CAPILLARY_REPOSE_LAWS "" CACHE STRING
+      "Laws `capillary repose` and capillary.repose() can run, comma-separated (empty: every law)")
+  if(CAPILLARY_REPOSE_LAWS)
+    string(REPLACE ";" "," _repose_laws "${CAPILLARY_REPOSE_LAWS}")
+    target_compile_definitions(capillary_repose_run PUBLIC "CAPILLARY_REPOSE_LAWS=\"${_repose_laws}\"")
+    message(STATUS "capillary: repose compiled for the laws ${_repose_laws} only (CAPILLARY_REPOSE_LAWS)")
+  endif()
   configure_file(${PROJECT_SOURCE_DIR}/scripts/render_deposit.py
                  ${CMAKE_CURRENT_BINARY_DIR}/render_deposit.py COPYONLY)  # re-copied when it changes
   if(CAPILLARY_INSTALL)

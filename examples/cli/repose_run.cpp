@@ -39,12 +39,41 @@ std::unique_ptr<repose_run> load_in_some_part(std::index_sequence<K...>, const s
   return r;
 }
 
+/// The laws this build's repose runs, comma-separated.
 std::string valid_law_names() {
   std::string valid;
   capillary::for_each_type(capillary::all_laws{}, [&](auto law) {
-    valid += (valid.empty() ? "" : ", ") + std::string(decltype(law)::name);
+    if (repose_law_compiled(decltype(law)::name)) valid += (valid.empty() ? "" : ", ") + std::string(decltype(law)::name);
   });
   return valid;
+}
+
+/// Whether `law` names a law of the library (compiled into this build's repose or not).
+bool is_a_law(const std::string& law) {
+  bool found = false;
+  capillary::for_each_type(capillary::all_laws{}, [&](auto l) { found = found || law == decltype(l)::name; });
+  return found;
+}
+
+constexpr bool every_listed_law_exists() {
+  for (std::size_t from = 0; from <= repose_laws.size() && !repose_laws.empty();) {
+    const std::size_t comma = std::min(repose_laws.find(',', from), repose_laws.size());
+    bool found = false;
+    capillary::for_each_type(capillary::all_laws{},
+                             [&](auto l) { found = found || repose_laws.substr(from, comma - from) == decltype(l)::name; });
+    if (!found) return false;
+    from = comma + 1;
+  }
+  return true;
+}
+static_assert(every_listed_law_exists(), "CAPILLARY_REPOSE_LAWS names a law that is not in all_laws");
+
+/// The refusal of a law that is not in this build's repose.
+[[noreturn]] void refuse_law(const std::string& law) {
+  if (is_a_law(law))
+    fail("invalid law = '" + law + "': not compiled into this build's repose (configured with CAPILLARY_REPOSE_LAWS=" +
+         std::string(repose_laws) + "); valid values are " + valid_law_names());
+  fail("invalid law = '" + law + "': valid values are " + valid_law_names());
 }
 
 }  // namespace
@@ -52,7 +81,7 @@ std::string valid_law_names() {
 std::unique_ptr<repose_run> make_repose_run(const std::string& law, const law_options& options,
                                             const scenario::cylinder_test& card) {
   auto r = make_in_some_part(std::make_index_sequence<repose_run_parts>{}, law, options, card);
-  if (!r) fail("invalid law = '" + law + "': valid values are " + valid_law_names());
+  if (!r) refuse_law(law);
   return r;
 }
 

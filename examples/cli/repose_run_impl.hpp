@@ -69,7 +69,7 @@ class repose_run_of final : public repose_run {
 
 template <std::size_t Part, std::size_t I, class L, class F>
 void visit_if_in_part(F& f) {
-  if constexpr (I % repose_run_parts == Part) f(L{});
+  if constexpr (I % repose_run_parts == Part && repose_law_compiled(L::name)) f(L{});
 }
 
 template <std::size_t Part, class F, class... Ls, std::size_t... I>

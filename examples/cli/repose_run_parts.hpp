@@ -7,14 +7,36 @@
 
 #include "repose_run.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace capillary_cli {
 
 inline constexpr std::size_t repose_run_parts = 3;
+
+/// The laws whose hollow-cylinder run this build compiles, comma-separated (CMake's
+/// CAPILLARY_REPOSE_LAWS; empty: every law of all_laws). A build that runs no `repose` with
+/// most laws (the sanitizer build of scripts/test.sh) leaves their instantiations out.
+#if defined(CAPILLARY_REPOSE_LAWS)
+inline constexpr std::string_view repose_laws = CAPILLARY_REPOSE_LAWS;
+#else
+inline constexpr std::string_view repose_laws = "";
+#endif
+
+/// Whether the run of the law called `name` is compiled into this build.
+constexpr bool repose_law_compiled(std::string_view name) {
+  if (repose_laws.empty()) return true;
+  for (std::size_t from = 0; from <= repose_laws.size();) {
+    const std::size_t comma = std::min(repose_laws.find(',', from), repose_laws.size());
+    if (repose_laws.substr(from, comma - from) == name) return true;
+    from = comma + 1;
+  }
+  return false;
+}
 
 /// A new run of `law` if it is in part `Part`, else nullptr.
 template <std::size_t Part>

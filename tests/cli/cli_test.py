@@ -47,7 +47,8 @@ def _reject_constant(c):
 # Keys whose value is null by design when they do not apply (the key sets of an output do not
 # change with the options: examples/cli/README.md, "Conventions"); anywhere else a null would
 # be a NaN or an infinity that nlohmann::json printed.
-NULL_ALLOWED = {"r2_m", "message", "profile_csv", "png", "out", "checkpoint", "resume", "median_rate_by_cpu"}
+NULL_ALLOWED = {"r2_m", "message", "profile_csv", "png", "out", "checkpoint", "resume", "median_rate_by_cpu",
+                "alpha_silhouette_deg", "alpha_silhouette_std_deg", "alpha_height_deg"}  # metrics B, C: null (and a warning) when they do not fit
 
 
 def _nullable(j):

@@ -235,6 +235,41 @@ def json_has_version_and_fixed_keys():
 
 
 @case
+def repose_runs_every_law():
+    # `repose --law NAME` for every law of `capillary laws`: a tiny wet run goes through every
+    # phase with the law and its default rupture echoed in the card, and ends with a finite
+    # angle or, where this few-bead deposit cannot be fitted, with metric A's refusal saying
+    # so (a measured outcome, not a crash; the default law must give an angle). A build
+    # configured with CAPILLARY_REPOSE_LAWS (the sanitizer build of scripts/test.sh) refuses the
+    # laws it left out, by name: those are skipped here, and said. No wall bridges: in this
+    # 14 mm bore most laws (not toroidal, whose lambda R clamp weakens the sphere-wall bridge)
+    # then leave a standing plug.
+    laws = run_json("laws")["laws"]
+    ran, unfitted, left_out = [], [], []
+    for law in laws:
+        name = law["name"]
+        rc, out, err = raw("repose", "--w", "1%", "--law", name, *TINY, "--no-wall-bridges", "--no-render")
+        if rc == 2 and "not compiled into this build's repose" in err:
+            left_out.append(name)
+            continue
+        check(f"law {name}," in err and "phase done" in err, f"{name}: did not run every phase: {err[-600:]}")
+        if rc == 1 and err.splitlines()[-1].startswith("capillary repose: error: repose angle (metric A): no sector"):
+            unfitted.append(name)
+            continue
+        check(rc == 0, f"{name}: exit {rc}: {err[-400:]}")
+        j = json.loads(out)
+        cli_test._walk_finite(j, "$", cli_test._nullable(j))  # no NaN, infinity or stray null
+        card = j["card"]["law"]
+        check(card["name"] == name and card["rupture"] == law["default_rupture"], card)
+        check(j["status"] == "finished" and abs(j["alpha_deg"]) < 90, (name, j["status"], j["alpha_deg"]))
+        ran.append(name)
+    check("toroidal" in ran, f"the default law gave no angle: ran {ran}, unfitted {unfitted}, left out {left_out}")
+    print(f"NOTE: angles for {', '.join(ran)}; metric A refused the deposit of {', '.join(unfitted) or 'none'}")
+    if left_out:
+        print(f"NOTE: left out of this build's repose (CAPILLARY_REPOSE_LAWS): {', '.join(left_out)}")
+
+
+@case
 def repose_json_keys_do_not_depend_on_the_options():
     # A finished tiny run with and without --out (and a resumed one) prints the same keys:
     # out / png null when they do not apply, resumed false, warnings an empty list.
