@@ -181,16 +181,20 @@ void FixCapillary::init() {
   if (force->newton_pair)
     error->all(FLERR, "fix capillary requires 'newton off' (each rank evaluates the pairs of its own particles)");
   register_contact_distance();  // takes effect at the next run (the pair cutoff is set already)
+  // A half list: with newton off it holds each pair of two local particles once and each
+  // pair of a local particle and a ghost on the local particle's rank (so on both ranks of a
+  // pair that straddles them), which is what post_force() evaluates.
   const int request = neighbor->request(this);
   neighbor->requests[request]->pair = 0;
   neighbor->requests[request]->fix = 1;
-  neighbor->requests[request]->half = 0;
-  neighbor->requests[request]->full = 1;
+  neighbor->requests[request]->half = 1;
+  neighbor->requests[request]->full = 0;
 }
 
 void FixCapillary::init_list(int /*id*/, NeighList* list) { list_ = list; }
 
 void FixCapillary::setup(int vflag) {
+  reach_ = max_rupture_distance();
   check_cutoff();
   post_force(vflag);
 }
@@ -203,16 +207,24 @@ double FixCapillary::liquid_of(int i) const {
 }
 
 double FixCapillary::max_rupture_distance() const {
-  double local[2] = {0.0, 0.0}, global[2] = {0.0, 0.0};  // largest radius, largest V_i
+  // largest radius, largest V_i, minus the smallest radius
+  double local[3] = {0.0, 0.0, -std::numeric_limits<double>::infinity()}, global[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     local[0] = std::max(local[0], atom->radius[i]);
     local[1] = std::max(local[1], liquid_of(i));
+    local[2] = std::max(local[2], -atom->radius[i]);
   }
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);
   if (global[0] <= 0) return 0.0;
-  // both particles' liquid, each with N = 1 (Eq. 5); the criterion may depend on the radii
-  return rupture_(geometry::spheres(global[0], global[0], 0.0), fluid_, 2.0 * global[1]);
+  const double r_max = global[0], r_min = -global[2], v_max = 2.0 * global[1];
+  // both particles' liquid, each with N = 1 (Eq. 5); the criterion may rise or fall with the
+  // radii, so it is taken at both ends of the pair radius (a monotone criterion peaks at one)
+  double reach = 0.0;
+  for (const geometry& g : {geometry::spheres(r_min, r_min, 0.0), geometry::spheres(r_min, r_max, 0.0),
+                            geometry::spheres(r_max, r_max, 0.0)})
+    reach = std::max(reach, rupture_(g, fluid_, v_max));
+  return reach;
 }
 
 void FixCapillary::register_contact_distance() {
@@ -290,16 +302,17 @@ void FixCapillary::post_force(int /*vflag*/) {
     for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
       const int j = jlist[jj] & neighbour_mask;
       if (!(mask[j] & groupbit)) continue;
-      // a pair of two local particles is evaluated once, from its lower-tag particle, and
-      // written to both; a pair with a ghost by each rank for its own particle
+      // the half list gives a pair of two local particles once (written to both) and a pair
+      // with a ghost to each rank for its own particle
       const bool j_local = j < nlocal;
-      if (j_local && tag[j] < tag[i]) continue;
-      const int k = find(old, tag[j]);
-      const bool had = k >= 0;
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
-      if (!had && rsq > radsum * radsum) continue;  // apart and no bridge: the common case
+      const double reach = radsum + reach_;
+      if (rsq > reach * reach) continue;  // beyond any bridge: the common case, no look-up
+      const int k = find(old, tag[j]);
+      const bool had = k >= 0;
+      if (!had && rsq > radsum * radsum) continue;  // apart and no bridge
       if (rsq <= 0.0) continue;
       const double dist = std::sqrt(rsq);
       const double gap = dist - radsum;
@@ -327,7 +340,9 @@ void FixCapillary::post_force(int /*vflag*/) {
         f[j][1] -= scale * dy;
         f[j][2] -= scale * dz;
       }
-      if (i_first) {  // each bridge counted once, by its lower-tag particle's owner
+      // each bridge counted once: a local pair where it is evaluated, a pair with a ghost by
+      // the lower-tag particle's owner
+      if (j_local || i_first) {
         bridges_ += 1.0;
         liquid_ += V;
       }

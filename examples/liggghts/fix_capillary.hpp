@@ -109,7 +109,9 @@ class FixCapillary : public LAMMPS_NS::Fix {
   void wall_bridge(int i, int k, const partner_list& old, double share_i);
   /// V_i of local or ghost particle i (Eq. 6, corrected reading).
   double liquid_of(int i) const;
-  /// The largest rupture distance any bridge can reach (largest particle, N = 1 on both sides).
+  /// The largest rupture distance any bridge can reach: the largest particle's liquid with
+  /// N = 1 on both sides, at the smallest and the largest radius (a criterion may fall with R,
+  /// as Willett's Eq. 15 does, or rise).
   double max_rupture_distance() const;
   /// Widens LIGGGHTS's contact distance factor so that every bridge stays in the lists.
   void register_contact_distance();
@@ -129,6 +131,7 @@ class FixCapillary : public LAMMPS_NS::Fix {
   int nmax_ = 0;
   std::vector<liquid_wall> walls_;
   double bridges_ = 0, wall_bridges_ = 0, liquid_ = 0;  // this rank's share of the global vector
+  double reach_ = 0;  // max_rupture_distance() at the run's setup: no bridge spans more
 };
 
 }  // namespace capillary_liggghts
