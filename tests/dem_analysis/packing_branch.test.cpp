@@ -61,14 +61,24 @@ TEST_CASE("a packing continued with another card equals that card's run from scr
   REQUIRE(base.result().porosity_core > 0.2);
   REQUIRE(base.result().porosity_core < 0.6);
 
-  sc::cylinder_test wet = tiny(0.01);
+  // The same card: the base run is its run from scratch.
+  {
+    cyl branched(tiny(0.0));
+    std::istringstream is(packing);
+    branched.start_from_packing(is, tiny(0.0));
+    REQUIRE(branched.run());
+    require_same(branched, base);
+  }
+  // Another water content with another fluid (w, gamma and theta act only after the settle),
+  // and other friction and lift speed.
+  sc::cylinder_test wet = tiny(0.02);
   wet.liquid.surface_tension = 0.04;
   wet.liquid.contact_angle = 0.5;
   sc::cylinder_test other_friction = tiny(0.0);
   other_friction.contact.fric = 0.4;
   other_friction.contact.rr_fric = 0.1;
   other_friction.lift_speed = 0.07;
-  for (const sc::cylinder_test& card : {tiny(0.0), tiny(0.02), wet, other_friction}) {
+  for (const sc::cylinder_test& card : {wet, other_friction}) {
     CAPTURE(card.liquid.w, card.contact.fric);
     const cyl scratch = from_scratch(card);
     cyl branched(card);
