@@ -8,7 +8,8 @@ per-round ratios (both measured within minutes of each other, so slow drifts of 
 cancel). Timings are never asserted anywhere: this only prints.
 
   bench/dem_compare.py --bed FILE --config dry=BIN:--w,0 --config wet=BIN:--w,0.01 [--rounds 8]
-                       [--steps 1500] [--warmup 300] [--threads 1] [--lammps] [--json OUT] [--markdown]
+                       [--steps 1500] [--warmup 300] [--threads 1] [--lammps] [--liggghts] [--json OUT]
+                       [--markdown]
 
 --cpu N pins every run (LAMMPS too) to CPU N with taskset. The vCPUs of a virtual machine can
 run the same binary at quite different rates at the same moment (docs/dem.md, "Determinism
@@ -17,7 +18,8 @@ and parallelism"), so unpinned runs also sample which vCPU the scheduler picked.
 A configuration is NAME=BINARY[:EXTRA,ARGS] (extra bench-dem arguments, comma-separated; a
 --threads there overrides the common one);
 --lammps adds the anchor `lammps` (bench/lammps/run.sh 1 with BED, STEPS, WARM set alike)
-as the first configuration.
+as the first configuration; --liggghts adds `liggghts` (bench/liggghts/run.sh 1, the same
+workload in LIGGGHTS as far as its models allow), after it.
 """
 import argparse
 import json
@@ -30,6 +32,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 LAMMPS_DIR = os.path.join(HERE, "lammps")  # our LAMMPS inputs and run.sh
+LIGGGHTS_DIR = os.path.join(HERE, "liggghts")  # the same workload in LIGGGHTS, dry
 
 
 def parse_config(text):
@@ -58,9 +61,10 @@ def run_capillary(binary, extra, args):
     return d["particle_steps_per_s"], d
 
 
-def run_lammps(args):
+def run_reference(engine_dir, args):
+    """LAMMPS's or LIGGGHTS's run.sh (bench/lammps/, bench/liggghts/) on one rank."""
     env = dict(os.environ, STEPS=str(args.steps), WARM=str(args.warmup), BED=args.bed)
-    out = subprocess.run(pin(args) + [os.path.join(LAMMPS_DIR, "run.sh"), "1"], check=True, capture_output=True,
+    out = subprocess.run(pin(args) + [os.path.join(engine_dir, "run.sh"), "1"], check=True, capture_output=True,
                          text=True, env=env).stdout
     fields = dict(kv.split("=") for kv in out.split())
     return float(fields["particle_steps_per_s"]), fields
@@ -75,13 +79,16 @@ def main():
     ap.add_argument("--warmup", type=int, default=300)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--lammps", action="store_true", help="add LAMMPS run.sh 1 as the anchor")
+    ap.add_argument("--liggghts", action="store_true", help="add LIGGGHTS (bench/liggghts/run.sh 1, dry)")
     ap.add_argument("--seed", type=int, default=1, help="seed of the per-round order")
     ap.add_argument("--cpu", type=int, help="pin every run to this CPU (taskset -c)")
     ap.add_argument("--json", help="write all runs and the summary here")
     ap.add_argument("--markdown", action="store_true", help="also print the summary as a Markdown table")
     args = ap.parse_args()
 
-    configs = ([("lammps", None, [])] if args.lammps else []) + args.config
+    references = {"lammps": LAMMPS_DIR, "liggghts": LIGGGHTS_DIR}
+    configs = ([("lammps", None, [])] if args.lammps else []) + ([("liggghts", None, [])] if args.liggghts else [])
+    configs += args.config
     if args.cpu is not None:
         for name, _, extra in args.config:
             threads = int(extra[extra.index("--threads") + 1]) if "--threads" in extra else args.threads
@@ -98,7 +105,8 @@ def main():
             with open("/proc/loadavg") as f:
                 load = float(f.read().split()[0])
             t0 = time.time()
-            rate, detail = run_lammps(args) if binary is None else run_capillary(binary, extra, args)
+            rate, detail = (run_reference(references[name], args) if binary is None
+                            else run_capillary(binary, extra, args))
             rates[name].append(rate)
             runs.append({"round": r, "config": name, "rate": rate, "loadavg_1min": load,
                          "wall_s": time.time() - t0, "detail": detail})
