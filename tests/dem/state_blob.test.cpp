@@ -110,9 +110,10 @@ void poke(std::string& bytes, std::size_t element, const T& value) {
 
 // Array numbers in state_fields(): x, v, w, f, t, x0 per axis (0..17), r 18, rho 19, m 20,
 // inv_m 21, inv_I 22, nb_prev 23, walls 24, one wall record array per wall (25, 26), then the
-// pair list: start 27, partner 28, records 29. Records: contact 0, liquid 1, run 2, ...
+// pair list: start 27, partner 28, records 29, then (format 3) the free liquid 30. Records:
+// contact 0, liquid 1, run 2, ...
 constexpr int a_x = 0, a_r = 18, a_inv_m = 21, a_walls = 24, a_wall_records = 25, a_start = 27, a_partner = 28,
-              a_pair_records = 29;
+              a_pair_records = 29, a_free = 30, n_blob_arrays = 31;
 constexpr int r_liquid = 1;
 
 }  // namespace
@@ -122,7 +123,7 @@ TEST_CASE("state blob: an unchanged blob written by the tampering writer is read
   REQUIRE(s.bridges() > 0);
   int n_arrays = 0;
   const std::string same = tampered(s, {}, {}, &n_arrays);
-  CHECK(n_arrays == 30);
+  CHECK(n_arrays == n_blob_arrays);
   std::ostringstream ref;
   s.serialize(ref);
   CHECK(same == ref.str());  // the writer reproduces write_state() byte for byte
@@ -131,7 +132,7 @@ TEST_CASE("state blob: an unchanged blob written by the tampering writer is read
 
 TEST_CASE("state blob: an array one element short is refused, whichever it is", "[dem][checkpoint][blob]") {
   const sys_t s = wet_heap();
-  for (int k = 0; k < 30; ++k) {
+  for (int k = 0; k < n_blob_arrays; ++k) {
     const std::string bytes = tampered(s, [k](int i, std::uint64_t& n, std::string& b) {
       if (i != k || n == 0) return;
       b.resize(b.size() - b.size() / n);
@@ -174,6 +175,10 @@ TEST_CASE("state blob: out-of-range values are refused by name", "[dem][checkpoi
        "pair record's flags"},
       {"wall record slip = 4", a_wall_records,
        [](std::string& b) { b[offsetof(capillary::dem::pair_state<double>, slip)] = 4; }, "wall record's flags"},
+      // the conserved liquid: an event is cleared at the end of every step
+      {"pair record event = 1", a_pair_records,
+       [](std::string& b) { b[offsetof(capillary::dem::pair_state<double>, event)] = 1; }, "pair record's flags"},
+      {"NaN free liquid", a_free, [&](std::string& b) { poke(b, 1, nan); }, "non-finite free liquid"},
   };
   REQUIRE(s.pairs() > 0);
   for (const edit_case& c : cases) {
@@ -188,6 +193,10 @@ TEST_CASE("state blob: out-of-range values are refused by name", "[dem][checkpoi
     if (i == r_liquid) b[offsetof(liquid_params, wall_bridges)] = 2;
   });
   CHECK_THAT(refusal(flag), Catch::Contains("wall_bridges"));
+  const std::string model = tampered(s, {}, [](int i, std::uint64_t&, std::string& b) {
+    if (i == r_liquid) poke(b, offsetof(liquid_params, model) / sizeof(int), 5);
+  });
+  CHECK_THAT(refusal(model), Catch::Contains("liquid model"));
 }
 
 TEST_CASE("state blob: an array count beyond the data is refused without allocating it", "[dem][checkpoint][blob]") {

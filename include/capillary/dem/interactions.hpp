@@ -17,6 +17,7 @@
 #include <capillary/units.hpp>
 
 #include <capillary/dem/contact.hpp>
+#include <capillary/dem/liquid_conserved.hpp>
 #include <capillary/dem/pair_state.hpp>
 #include <capillary/dem/vec3.hpp>
 #include <capillary/dem/walls.hpp>
@@ -36,18 +37,42 @@ struct particle_view {
   const S* r;        ///< radii
   const S* m;        ///< masses
   const S* inv_m;    ///< 1 / mass
-  const S* share;    ///< V_i / N_i of Eq. 5 for this step (what each bridge of i receives)
+  const S* share;    ///< Eq. 5: V_i / N_i for this step (what each bridge of i receives);
+                     ///< conserved model: the offer F_i / k_i (liquid_conserved.hpp)
+  const S* eq6;      ///< Eq. 6 liquid of each particle, V_i (the conserved model's bounds)
 };
 
 /// The liquid side of an interaction: the bound force law, the rupture criterion, the
-/// fluid, and whether bridges are on.
+/// fluid, whether bridges are on, and the liquid model (docs/liquid-migration.md).
 template <class S, class Kernel, class Rupture>
 struct bridge_model {
   const Kernel& kernel;
   const Rupture& rupture;
   const fluid<raw<S>>& fl;
   bool on;
+  bool conserved;      ///< liquid_model::conserved (else Eq. 5)
+  double f_max, f_min;  ///< conserved: liquid_params::bridge_max_fraction, bridge_min_fraction
 };
+
+/// Conserved model, the bridge of a record with surface gap `gap` (liquid_conserved.hpp): a
+/// candidate forms with the volume of rule F (or W: eq6_j = 0) from the offers, if it reaches
+/// V_min and is > 0; an existing bridge ruptures at gap > L_r, keeping its volume for the
+/// settling sweep. Returns whether the bridge exists.
+template <class S, class Kernel, class Rupture>
+CAPILLARY_DEM_INLINE bool conserved_bridge(const bridge_model<S, Kernel, Rupture>& liq, const pair_geometry<raw<S>>& g,
+                                           pair_state<S>& h, S gap, const bridge_draw<S>& d, S eq6_sum) noexcept {
+  if (h.event == liquid_event::candidate) {
+    if (d.volume > S(0) && d.volume >= S(liq.f_min) * eq6_sum) {
+      h.volume = d.volume;
+      h.bridged = 1;
+      h.event = liquid_event::formed;
+    }
+  } else if (h.bridged && gap > S(0) && gap > liq.rupture.template distance<raw<S>>(g, liq.fl, h.volume)) {
+    h.bridged = 0;  // the volume stays in the record until conserved_settle() returns it
+    h.event = liquid_event::ruptured;
+  }
+  return h.bridged != 0;
+}
 
 /// Centre separation x_j - x_i of a pair and its square.
 template <class S>
@@ -112,7 +137,17 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
     h.touching = 0;
     h.slip = 0;
   }
-  if (liq.on) {
+  if (liq.on && liq.conserved) {
+    const pair_geometry<policy> g = pair_geometry<policy>::spheres(ri, rj, gap);
+    const bridge_draw<S> draw =
+        h.event == liquid_event::candidate
+            ? pair_draw(pv.share[i], pv.share[j], bridge_volume_bound(liq.f_max, pv.eq6[i], pv.eq6[j]))
+            : bridge_draw<S>{S(0), S(0), S(0)};
+    if (conserved_bridge(liq, g, h, gap, draw, pv.eq6[i] + pv.eq6[j])) {
+      res.f2 -= liq.kernel.force(g, h.volume) * nrm;  // attractive: pulls j towards i
+      res.bridged = 1;
+    }
+  } else if (liq.on) {
     const pair_geometry<policy> g = pair_geometry<policy>::spheres(ri, rj, gap);
     bridge<policy> b = h.b();
     b.set_volume(pv.share[i] + pv.share[j]);  // Eq. 5: V = V_i/N_i + V_j/N_j
@@ -126,7 +161,12 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
       res.bridged = 1;
     }
   } else if (h.bridged) {
-    h.set_bridge(bridge<policy>{});
+    if (liq.conserved) {  // liquid switched off: a rupture (rule R)
+      h.bridged = 0;
+      h.event = liquid_event::ruptured;
+    } else {
+      h.set_bridge(bridge<policy>{});
+    }
   }
   return res;
 }
@@ -170,7 +210,13 @@ CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const 
   }
   const S gap = dist - ri;
   if (!in_range || (gap > S(0) && !(live && h.bridged))) {
-    if (live) { h = pair_state<S>{}; live = 0; }
+    if (live) {
+      const bool give_back = liq.conserved && h.bridged;  // conserved: a rupture (rule W)
+      const S v = h.volume;
+      h = pair_state<S>{};
+      if (give_back) { h.volume = v; h.event = liquid_event::ruptured; }
+      live = 0;
+    }
     return 0;
   }
   // unit normal from the particle towards the wall (the cylinder's divisions only for
@@ -198,11 +244,26 @@ CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const 
     h.slip = 0;
   }
   if (!liq.on) {
-    h.set_bridge(bridge<policy>{});
+    if (liq.conserved && h.bridged) {  // wall bridges switched off: a rupture (rule W)
+      h.bridged = 0;
+      h.event = liquid_event::ruptured;
+    } else {
+      h.set_bridge(bridge<policy>{});
+    }
     live = h.touching;
     return 0;
   }
   const pair_geometry<policy> g = pair_geometry<policy>::sphere_wall(ri, gap);
+  if (liq.conserved) {
+    const bridge_draw<S> draw = h.event == liquid_event::candidate
+                                    ? wall_draw(pv.share[i], bridge_volume_bound(liq.f_max, pv.eq6[i], S(0)))
+                                    : bridge_draw<S>{S(0), S(0), S(0)};
+    const bool on = conserved_bridge(liq, g, h, gap, draw, pv.eq6[i]);
+    live = (unsigned char)(h.touching | h.bridged);
+    if (!on) return 0;
+    F += liq.kernel.force(g, h.volume) * nrm;  // attractive: towards the wall
+    return 1;
+  }
   bridge<policy> b = h.b();
   b.set_volume(pv.share[i]);
   b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));

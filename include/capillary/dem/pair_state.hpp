@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief The record a DEM keeps for one pair of the neighbour list or one particle-wall
-///        couple from step to step: contact history, contact and slip flags, liquid bridge.
+///        couple from step to step: contact history, contact and slip flags, liquid bridge
+///        (and the conserved liquid's event of the step).
 #pragma once
 
 #include <capillary/bridge.hpp>
@@ -22,6 +23,9 @@ struct alignas(8 * sizeof(S)) pair_state {
   unsigned char bridged = 0;     ///< a liquid bridge exists
   unsigned char touching = 0;    ///< surfaces overlap at the last force evaluation
   unsigned char slip = 0;        ///< bit 0: shear slip, bit 1: rolling slip
+  /// The conserved-liquid model's event of this step (liquid_conserved.hpp, liquid_event);
+  /// always 0 under Eq. 5 and between steps.
+  unsigned char event = 0;
 
   /// The liquid bridge as a capillary::bridge.
   bridge<raw<S>> b() const noexcept { return bridge<raw<S>>(volume, bridged != 0); }

@@ -44,6 +44,12 @@ struct contact_params {
   double rr_kr_factor = 1.0;
 };
 
+/// Which liquid model the bridges follow (docs/dem-model.md section 7, docs/liquid-migration.md).
+enum class liquid_model : int {
+  eq5 = 0,       ///< Eq. 5: each bridge holds V_i/N_i + V_j/N_j of the particles' Eq. 6 liquid, every step
+  conserved = 1  ///< free liquid per particle, drawn by forming and returned by rupturing bridges
+};
+
 /// Liquid: capillary bridges between particles and between particles and walls.
 struct liquid_params {
   double w = 0.0;                ///< water content m_w/m_s (0: dry, no bridges)
@@ -54,6 +60,13 @@ struct liquid_params {
   double contact_angle = 0.0;    ///< theta [rad]
   liquid_convention convention = liquid_convention::corrected;  ///< docs/theory.md erratum E2
   bool wall_bridges = true;      ///< particle-wall bridges (the wall carries no liquid)
+  liquid_model model = liquid_model::eq5;  ///< docs/liquid-migration.md
+  /// Conserved model: largest bridge, V_max = this x (V_i + V_j) (Eq. 6 liquid of the two
+  /// particles; a wall bridge: x V_i), in (0, 1] (docs/liquid-migration.md rule F).
+  double bridge_max_fraction = 0.25;
+  /// Conserved model: no bridge forms below V_min = this x (V_i + V_j), in [0, bridge_max_fraction]
+  /// (a bridge forms only with V > 0 in any case; docs/liquid-migration.md rule F).
+  double bridge_min_fraction = 0.01;
 };
 
 /// The run.
@@ -88,6 +101,10 @@ inline void validate(const liquid_params& l) {
   check::non_negative("rho_s", l.rho_s, "kg/m^3");
   check::non_negative("surface_tension", l.surface_tension, "N/m");
   check::in_range("contact_angle", l.contact_angle, 0.0, constants<double>::pi / 2, false, "rad");
+  check::in_range("liquid model", double(int(l.model)), 0.0, 1.0, true);
+  if (!(l.bridge_max_fraction > 0 && l.bridge_max_fraction <= 1))
+    throw invalid_argument("bridge_max_fraction", l.bridge_max_fraction, "(0, 1]");
+  check::in_range("bridge_min_fraction", l.bridge_min_fraction, 0.0, l.bridge_max_fraction, true);
 }
 /// Checks the run parameters except dt, whose limit depends on the particles (the system
 /// checks it before its first step).

@@ -88,10 +88,13 @@ template <class T>
 
 // ---- the engine's state blob ---------------------------------------------------------
 
-/// Format tag of the engine's state blob, "2CAPDEM1" (format 2: 64-byte pair record).
-inline constexpr std::uint64_t engine_magic = 0x314d454450414332ull;
-/// The tag of format 1 ("1CAPDEM1", before 0.1.0), refused by name.
+/// Format tag of the engine's state blob, "3CAPDEM1" (format 3: the liquid model and the
+/// conserved liquid; format 2 had the 64-byte pair record without them).
+inline constexpr std::uint64_t engine_magic = 0x314d454450414333ull;
+/// The tags of formats 1 ("1CAPDEM1", before 0.1.0) and 2 ("2CAPDEM1", before the conserved
+/// liquid model), refused by name.
 inline constexpr std::uint64_t engine_magic_v1 = 0x314d454450414331ull;
+inline constexpr std::uint64_t engine_magic_v2 = 0x314d454450414332ull;
 
 /// Writes the fields that state_fields() lists (a bool as one byte).
 class writer {
@@ -149,7 +152,7 @@ class reader {
 
 /// The layout of the engine's state blob after the tag and sizeof(S): parameters, law and
 /// criterion, counters, the particles' arrays, walls and wall records, the pair list with
-/// its records. `a` is a writer or a reader; `s` a (const) capillary::dem::system, whose
+/// its records, the conserved liquid (free liquid per particle, totals, event counts). `a` is a writer or a reader; `s` a (const) capillary::dem::system, whose
 /// friend this is. Derived state (per-pair constants, incoming pairs, shares, thread
 /// chunks) is not written: system::deserialize() rebuilds it.
 template <class Archive, class System>
@@ -163,6 +166,8 @@ void state_fields(Archive& a, System& s) {
   a(s.walls_);
   a.each(s.wall_rec_.hist, s.walls_.size());
   a(s.list_.start); a(s.list_.partner); a(s.list_.hist);
+  // format 3: the conserved liquid (liquid_conserved.hpp)
+  a(s.free_); a(s.liquid_loaded_); a(s.initial_liquid_); a(s.removed_liquid_); a(s.events_);
 }
 
 /// True if the byte of a bool read verbatim (inside a record) is 0 or 1: any other byte is no
@@ -191,7 +196,9 @@ void check_state(const System& s) {
       if (v->size() != n) corrupt("particle arrays of different lengths");
   for (const auto* v : {&s.rho_, &s.m_, &s.inv_m_, &s.inv_I_})
     if (v->size() != n) corrupt("particle arrays of different lengths");
-  if (s.nb_prev_.size() != n) corrupt("particle arrays of different lengths");
+  if (s.nb_prev_.size() != n || s.free_.size() != n) corrupt("particle arrays of different lengths");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(std::isfinite(double(s.free_[i])))) corrupt("particle " + std::to_string(i) + " has a non-finite free liquid");
   const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   for (std::size_t i = 0; i < n; ++i) {
     if (!(std::isfinite(double(s.x_[0][i])) && std::isfinite(double(s.x_[1][i])) && std::isfinite(double(s.x_[2][i]))))
@@ -212,7 +219,9 @@ void check_state(const System& s) {
   }
   // pair_state flags: bridged and touching are 0 or 1, slip two bits (the force pass adds
   // them up as integers: any other value makes it step past its buffers)
-  const auto flags_ok = [](const auto& h) { return h.bridged <= 1 && h.touching <= 1 && h.slip <= 3; };
+  const auto flags_ok = [](const auto& h) {
+    return h.bridged <= 1 && h.touching <= 1 && h.slip <= 3 && h.event == 0;  // no event between steps
+  };
   for (const auto& h : l.hist)
     if (!flags_ok(h)) corrupt("a pair record's flags are out of range");
   if (s.wall_rec_.hist.size() != s.walls_.size()) corrupt("wall records do not match the walls");
@@ -228,6 +237,9 @@ void check_state(const System& s) {
     if (kind != 0 && kind != 1) corrupt("a wall of unknown kind " + std::to_string(kind));
   }
   if (!valid_bool_byte(s.liquid_.wall_bridges)) corrupt("the liquid's wall_bridges flag is not 0 or 1");
+  int model = 0;
+  std::memcpy(&model, &s.liquid_.model, sizeof model);
+  if (model != 0 && model != 1) corrupt("a liquid model of unknown kind " + std::to_string(model));
 }
 
 /// Writes the complete state of `s` (tag, sizeof(S), state_fields(), tag).
@@ -249,7 +261,10 @@ void read_state(std::istream& is, System& s) {
   r(tag);
   if (tag == engine_magic_v1)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 1 (written before 0.1.0); this build reads "
-                             "format 2");
+                             "format 3");
+  if (tag == engine_magic_v2)
+    throw std::runtime_error("capillary::dem: a DEM state blob of format 2 (written before the conserved liquid "
+                             "model); this build reads format 3");
   if (tag != engine_magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
   std::uint32_t scalar_size = 0;
   r(scalar_size);

@@ -23,7 +23,9 @@
 ///
 /// Determinism: results are bitwise identical for any number of threads (force_pass.hpp).
 /// Liquid: bridge volumes use the bridge counts N_i of the previous step (docs/dem-model.md
-/// section 8), so nothing depends on the order in which pairs are visited.
+/// section 8), so nothing depends on the order in which pairs are visited. The conserved
+/// model (liquid_model::conserved, liquid_conserved.hpp) adds a serial sweep before and after
+/// the force pass (docs/liquid-migration.md).
 #pragma once
 
 #include <capillary/bound_law.hpp>
@@ -41,6 +43,7 @@
 #include <capillary/dem/force_pass.hpp>
 #include <capillary/dem/interactions.hpp>
 #include <capillary/dem/kick_drift.hpp>
+#include <capillary/dem/liquid_conserved.hpp>
 #include <capillary/dem/neighbor_list.hpp>
 #include <capillary/dem/pair_state.hpp>
 #include <capillary/dem/params.hpp>
@@ -66,7 +69,12 @@ namespace capillary::dem {
 /// The DEM system. `S`: float type; `Law`: a capillary force law of the library;
 /// `Rupture`: a rupture criterion.
 template <class S = double, class Law = laws::toroidal, class Rupture = laws::lian_rupture>
-class system {
+class system : public liquid_accounts<system<S, Law, Rupture>, S> {
+  using accounts = liquid_accounts<system, S>;
+  friend accounts;
+  using accounts::free_, accounts::k_, accounts::liquid_loaded_, accounts::initial_liquid_, accounts::events_,
+      accounts::conserved, accounts::conserved_sweeps, accounts::eq6_liquid, accounts::conserved_view;
+
  public:
   using scalar = S;
   using vec = Eigen::Matrix<S, 3, 1>;
@@ -100,6 +108,11 @@ class system {
     for (int k = 0; k < 3; ++k) { f_[k].push_back(S(0)); t_[k].push_back(S(0)); x0_[k].push_back(x[k]); }
     r_.push_back(r); rho_.push_back(rho); m_.push_back(m); inv_m_.push_back(S(1) / m); inv_I_.push_back(S(1) / I);
     liq_.push_back(S(0)); share_.push_back(S(0)); nb_prev_.push_back(0); nb_next_.push_back(0);
+    k_.push_back(0);
+    // conserved liquid already loaded: the new particle brings its Eq. 6 liquid
+    const S liquid = liquid_loaded_ ? eq6_liquid(r_.size() - 1) : S(0);
+    free_.push_back(liquid);
+    initial_liquid_ += double(liquid);
     list_.add_particle();  // no pairs until the next rebuild
     wall_rec_.add_particle();
     list_dirty_ = true;
@@ -129,6 +142,7 @@ class system {
     for (std::size_t i = 0; i < n; ++i)
       if (!remove[i]) map[i] = k++;
     if (k == n) return;
+    if (liquid_loaded_) this->conserved_remove(remove);
     auto compact = [&](auto& a) {
       for (std::size_t i = 0; i < n; ++i)
         if (map[i] != neighbor_list<S>::none) a[map[i]] = a[i];
@@ -136,7 +150,7 @@ class system {
     };
     for (int d = 0; d < 3; ++d) { compact(x_[d]); compact(v_[d]); compact(w_[d]); compact(f_[d]); compact(t_[d]); compact(x0_[d]); }
     compact(r_); compact(rho_); compact(m_); compact(inv_m_); compact(inv_I_); compact(liq_); compact(share_);
-    compact(nb_prev_); compact(nb_next_);
+    compact(nb_prev_); compact(nb_next_); compact(free_); compact(k_);
     wall_rec_.for_each(compact);
     list_.compact(map);
     out_.resize(list_.pairs());
@@ -179,9 +193,9 @@ class system {
       pc_valid_ = false;
       fluid_ = fluid<policy>{S(liquid_.surface_tension), S(liquid_.contact_angle)};
       kernel_ = bind(law_, fluid_);
-      for (std::size_t i = 0; i < size(); ++i)
-        liq_[i] = wet() ? liquid_per_particle<policy>(r_[i], S(liquid_.w), solid_density(i), S(liquid_.rho_w)) : S(0);
+      for (std::size_t i = 0; i < size(); ++i) liq_[i] = wet() ? eq6_liquid(i) : S(0);
       wall_rec_.resize(size());
+      if (conserved() && wet() && !liquid_loaded_) this->load_conserved_liquid();
       prepared_ = true;
     }
     if (list_dirty_) build_list();
@@ -205,6 +219,7 @@ class system {
     const drift_view<S> particles = drift();
     const pass_data pass = begin_force_pass(true);
     bool rebuild = false;
+    const bool sweeps = conserved_sweeps();
     std::ptrdiff_t team = 1;
     const int want = n >= parallel_min_particles ? max_threads() : 1;
     (void)want;  // unused without OpenMP
@@ -224,6 +239,10 @@ class system {
       if (work_.sync.team_maxd2(work_.sync.maxd2(std::size_t(t)), nt) > limit) {
         if (t == 0) rebuild = true;
       } else {
+        if (sweeps) {  // conserved liquid: the candidates and offers of this pass, serially
+          if (t == 0) conserved_candidates(conserved_view());
+          CAPILLARY_DEM_PRAGMA(omp barrier)
+        }
         force_pass(pass, t, nt, lo, hi, busy);  // (4) F, T; (5) v += dt/2 F/m, w += dt/2 T/I
         busy.pause();
         work_.sync.busy(std::size_t(t)) = busy.seconds();
@@ -326,36 +345,12 @@ class system {
   /// Whether particle i touches / is bridged to wall k.
   bool wall_contact(std::size_t k, index i) const { return wall_rec_.hist[k][i].touching != 0; }
   bool wall_bridge(std::size_t k, index i) const { return wall_rec_.hist[k][i].bridged != 0; }
-  /// Total liquid held in bridges (particle-particle and particle-wall) [m^3]. Not conserved
-  /// under Eq. 5 (docs/dem-model.md section 7): compare with total_liquid().
-  double liquid_in_bridges() const {
-    double v = 0;
-    for (const auto& h : list_.hist)
-      if (h.bridged) v += double(h.volume);
-    for (const auto& wh : wall_rec_.hist)
-      for (const auto& h : wh)
-        if (h.bridged) v += double(h.volume);
-    return v;
-  }
-  /// Total liquid carried by the particles, sum V_i [m^3].
-  double total_liquid() const {
-    double v = 0;
-    for (const S x : liq_) v += double(x);
-    return v;
-  }
+  // liquid_in_bridges(), total_liquid(), free_liquid() and the conserved model's accessors:
+  // the base liquid_accounts (liquid_conserved.hpp)
   /// Neighbour-search cutoff beyond r_i + r_j: the largest rupture distance plus the skin (a
   /// wet list then keeps only the pairs within the skin and the bridged ones, neighbor_list).
-  S list_margin() const { return max_rupture_distance() + S(run_.skin); }
-  /// The largest rupture distance any bridge can have (both particles' liquid, N = 1 each).
-  S max_rupture_distance() const {
-    if (!wet() || size() == 0) return S(0);
-    const S r_max = *std::max_element(r_.begin(), r_.end());
-    const S rho_max = liquid_.rho_s > 0 ? S(liquid_.rho_s) : *std::max_element(rho_.begin(), rho_.end());
-    const S v_max = S(2) * liquid_per_particle<policy>(r_max, S(liquid_.w), rho_max, S(liquid_.rho_w));
-    const fluid<policy> fl{S(liquid_.surface_tension), S(liquid_.contact_angle)};
-    // the criterion may depend on the radii (not Lian's): evaluate at the largest pair
-    return rupture_.template distance<policy>(pair_geometry<policy>::spheres(r_max, r_max, S(0)), fl, v_max);
-  }
+  S list_margin() const { return this->max_rupture_distance() + S(run_.skin); }
+  // max_rupture_distance(): liquid_accounts (liquid_conserved.hpp)
 
   // ---- checkpoint ------------------------------------------------------------------------
 
@@ -368,7 +363,7 @@ class system {
   void deserialize(std::istream& is) {
     blob::read_state(is, *this);
     const std::size_t n = size();
-    liq_.assign(n, S(0)); share_.assign(n, S(0)); nb_next_.assign(n, 0);
+    liq_.assign(n, S(0)); share_.assign(n, S(0)); nb_next_.assign(n, 0); k_.assign(n, 0);
     wall_rec_.invalidate();
     out_.assign(list_.pairs(), {});
     list_.build_incoming();
@@ -403,7 +398,7 @@ class system {
   }
   /// V_i/N_i of Eq. 5 for this step's bridges, particles [lo, hi) (kick_drift.hpp).
   void update_shares(std::ptrdiff_t lo, std::ptrdiff_t hi) noexcept {
-    if (wet())
+    if (wet() && !conserved())
       dem::update_shares(liq_.data(), nb_prev_.data(), share_.data(),
                          liquid_.convention == liquid_convention::printed, lo, hi);
   }
@@ -420,7 +415,8 @@ class system {
 
   particle_view<S> view() const noexcept {
     return {{x_[0].data(), x_[1].data(), x_[2].data()}, {v_[0].data(), v_[1].data(), v_[2].data()},
-            {w_[0].data(), w_[1].data(), w_[2].data()}, r_.data(), m_.data(), inv_m_.data(), share_.data()};
+            {w_[0].data(), w_[1].data(), w_[2].data()}, r_.data(), m_.data(), inv_m_.data(), share_.data(),
+            liq_.data()};
   }
 
   /// Forces, torques and bridge counts; then (when `kick`) the second half kick. Opens its
@@ -428,6 +424,7 @@ class system {
   void compute_forces(bool kick) {
     const std::ptrdiff_t n = std::ptrdiff_t(size());
     const pass_data pass = begin_force_pass(kick);
+    if (conserved_sweeps()) conserved_candidates(conserved_view());
     const int want = n >= parallel_min_particles ? max_threads() : 1;
     (void)want;
     CAPILLARY_DEM_PRAGMA(omp parallel num_threads(want) if (want > 1))
@@ -452,18 +449,21 @@ class system {
     wall_rec_.prepare_pass();
     work_.begin(std::size_t(max_threads()), list_.most_pairs);
     const bool liquid_on = wet();
+    const bool cons = conserved();
+    const double fx = liquid_.bridge_max_fraction, fn = liquid_.bridge_min_fraction;
     return pass_data{view(), {f_[0].data(), f_[1].data(), f_[2].data()}, {t_[0].data(), t_[1].data(), t_[2].data()},
                      {v_[0].data(), v_[1].data(), v_[2].data()}, {w_[0].data(), w_[1].data(), w_[2].data()},
                      inv_I_.data(), nb_next_.data(),
                      list_.start.data(), list_.partner.data(), list_.in_start.data(), list_.in_pair.data(),
                      list_.in_i.data(), list_.hist.data(), pc_.data(), out_.data(),
-                     coeffs_, {kernel_, rupture_, fluid_, liquid_on},
-                     {kernel_, rupture_, fluid_, liquid_on && liquid_.wall_bridges},
+                     coeffs_, {kernel_, rupture_, fluid_, liquid_on, cons, fx, fn},
+                     {kernel_, rupture_, fluid_, liquid_on && liquid_.wall_bridges, cons, fx, fn},
                      {S(run_.gx), S(run_.gy), S(run_.gz)}, S(contact_.local_damping), S(0.5) * S(run_.dt), kick,
                      walls_.data(), walls_.size(), wall_rec_.records(), wall_rec_.live(),
                      work_.cand.data(), work_.cand_d.data(), &work_.sync, work_.pass};
   }
   void end_force_pass() {
+    if (conserved_sweeps()) conserved_settle(conserved_view(), liquid_.bridge_max_fraction, events_);
     nb_prev_.swap(nb_next_);
     forces_valid_ = true;
   }
