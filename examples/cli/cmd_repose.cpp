@@ -75,7 +75,7 @@ struct options {
   std::string preset = "small";
   std::uint64_t seed = 1;
   int threads = 0;
-  std::string out, resume, law = "toroidal", convention = "corrected", wall_reading;
+  std::string out, resume, law = "toroidal", convention = "corrected", wall_reading, liquid = "eq5";
   double lambda = 0.1;
   CLI::Option* lambda_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
@@ -136,9 +136,9 @@ int run_test(const options& o, cli::repose_run& h, bool resumed, const std::stri
     d.write_packing_profiles(h);
   }
   if (!resumed)
-    std::cerr << fmt::format("capillary repose: {} beads, {:.4g} kg, w = {}, law {}, {} thread(s)\n",
-                             h.particles(), h.state().packed_mass, h.card().liquid.w, h.law_name(),
-                             capillary::dem::max_threads());
+    std::cerr << fmt::format("capillary repose: {} beads, {:.4g} kg, w = {}, liquid {}, law {}, {} thread(s)\n",
+                             h.particles(), h.state().packed_mass, h.card().liquid.w,
+                             cli::liquid_model_name(h.card().liquid.model), h.law_name(), capillary::dem::max_threads());
 
   double last_progress = 0, last_ckpt = 0;
   std::uint64_t steps_at_progress = h.steps();
@@ -258,6 +258,12 @@ cli::run_callback setup(CLI::App& sub) {
                  "Eq. 6 convention of the liquid per bridge (docs/theory.md E2)")
       ->check(CLI::IsMember({"corrected", "printed"}))
       ->default_str("corrected");
+  sub.add_option("--liquid", o->liquid,
+                 "Liquid model: eq5 (each bridge holds V_i/N_i + V_j/N_j of Eq. 6, every step) or conserved "
+                 "(free liquid per bead, drawn by forming and returned by rupturing bridges; "
+                 "docs/liquid-migration.md)")
+      ->check(CLI::IsMember({"eq5", "conserved"}))
+      ->default_str("eq5");
   sub.add_flag("--no-wall-bridges", o->no_wall_bridges, "No particle-wall bridges");
   sub.add_flag("--lift-to-fill-top", o->lift_to_fill_top,
                "Remove the cylinder only when its bottom is clearance above the settled fill's top "
@@ -298,6 +304,7 @@ cli::run_callback setup(CLI::App& sub) {
         if (s.opt->count()) cli::warn(s.name + " ignored with --resume (the checkpoint holds the card)");
       if (o->w_opt->count() || o->seed_opt->count() || o->lambda_opt->count())
         cli::warn("--w/--seed/--lambda ignored with --resume (the checkpoint holds the card)");
+      if (o->liquid != "eq5") cli::warn("--liquid ignored with --resume (the checkpoint holds the card)");
       const fs::path p = fs::path(o->resume) / "checkpoint.bin";
       std::ifstream is(p, std::ios::binary);
       if (!is) cli::fail("cannot open " + p.string() + " (--resume DIR needs DIR/checkpoint.bin)");
@@ -317,7 +324,7 @@ cli::run_callback setup(CLI::App& sub) {
     for (const override_slot& s : o->overrides)
       if (s.opt->count()) s.apply(card, s.value);
     const std::string w_warning = cli::finish_repose_card(card, o->seed, o->w, o->convention,
-                                                          !o->no_wall_bridges, o->lift_to_fill_top);
+                                                          !o->no_wall_bridges, o->lift_to_fill_top, o->liquid);
     if (!w_warning.empty()) cli::warn(w_warning);
     cli::law_options lo;
     if (o->lambda_opt->count()) lo.lambda = o->lambda;

@@ -102,9 +102,13 @@ inline const std::vector<repose_card_option>& repose_card_options() {
 /// Applies the settings every run has and validates the card (bad input: the library's
 /// invalid_argument or bad_input). Returns a warning to give, or "" (w above the paper's range).
 inline std::string finish_repose_card(capillary::dem::scenario::cylinder_test& card, std::uint64_t seed, double w,
-                                      const std::string& convention, bool wall_bridges, bool lift_to_fill_top) {
+                                      const std::string& convention, bool wall_bridges, bool lift_to_fill_top,
+                                      const std::string& liquid = "eq5") {
   if (convention != "corrected" && convention != "printed")
     fail("invalid convention = '" + convention + "': valid values are corrected, printed");
+  if (liquid != "eq5" && liquid != "conserved")
+    fail("invalid liquid = '" + liquid + "': valid values are eq5, conserved");
+  card.liquid.model = liquid == "conserved" ? capillary::dem::liquid_model::conserved : capillary::dem::liquid_model::eq5;
   card.seed = seed;
   card.liquid.w = w;
   card.liquid.convention =
@@ -119,6 +123,11 @@ inline std::string finish_repose_card(capillary::dem::scenario::cylinder_test& c
 }
 
 
+/// "eq5" or "conserved".
+inline const char* liquid_model_name(capillary::dem::liquid_model m) {
+  return m == capillary::dem::liquid_model::conserved ? "conserved" : "eq5";
+}
+
 /// {"name", "parameters", "rupture"} of the test's law.
 template <class L, class C>
 json repose_law_json(const L& law) {
@@ -130,6 +139,7 @@ inline json repose_card_json(const capillary::dem::scenario::cylinder_test& c, c
                              const json& law) {
   const auto& k = c.contact;
   const auto& l = c.liquid;
+  const bool conserved = l.model == capillary::dem::liquid_model::conserved;
   return json{
       {"preset", preset},
       {"w", l.w},
@@ -170,13 +180,16 @@ inline json repose_card_json(const capillary::dem::scenario::cylinder_test& c, c
         {"local_damping", k.local_damping},
         {"rr_kr_factor", k.rr_kr_factor}}},
       {"liquid",
-       {{"w", l.w},
+       {{"model", liquid_model_name(l.model)},
+        {"w", l.w},
         {"rho_w_kg_per_m3", l.rho_w},
         {"gamma_N_per_m", l.surface_tension},
         {"theta_rad", l.contact_angle},
         {"theta_deg", l.contact_angle / capillary::constants<double>::deg},
         {"liquid_convention", l.convention == capillary::liquid_convention::printed ? "printed" : "corrected"},
         {"wall_bridges", l.wall_bridges},
+        {"bridge_max_fraction", conserved ? json(l.bridge_max_fraction) : json(nullptr)},
+        {"bridge_min_fraction", conserved ? json(l.bridge_min_fraction) : json(nullptr)},
         {"bridges_at_start", "touching pairs only (h <= 0)"}}},
       {"run", {{"dt_s", c.run.dt}, {"g_m_per_s2", {c.run.gx, c.run.gy, c.run.gz}}, {"skin_m", c.run.skin}}},
       {"measurement",
@@ -192,6 +205,25 @@ inline json repose_packing_json(const capillary::dem::scenario::cylinder_state& 
   return json{{"porosity_core", st.porosity_core}, {"porosity_bulk", st.porosity_bulk},
               {"fill_height_m", st.fill_height},   {"fill_top_m", st.fill_top},
               {"t_settled_s", st.t_settled},       {"settle_capped", st.settle_capped != 0}};
+}
+
+/// The result's "liquid" object, the same keys for both models (examples/cli/README.md). Eq. 5
+/// has no free liquid (free_m3 null; total_liquid_m3 is the Eq. 6 liquid the beads carry,
+/// initial_m3 that of the beads at the start of the wet phase, removed_m3 null); conserved:
+/// total = free + in bridges = initial - removed up to round-off.
+inline json repose_liquid_json(const capillary::dem::scenario::cylinder_result& r) {
+  const bool conserved = r.model == capillary::dem::liquid_model::conserved;
+  const auto opt = [&](double v) { return conserved ? json(v) : json(nullptr); };
+  return json{{"model", liquid_model_name(r.model)},
+              {"bridges", r.bridges},
+              {"wall_bridges", r.wall_bridges},
+              {"free_m3", opt(r.free_liquid)},
+              {"in_bridges_m3", r.liquid_in_bridges},
+              {"total_liquid_m3", r.total_liquid},
+              {"initial_m3", r.initial_liquid},
+              {"removed_m3", opt(r.removed_liquid)},
+              {"formations", conserved ? json(r.formations) : json(nullptr)},
+              {"ruptures", conserved ? json(r.ruptures) : json(nullptr)}};
 }
 
 /// Where and how a finished run was computed, besides its result.
@@ -254,11 +286,7 @@ inline json repose_result_json(const capillary::dem::scenario::cylinder_result& 
         {"t_lift_s", r.t_lift},
         {"t_removed_s", r.t_removed},
         {"rest_capped", r.rest_capped}}},
-      {"liquid",
-       {{"bridges", r.bridges},
-        {"wall_bridges", r.wall_bridges},
-        {"liquid_in_bridges_m3", r.liquid_in_bridges},
-        {"total_liquid_m3", r.total_liquid}}},
+      {"liquid", repose_liquid_json(r)},
       {"warnings", a.warnings},
       {"resumed", false},
       {"out", nullptr},

@@ -191,7 +191,8 @@ struct thread_scope {
 
 py::object repose(double w, const std::string& preset, std::uint64_t seed, int threads, const py::object& out,
                   const py::object& resume, const std::string& law, const py::object& lambda,
-                  const py::object& wall_reading, std::string liquid_convention, bool wall_bridges,
+                  const py::object& wall_reading, std::string liquid_convention, const std::string& liquid,
+                  bool wall_bridges,
                   bool lift_to_fill_top, const py::object& progress, double progress_every, double checkpoint_every,
                   const py::object& save_packing, const py::object& from_packing, const py::kwargs& card_options) {
   if (threads < 0) throw capillary::invalid_argument("threads", threads, "[0, inf)");
@@ -234,7 +235,7 @@ py::object repose(double w, const std::string& preset, std::uint64_t seed, int t
     card_option(py::str(key)).apply(card, py::cast<double>(value));
   }
   const std::string w_warning =
-      cli::finish_repose_card(card, seed, w, liquid_convention, wall_bridges, lift_to_fill_top);
+      cli::finish_repose_card(card, seed, w, liquid_convention, wall_bridges, lift_to_fill_top, liquid);
   if (!w_warning.empty()) warn(w_warning);
   cli::law_options lo;
   const cli::law_entry& entry = cli::find_law(law);
@@ -268,7 +269,8 @@ void bind_repose(py::module_& m) {
   using namespace pybind11::literals;
   std::string doc =
       "repose(w, *, preset='small', seed=1, threads=0, out=None, resume=None, law='toroidal', lambda_=None,\n"
-      "       wall_reading=None, liquid_convention='corrected', wall_bridges=True, lift_to_fill_top=False,\n"
+      "       wall_reading=None, liquid_convention='corrected', liquid='eq5', wall_bridges=True,\n"
+      "       lift_to_fill_top=False,\n"
       "       progress=None, progress_every=10.0, checkpoint_every=300.0, save_packing=None,\n"
       "       from_packing=None, **card) -> dict\n\n"
       "The hollow-cylinder repose-angle test with the DEM, as `capillary repose`: beads (radii\n"
@@ -287,6 +289,8 @@ void bind_repose(py::module_& m) {
       "lambda_           law parameter lambda (Eq. 4); wall_reading: 'harmonic' or 'printed'\n"
       "liquid_convention Eq. 6 liquid convention, 'corrected' or 'printed' (`convention=`: its\n"
       "                  deprecated old name, DeprecationWarning)\n"
+      "liquid            liquid model, 'eq5' (Eq. 5) or 'conserved' (free liquid per bead, drawn by\n"
+      "                  forming and returned by rupturing bridges; docs/liquid-migration.md)\n"
       "wall_bridges      particle-wall bridges\n"
       "lift_to_fill_top  remove the cylinder only once its bottom is clear of the settled fill's top\n"
       "progress          None: a progress line on stderr every progress_every wall seconds; False:\n"
@@ -307,7 +311,7 @@ void bind_repose(py::module_& m) {
   }
   m.def("repose", &repose, doc.c_str(), "w"_a = 0.0, py::kw_only(), "preset"_a = "small", "seed"_a = 1, "threads"_a = 0,
         "out"_a = py::none(), "resume"_a = py::none(), "law"_a = "toroidal", "lambda_"_a = py::none(),
-        "wall_reading"_a = py::none(), "liquid_convention"_a = "corrected", "wall_bridges"_a = true,
+        "wall_reading"_a = py::none(), "liquid_convention"_a = "corrected", "liquid"_a = "eq5", "wall_bridges"_a = true,
         "lift_to_fill_top"_a = false, "progress"_a = py::none(), "progress_every"_a = 10.0,
         "checkpoint_every"_a = 300.0, "save_packing"_a = py::none(), "from_packing"_a = py::none());
   m.def("_repose_card_options", [] {

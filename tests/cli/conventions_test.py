@@ -261,6 +261,47 @@ def repose_json_keys_do_not_depend_on_the_options():
         check(plain[k] == with_dir[k] == resumed[k], k)
 
 
+@case
+def repose_liquid_models():
+    # --liquid eq5|conserved (default eq5). The result's "liquid" object has the same keys for
+    # both (free_m3, removed_m3, formations, ruptures: null under eq5); the conserving model keeps
+    # total = free + in bridges = initial - removed to round-off, initial being the liquid the water
+    # content put in, w m_s / rho_w (for both models); a conserved run stopped at a checkpoint
+    # resumes to the uninterrupted result; a bad value names the option and the valid values.
+    with tempfile.TemporaryDirectory() as d:
+        runs = {}
+        for model in ("default", "eq5", "conserved"):
+            extra = [] if model == "default" else ["--liquid", model]
+            rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", *extra)
+            check(rc == 0, err[-400:])
+            runs[model] = json.loads(out)
+        run_dir = os.path.join(d, "run")
+        rc, _, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--liquid", "conserved", "--out", run_dir,
+                         "--stop-at-step", "3000")
+        check(rc == 130, f"{rc} {err[-400:]}")
+        rc, out, err = raw("repose", "--resume", run_dir, "--no-render")
+        check(rc == 0, err[-400:])
+        resumed = json.loads(out)
+    eq5, cons = runs["eq5"], runs["conserved"]
+    for k in ("alpha_deg", "steps", "liquid"):
+        check(runs["default"][k] == eq5[k], k)
+    check(_paths(eq5) == _paths(cons), f"keys differ: {sorted(_paths(eq5) ^ _paths(cons))}")
+    check(eq5["card"]["liquid"]["model"] == "eq5" and cons["card"]["liquid"]["model"] == "conserved", cons["card"])
+    le, lc = eq5["liquid"], cons["liquid"]
+    check(le["model"] == "eq5" and lc["model"] == "conserved", (le, lc))
+    check(all(le[k] is None for k in ("free_m3", "removed_m3", "formations", "ruptures")), le)
+    put_in = 0.01 * cons["phases"]["packed_mass_kg"] / 1000.0  # w m_s / rho_w
+    for l in (le, lc):
+        check(abs(l["initial_m3"] - put_in) <= 1e-12 * put_in, (l["initial_m3"], put_in))
+    check(lc["formations"] > 100 and lc["ruptures"] > 10, lc)
+    check(lc["total_liquid_m3"] == lc["free_m3"] + lc["in_bridges_m3"], lc)
+    check(abs(lc["total_liquid_m3"] + lc["removed_m3"] - lc["initial_m3"]) <= 1e-12 * lc["initial_m3"], lc)
+    for k in ("alpha_deg", "steps", "particles", "liquid"):
+        check(resumed[k] == cons[k], k)
+    rc, out, err = raw("repose", "--w", "1%", "--liquid", "wet")
+    check(rc == 2 and out == "" and "--liquid" in err and "eq5" in err and "conserved" in err, err)
+
+
 # ---- force: validity warning; CSV carries the JSON's fields -----------------------------------
 
 def _validity(text):

@@ -104,11 +104,26 @@ def test_ctrl_c_writes_the_checkpoint_and_resume_finishes_the_run(cli_tiny):
             assert os.path.exists(os.path.join(d, f)), f
 
 
+def test_conserved_liquid_equals_cli():
+    # liquid='conserved' is `--liquid conserved`: the same JSON; its liquid is accounted for
+    _, out, _ = run_cli("repose", "--w", repr(W), "--threads", "1", "--no-render", "--progress", "1e9",
+                        "--liquid", "conserved", *cli_flags(TINY))
+    cli = json.loads(out)
+    cli.pop("version")
+    got = capillary.repose(W, threads=1, progress=False, liquid="conserved", **TINY)
+    assert strip(got) == strip(cli)
+    liq = got["liquid"]
+    assert liq["model"] == "conserved" and got["card"]["liquid"]["model"] == "conserved"
+    assert abs(liq["total_liquid_m3"] + liq["removed_m3"] - liq["initial_m3"]) <= 1e-12 * liq["initial_m3"]
+    with pytest.raises(ValueError, match="invalid liquid = 'wet': valid values are eq5, conserved"):
+        capillary.repose(W, liquid="wet", progress=False, **TINY)
+
+
 def test_card_options_cover_the_cli_flags():
     _, out, _ = run_cli("repose", "--help")
     flags = set(re.findall(r"^\s+--([a-z][a-z0-9-]*)", out, re.M))
     not_card = {"help", "w", "preset", "seed", "threads", "out", "resume", "law", "lambda", "wall-reading",
-                "liquid-convention", "no-wall-bridges", "lift-to-fill-top", "frame-every", "checkpoint-every",
+                "liquid-convention", "liquid", "no-wall-bridges", "lift-to-fill-top", "frame-every", "checkpoint-every",
                 "progress", "no-render", "stop-at-step", "save-packing", "from-packing", "packing-only"}
     card = {f.replace("-", "_") for f in flags - not_card}
     assert card == set(capillary._capillary._repose_card_options())

@@ -7,6 +7,7 @@
 #include <capillary/require_cxx17.hpp>
 
 #include <capillary/dem/analysis/repose_angle.hpp>
+#include <capillary/dem/params.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -70,6 +71,12 @@ struct cylinder_result {
   bool settle_capped = false, rest_capped = false;
   std::size_t bridges = 0, wall_bridges = 0;
   double liquid_in_bridges = 0, total_liquid = 0;
+  // the liquid model's accounts (system::total_liquid() etc.; docs/liquid-migration.md)
+  liquid_model model = liquid_model::eq5;  ///< the liquid model of the card
+  double free_liquid = 0;     ///< conserved: sum of the free liquid [m^3] (Eq. 5: 0)
+  double initial_liquid = 0;  ///< the liquid the water content gave the packed beads, w m_s / rho_w [m^3]
+  double removed_liquid = 0;  ///< conserved: left with removed beads [m^3] (Eq. 5: 0)
+  std::uint64_t formations = 0, ruptures = 0;  ///< conserved: bridge formations and ruptures (Eq. 5: 0)
 };
 
 }  // namespace capillary::dem::scenario

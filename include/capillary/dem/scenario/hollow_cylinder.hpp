@@ -217,6 +217,13 @@ class hollow_cylinder {
     r.wall_bridges = sys_.wall_bridges();
     r.liquid_in_bridges = sys_.liquid_in_bridges();
     r.total_liquid = sys_.total_liquid();
+    r.model = card_.liquid.model;
+    r.free_liquid = sys_.free_liquid();
+    r.initial_liquid = sys_.conserved_liquid_loaded() ? sys_.initial_liquid()
+                                                      : card_.liquid.w * st_.packed_mass / card_.liquid.rho_w;
+    r.removed_liquid = sys_.liquid_removed();
+    r.formations = sys_.bridge_formations();
+    r.ruptures = sys_.bridge_ruptures();
     return r;
   }
 
