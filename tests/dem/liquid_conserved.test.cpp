@@ -13,8 +13,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <numeric>
+#include <random>
 #include <sstream>
 #include <vector>
 
@@ -286,4 +289,96 @@ TEST_CASE("conserved liquid: bad parameters are refused by name", "[dem][liquid]
   s.prepare();
   CHECK_THROWS_WITH(s.set_free_liquid(0, -1e-9), Catch::Contains("free liquid"));
   CHECK_THROWS_WITH(s.set_free_liquid(3, 1e-9), Catch::Contains("particle index"));
+}
+
+namespace {
+
+/// The rocking box of the migration figure (scripts/plot_liquid_migration.py): beads r in [1,
+/// 1.2] mm on a lattice in a box 29 x 8 mm, the left half wet (twice its Eq. 6 liquid), the
+/// right half dry; gravity tilts by 60 deg sin(2 pi t / 0.2 s) about y, so the packing flows
+/// to and fro. Returns the system after set-up (liquid loaded, not stepped).
+sys_t rocking_box() {
+  sys_t s(contact_params{}, conserved(), run_params{});
+  s.add_wall(wall<double>::floor(0.0));
+  s.add_wall(wall<double>::plane(-14.5e-3, 0, 0, 1, 0, 0));
+  s.add_wall(wall<double>::plane(14.5e-3, 0, 0, -1, 0, 0));
+  s.add_wall(wall<double>::plane(0, -4e-3, 0, 0, 1, 0));
+  s.add_wall(wall<double>::plane(0, 4e-3, 0, 0, -1, 0));
+  std::mt19937_64 g(7);
+  const double a = 2.5e-3;
+  for (int k = 0; k < 10; ++k)
+    for (int j = -1; j <= 1; ++j)
+      for (int i = -5; i <= 5; ++i)
+        s.add_particle(vec(i * a + demtest::uniform(g, -0.05, 0.05) * a, j * a, 1.3e-3 + k * a),
+                       demtest::uniform(g, 1.0e-3, 1.2e-3), rho_s);
+  s.prepare();
+  for (std::size_t i = 0; i < s.size(); ++i) s.set_free_liquid(i, s.position(0)[i] < 0 ? 2 * eq6(s.radius()[i]) : 0.0);
+  return s;
+}
+
+/// Sets the rocking gravity for time t.
+void rock(sys_t& s, double t) {
+  const double th = 60.0 * pi / 180.0 * std::sin(2 * pi * t / 0.2);
+  run_params r = s.run_parameters();
+  r.gx = 9.81 * std::sin(th);
+  r.gz = -9.81 * std::cos(th);
+  s.set_run(r);
+}
+
+/// Each bead's liquid: its free liquid, half of each of its bridges, all of its wall bridges.
+std::vector<double> contents(const sys_t& s) {
+  std::vector<double> c = s.free_liquid_volume();
+  for (const auto& b : capillary::dem::bridge_list(s)) {
+    c[b.i] += b.wall ? b.volume : 0.5 * b.volume;
+    if (!b.wall) c[b.j] += 0.5 * b.volume;
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("conserved liquid: liquid migrates from the wet to the dry half of a rocking box",
+          "[dem][liquid][conserved][migration]") {
+  // CAPILLARY_LIQUID_MIGRATION_CSV=FILE: also writes every bead's liquid (over its Eq. 6
+  // liquid) every 10 ms, for the figure; CAPILLARY_LIQUID_MIGRATION_SECONDS: the simulated time
+  // (default 0.2 s: the test's own run, one period of the rocking).
+  const char* csv = std::getenv("CAPILLARY_LIQUID_MIGRATION_CSV");
+  const char* secs = std::getenv("CAPILLARY_LIQUID_MIGRATION_SECONDS");
+  const double t_end = secs ? std::atof(secs) : 0.2;
+  sys_t s = rocking_box();
+  const double initial = s.initial_liquid();
+  std::vector<char> dry(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) dry[i] = s.free_liquid_volume()[i] == 0;
+  std::ofstream out;
+  if (csv) {
+    out.open(csv);
+    out << "t_s,bead,x_m,z_m,initially_dry,liquid_over_eq6\n";
+    out.precision(9);
+  }
+  const std::uint64_t every = 200, frame = 1000;  // gravity every 2 ms, a frame every 10 ms
+  const std::uint64_t steps = std::uint64_t(std::llround(t_end / s.run_parameters().dt));
+  double worst = 0;
+  for (std::uint64_t k = 0; k <= steps; ++k) {
+    if (k % every == 0) rock(s, s.time());
+    if (k % frame == 0) {
+      worst = std::max(worst, std::abs(s.total_liquid() - initial) / initial);
+      if (csv) {
+        const std::vector<double> c = contents(s);
+        for (std::size_t i = 0; i < s.size(); ++i)
+          out << s.time() << ',' << i << ',' << s.position(0)[i] << ',' << s.position(2)[i] << ',' << int(dry[i])
+              << ',' << c[i] / eq6(s.radius()[i]) << '\n';
+      }
+    }
+    if (k < steps) s.step();
+  }
+  // the beads that started dry held 0.5 % of the liquid (bridges of the set-up pass at touching
+  // lattice neighbours); after 0.2 s they hold liquid drawn from the wet ones, more than 4 %
+  // (measured: 5.1 %; 13.5 % after 1 s, docs/liquid-migration.md), and the total is unchanged
+  const std::vector<double> c = contents(s);
+  double on_dry = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (dry[i]) on_dry += c[i];
+  CAPTURE(on_dry / initial, s.bridge_formations(), s.bridge_ruptures(), worst * 1e16);
+  CHECK(on_dry > 0.04 * initial);
+  CHECK(worst <= 1e-12);
 }
