@@ -73,6 +73,19 @@ sys_t heap(int n = 400) {
   return s;
 }
 
+/// One OpenMP thread for a test's lifetime: the long runs below test the liquid, not the
+/// threads (the thread test is separate), and a team of two spin-waits badly on a loaded
+/// machine.
+struct one_thread {
+#if defined(_OPENMP)
+  int saved = omp_get_max_threads();
+  one_thread() { omp_set_num_threads(1); }
+  ~one_thread() { omp_set_num_threads(saved); }
+#else
+  one_thread() noexcept {}  // user-provided: no unused-variable warning
+#endif
+};
+
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
@@ -204,6 +217,7 @@ TEST_CASE("conserved liquid: the total is conserved over a long flowing run, and
   // (<= 0.25 (V_i + V_j)), and the two totals are sums of ~n terms each rounded once, so
   // |total - initial| <= (4 N + 2 n) eps V_total; with N < 10^5 that is < 1e-10 V_total. We ask
   // for 1e-12, a bound the exact bookkeeping meets with room (measured: ~1e-15).
+  const one_thread serial;
   sys_t s = heap();
   s.walls()[1].vz = 0.2;  // lifted fast: the column collapses within the run
   s.prepare();
@@ -257,6 +271,7 @@ TEST_CASE("conserved liquid: the same bits for 1 and 2 threads", "[dem][liquid][
 }
 
 TEST_CASE("conserved liquid: a resumed run equals the uninterrupted one, bitwise", "[dem][liquid][conserved][checkpoint]") {
+  const one_thread serial;
   sys_t a = heap();
   a.run(1200);
   sys_t b = heap();
@@ -345,6 +360,7 @@ TEST_CASE("conserved liquid: liquid migrates from the wet to the dry half of a r
   const char* csv = std::getenv("CAPILLARY_LIQUID_MIGRATION_CSV");
   const char* secs = std::getenv("CAPILLARY_LIQUID_MIGRATION_SECONDS");
   const double t_end = secs ? std::atof(secs) : 0.2;
+  const one_thread serial;
   sys_t s = rocking_box();
   const double initial = s.initial_liquid();
   std::vector<char> dry(s.size());

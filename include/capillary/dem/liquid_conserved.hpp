@@ -233,9 +233,10 @@ class liquid_accounts {
   }
   /// Total liquid [m^3]. Eq. 5: carried by the particles, sum V_i (Eq. 6). Conserved model
   /// (once loaded): free_liquid() + liquid_in_bridges(), which stays initial_liquid() -
-  /// liquid_removed() up to round-off.
+  /// liquid_removed() up to round-off. (A system switched back to Eq. 5 by set_liquid()
+  /// reports Eq. 5's total again; its free liquid is then unused.)
   double total_liquid() const {
-    if (liquid_loaded_) return free_liquid() + liquid_in_bridges();
+    if (conserved_sweeps()) return free_liquid() + liquid_in_bridges();
     double v = 0;
     for (const S x : self().liq_) v += double(x);
     return v;
