@@ -3,12 +3,15 @@
 // rupture distance, rupture, hysteresis, liquid partition by N_i, wall bridges.
 #include <capillary/constants.hpp>
 #include <capillary/dem/system.hpp>
+#include <capillary/laws/willett_analytic.hpp>
+#include <capillary/laws/willett_rupture.hpp>
 
 #include "dem/support.hpp"
 #include "support/approx.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using capillary::dem::contact_params;
@@ -231,4 +234,32 @@ TEST_CASE("a dry run has no bridges; switching the liquid on forms them at conta
   CHECK(s.bridges() <= s.pairs());
   CHECK(s.wall_bridges() > 0);
   CHECK(s.liquid_in_bridges() > 0);
+}
+
+// The neighbour list keeps every pair within the largest rupture distance of max_rupture_distance().
+// Willett's criterion (Eq. 15, S_c = (1 + theta/2)(V^(1/3) + 0.1 V^(2/3) / R)) falls with the
+// pair radius, so in a polydisperse packing the small pairs reach furthest; the bound is checked
+// here against the criterion evaluated independently for every pair of radii with the most
+// liquid (twice the largest particle's Eq. 6 share, N = 1 on both sides).
+TEST_CASE("max_rupture_distance bounds every pair's rupture distance, for a criterion that falls with R",
+          "[dem][bridge][list]") {
+  using capillary::laws::willett_analytic;
+  using capillary::laws::willett_rupture;
+  liquid_params l;
+  l.w = 0.01;
+  l.contact_angle = 0.3;
+  capillary::dem::system<double, willett_analytic, willett_rupture> s(contact_params{}, l, run_params{});
+  const double radii[] = {0.5e-3, 1.0e-3, 2.0e-3};
+  for (int k = 0; k < 3; ++k) s.add_particle(vec(0.01 * k, 0.0, 0.0), radii[k], 2500.0);
+  using raw = capillary::raw<double>;
+  const double v_max = 2.0 * capillary::liquid_per_particle<raw>(2.0e-3, 0.01, 2500.0, 1000.0);
+  const capillary::fluid<raw> f{l.surface_tension, l.contact_angle};
+  double worst = 0;
+  for (double a : radii)
+    for (double b : radii)
+      worst = std::max(worst, willett_rupture{}.distance<raw>(capillary::pair_geometry<raw>::spheres(a, b, 0.0), f, v_max));
+  // the smallest pair reaches furthest: a bound taken at the largest radius would miss it
+  CHECK(worst > willett_rupture{}.distance<raw>(capillary::pair_geometry<raw>::spheres(2.0e-3, 2.0e-3, 0.0), f, v_max));
+  CHECK(s.max_rupture_distance() >= worst);
+  CHECK(s.max_rupture_distance() <= worst * (1 + 1e-15));
 }
