@@ -48,7 +48,9 @@ def _reject_constant(c):
 # change with the options: examples/cli/README.md, "Conventions"); anywhere else a null would
 # be a NaN or an infinity that nlohmann::json printed.
 NULL_ALLOWED = {"r2_m", "message", "profile_csv", "png", "out", "checkpoint", "resume", "median_rate_by_cpu",
-                "alpha_silhouette_deg", "alpha_silhouette_std_deg", "alpha_height_deg"}  # metrics B, C: null (and a warning) when they do not fit
+                "alpha_silhouette_deg", "alpha_silhouette_std_deg", "alpha_height_deg",  # metrics B, C that did not fit
+                "free_m3", "removed_m3", "formations", "ruptures",  # repose's liquid object under Eq. 5
+                "bridge_max_fraction", "bridge_min_fraction"}  # its card: the conserved model's bounds
 
 
 def _nullable(j):
