@@ -55,18 +55,20 @@ bool is_a_law(const std::string& law) {
   return found;
 }
 
-constexpr bool every_listed_law_exists() {
-  for (std::size_t from = 0; from <= repose_laws.size() && !repose_laws.empty();) {
-    const std::size_t comma = std::min(repose_laws.find(',', from), repose_laws.size());
-    bool found = false;
-    capillary::for_each_type(capillary::all_laws{},
-                             [&](auto l) { found = found || repose_laws.substr(from, comma - from) == decltype(l)::name; });
-    if (!found) return false;
-    from = comma + 1;
-  }
-  return true;
+/// How many laws of all_laws repose_law_compiled() accepts; with a list, it must be one per
+/// listed name (a name that is no law, or one listed twice, breaks the count).
+constexpr std::size_t compiled_law_count() {
+  std::size_t n = 0;
+  capillary::for_each_type(capillary::all_laws{}, [&](auto l) { n += repose_law_compiled(decltype(l)::name) ? 1 : 0; });
+  return n;
 }
-static_assert(every_listed_law_exists(), "CAPILLARY_REPOSE_LAWS names a law that is not in all_laws");
+constexpr std::size_t listed_law_count() {
+  std::size_t commas = 0;
+  for (char c : repose_laws) commas += c == ',' ? 1 : 0;
+  return repose_laws.empty() ? 0 : commas + 1;
+}
+static_assert(repose_laws.empty() || compiled_law_count() == listed_law_count(),
+              "CAPILLARY_REPOSE_LAWS names a law that is not in all_laws, or one twice");
 
 /// The refusal of a law that is not in this build's repose.
 [[noreturn]] void refuse_law(const std::string& law) {

@@ -17,9 +17,8 @@ import subprocess
 import sys
 import tempfile
 
-# the tiny card of tests/cli/conventions_test.py: a 14 mm cylinder, a few hundred beads
-TINY = ["--diameter", "14mm", "--fill-height", "12mm", "--lift-speed", "0.1", "--dt", "2e-5", "--settle-max",
-        "0.25", "--wet-settle", "0.02", "--rest-max", "0.25", "--seed", "3", "--threads", "1", "--progress", "1000"]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "cli"))
+from conventions_test import TINY  # noqa: E402  the CLI tests' tiny card: a 14 mm cylinder, 186 beads
 
 
 def fail(msg):
