@@ -12,6 +12,7 @@
 // the bridge present (formed at an earlier contact), so by energy conservation it never gets
 // beyond 0.6 h_r; the test checks that the largest gap reached stays below h_r, i.e. the
 // force is continuous (kinks at contact and at the Eq. 4 clamp only) along the whole path.
+#include <capillary/constants.hpp>
 #include <capillary/bridge_energy.hpp>
 #include <capillary/dem/contact.hpp>
 #include <capillary/dem/params.hpp>
@@ -23,7 +24,7 @@
 #include <cmath>
 
 namespace {
-constexpr double pi = 3.141592653589793238;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double r = 1.0e-3, rho = 2500.0;  // the paper's glass beads (Table 2)
 const double m = 4.0 / 3.0 * pi * r * r * r * rho;
 constexpr double V = 1.0e-11;  // V/R^3 = 0.01

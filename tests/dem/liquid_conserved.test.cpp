@@ -4,6 +4,7 @@
 // cases computed by hand; total liquid conserved to round-off over a long flowing run with
 // hundreds of formations and ruptures, with liquid migrating between particles; the same bits
 // for 1 and 2 threads; a resumed run equals the uninterrupted one.
+#include <capillary/constants.hpp>
 #include <capillary/dem/bridge_list.hpp>
 #include <capillary/dem/system.hpp>
 
@@ -35,7 +36,7 @@ using vec = sys_t::vec;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double w = 0.01, rho_s = 2500.0, rho_w = 1000.0;
 
 /// Eq. 6 (corrected) by hand: V = (4/3) pi r^3 (rho_s / rho_w) w.

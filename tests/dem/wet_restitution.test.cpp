@@ -27,6 +27,7 @@
 //
 // The figure docs/figures/wet-restitution.png is drawn by scripts/plot_wet_restitution.py from
 // the CSV this test writes when CAPILLARY_WET_RESTITUTION_CSV names a file.
+#include <capillary/constants.hpp>
 #include <capillary/dem/contact.hpp>
 #include <capillary/dem/params.hpp>
 #include <capillary/viscous.hpp>
@@ -39,7 +40,7 @@
 #include <memory>
 
 namespace {
-constexpr double pi = 3.141592653589793238;
+constexpr double pi = capillary::constants<double>::pi;
 constexpr double r = 1.0e-3, rho = 2500.0;  // the paper's glass beads
 const double m = 4.0 / 3.0 * pi * r * r * r * rho, m_red = m / 2, Rs = r / 2;
 constexpr double eta = 1.0e-3;              // water
