@@ -149,7 +149,7 @@ void describe(cli::json& out, const sys_t& s) {
   out["wall_contacts"] = s.wall_contacts();
   out["bridges"] = s.bridges();
   out["wall_bridges"] = s.wall_bridges();
-  out["liquid_in_bridges_m3"] = s.liquid_in_bridges();
+  out["in_bridges_m3"] = s.liquid_in_bridges();  // the key of repose's liquid object
   out["kinetic_energy_J"] = s.kinetic_energy();
   out["rotational_energy_J"] = s.rotational_energy();
 }
