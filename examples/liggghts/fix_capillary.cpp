@@ -8,6 +8,7 @@
 #include <capillary/constants.hpp>
 #include <capillary/geometry.hpp>
 #include <capillary/liquid.hpp>
+#include <capillary/rupture_reach.hpp>
 
 #include <liggghts/atom.h>
 #include <liggghts/comm.h>
@@ -218,13 +219,10 @@ double FixCapillary::max_rupture_distance() const {
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);
   if (global[0] <= 0) return 0.0;
   const double r_max = global[0], r_min = -global[2], v_max = 2.0 * global[1];
-  // both particles' liquid, each with N = 1 (Eq. 5); the criterion may rise or fall with the
-  // radii, so it is taken at both ends of the pair radius (a monotone criterion peaks at one)
-  double reach = 0.0;
-  for (const geometry& g : {geometry::spheres(r_min, r_min, 0.0), geometry::spheres(r_min, r_max, 0.0),
-                            geometry::spheres(r_max, r_max, 0.0)})
-    reach = std::max(reach, rupture_(g, fluid_, v_max));
-  return reach;
+  // both particles' liquid, each with N = 1 (Eq. 5), at both ends of the pair radius
+  // (capillary/rupture_reach.hpp: a criterion may rise or fall with it)
+  return capillary::longest_rupture_distance<policy>([&](const geometry& g) { return rupture_(g, fluid_, v_max); },
+                                                     r_min, r_max);
 }
 
 void FixCapillary::register_contact_distance() {

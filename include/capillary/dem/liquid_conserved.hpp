@@ -25,6 +25,7 @@
 #include <capillary/geometry.hpp>
 #include <capillary/liquid.hpp>
 #include <capillary/require_cxx17.hpp>
+#include <capillary/rupture_reach.hpp>
 #include <capillary/units.hpp>
 
 #include <capillary/dem/params.hpp>
@@ -33,7 +34,6 @@
 #include <capillary/dem/walls.hpp>
 
 #include <algorithm>
-#include <initializer_list>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -277,19 +277,12 @@ class liquid_accounts {
     const System& s = self();
     using policy = raw<S>;
     if (!(s.liquid_.w > 0) || s.size() == 0) return S(0);
-    const auto [r_min_it, r_max_it] = std::minmax_element(s.r_.begin(), s.r_.end());
-    const S r_min = *r_min_it, r_max = *r_max_it;
+    const auto [r_min, r_max] = std::minmax_element(s.r_.begin(), s.r_.end());
     const S rho_max = s.liquid_.rho_s > 0 ? S(s.liquid_.rho_s) : *std::max_element(s.rho_.begin(), s.rho_.end());
-    const S v_max = S(2) * liquid_per_particle<policy>(r_max, S(s.liquid_.w), rho_max, S(s.liquid_.rho_w));
+    const S v_max = S(2) * liquid_per_particle<policy>(*r_max, S(s.liquid_.w), rho_max, S(s.liquid_.rho_w));
     const fluid<policy> fl{S(s.liquid_.surface_tension), S(s.liquid_.contact_angle)};
-    // The criterion may depend on the radii (not Lian's) and may fall with them (Willett's
-    // Eq. 15: S_c = (1 + theta/2)(V^(1/3) + 0.1 V^(2/3) / R)): evaluated with the most liquid at
-    // both ends of the pair radius, where a monotone criterion peaks.
-    S reach = S(0);
-    for (const auto& g : {pair_geometry<policy>::spheres(r_min, r_min, S(0)), pair_geometry<policy>::spheres(r_min, r_max, S(0)),
-                          pair_geometry<policy>::spheres(r_max, r_max, S(0))})
-      reach = std::max(reach, S(s.rupture_.template distance<policy>(g, fl, v_max)));
-    return reach;
+    return longest_rupture_distance<policy>(
+        [&](const pair_geometry<policy>& g) { return s.rupture_.template distance<policy>(g, fl, v_max); }, *r_min, *r_max);
   }
 
  protected:

@@ -107,7 +107,7 @@ struct willett_analytic {
     const L root_safe = math::select(wet, root, one_l);
     const L h = math::max(s, zero_l);
     const N x = math::select(s > zero_l, N(h / (E(2) * root_safe)), zero);
-    const typename U::force F0 = E(2) * pi * R * f.surface_tension * math::cos(f.contact_angle);
+    const typename U::force F0 = E(2) * pi * R * fluid_factor(f);
     // Eq. 12 in x = S+ = s / (2 sqrt(V/R)): F = F0 / (1 + 2.1 x + 10 x^2), ds = 2 sqrt(V/R) dx.
     // For a x^2 + b x + c with D = 4 a c - b^2 > 0 (here 40 - 4.41 = 35.59), the integral of
     // 1 / (a x^2 + b x + c) is (2 / sqrt(D)) atan((2 a x + b) / sqrt(D)) (any table of

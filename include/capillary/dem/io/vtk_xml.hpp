@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <istream>
 #include <ostream>
 #include <regex>
@@ -109,6 +110,27 @@ inline std::string xml_escape(const std::string& s) {
   return o;
 }
 
+/// One PolyData file of one piece: the points, `n_cells` cells of `block` ("Verts", "Lines" or
+/// "Polys") and the attributes that `data` writes inside <`data_tag` `data_attrs`>.
+template <class Data>
+void write_piece(std::ostream& os, const char* who, const std::vector<double>& pts, const char* block,
+                 std::size_t n_cells, const std::vector<std::int64_t>& conn, const std::vector<std::int64_t>& off,
+                 const char* data_tag, const char* data_attrs, Data&& data) {
+  vtp_header(os);
+  os << "<Piece NumberOfPoints=\"" << pts.size() / 3 << '"';
+  for (const char* b : {"Verts", "Lines", "Strips", "Polys"})
+    os << " NumberOf" << b << "=\"" << (std::string(b) == block ? n_cells : 0) << '"';
+  os << ">\n<" << data_tag << ' ' << data_attrs << ">\n";
+  data();
+  os << "</" << data_tag << ">\n<Points>\n";
+  data_array(os, "", 3, pts);
+  os << "</Points>\n";
+  cells(os, block, conn, off);
+  os << "</Piece>\n";
+  vtp_footer(os);
+  if (!os) throw io_error(std::string(who) + ": write failed");
+}
+
 }  // namespace detail
 
 /// The particles of a frame as .vtp (see the file comment).
@@ -123,20 +145,12 @@ inline void write_particles_vtp(std::ostream& os, const particle_frame& f) {
     conn[i] = std::int64_t(i);
     off[i] = std::int64_t(i + 1);
   }
-  detail::vtp_header(os);
-  os << "<Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
-     << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
-  os << "<PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
-  detail::data_array(os, "radius", 1, f.r);
-  detail::int_array(os, "tag", "Int32", f.tag);
-  detail::data_array(os, "velocity", 3, vel);
-  os << "</PointData>\n<Points>\n";
-  detail::data_array(os, "", 3, pts);
-  os << "</Points>\n";
-  detail::cells(os, "Verts", conn, off);
-  os << "</Piece>\n";
-  detail::vtp_footer(os);
-  if (!os) throw io_error("write_particles_vtp: write failed");
+  detail::write_piece(os, "write_particles_vtp", pts, "Verts", n, conn, off, "PointData",
+                      "Scalars=\"radius\" Vectors=\"velocity\"", [&] {
+                        detail::data_array(os, "radius", 1, f.r);
+                        detail::int_array(os, "tag", "Int32", f.tag);
+                        detail::data_array(os, "velocity", 3, vel);
+                      });
 }
 
 /// The bridges of a frame as line cells (see the file comment). Throws io_error for a cell
@@ -164,21 +178,13 @@ inline void write_bridges_vtp(std::ostream& os, const particle_frame& f, const s
     gap.push_back(b.gap);
     wall.push_back(b.wall ? 1 : 0);
   }
-  detail::vtp_header(os);
-  os << "<Piece NumberOfPoints=\"" << pts.size() / 3 << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << bridges.size()
-     << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
-  os << "<CellData Scalars=\"force_N\">\n";
-  detail::data_array(os, "force_N", 1, force);
-  detail::data_array(os, "volume_m3", 1, volume);
-  detail::data_array(os, "gap_m", 1, gap);
-  detail::int_array(os, "wall", "Int32", wall);
-  os << "</CellData>\n<Points>\n";
-  detail::data_array(os, "", 3, pts);
-  os << "</Points>\n";
-  detail::cells(os, "Lines", conn, off);
-  os << "</Piece>\n";
-  detail::vtp_footer(os);
-  if (!os) throw io_error("write_bridges_vtp: write failed");
+  detail::write_piece(os, "write_bridges_vtp", pts, "Lines", bridges.size(), conn, off, "CellData",
+                      "Scalars=\"force_N\"", [&] {
+                        detail::data_array(os, "force_N", 1, force);
+                        detail::data_array(os, "volume_m3", 1, volume);
+                        detail::data_array(os, "gap_m", 1, gap);
+                        detail::int_array(os, "wall", "Int32", wall);
+                      });
 }
 
 /// The walls as surfaces (see the file comment): a plane as a disc of radius `base_radius`
@@ -224,18 +230,8 @@ void write_walls_vtp(std::ostream& os, const std::vector<wall<S>>& walls, double
       }
     }
   }
-  detail::vtp_header(os);
-  os << "<Piece NumberOfPoints=\"" << pts.size() / 3 << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
-     << "NumberOfStrips=\"0\" NumberOfPolys=\"" << off.size() << "\">\n";
-  os << "<CellData Scalars=\"wall\">\n";
-  detail::int_array(os, "wall", "Int32", index);
-  os << "</CellData>\n<Points>\n";
-  detail::data_array(os, "", 3, pts);
-  os << "</Points>\n";
-  detail::cells(os, "Polys", conn, off);
-  os << "</Piece>\n";
-  detail::vtp_footer(os);
-  if (!os) throw io_error("write_walls_vtp: write failed");
+  detail::write_piece(os, "write_walls_vtp", pts, "Polys", off.size(), conn, off, "CellData", "Scalars=\"wall\"",
+                      [&] { detail::int_array(os, "wall", "Int32", index); });
 }
 
 /// One data set of a .pvd collection.
