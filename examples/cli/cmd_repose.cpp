@@ -135,7 +135,10 @@ int run_test(const options& o, cli::repose_run& h, bool resumed, const std::stri
     d.write_frame(h, "packed");
     d.write_packing_profiles(h);
   }
-  if (!resumed)
+  if (resumed)
+    std::cerr << fmt::format("capillary repose: resumed in phase {} at t = {:.4f} s (step {}), {} beads\n",
+                             sc::to_string(h.current_phase()), h.time(), h.steps(), h.particles());
+  else
     std::cerr << fmt::format("capillary repose: {} beads, {:.4g} kg, w = {}, liquid {}, law {}, {} thread(s)\n",
                              h.particles(), h.state().packed_mass, h.card().liquid.w,
                              cli::liquid_model_name(h.card().liquid.model), h.law_name(), capillary::dem::max_threads());

@@ -6,6 +6,7 @@
 /// Directory (`--out DIR`):
 ///   packings/KEY/   one settled packing per group of runs that differ only after the settle
 ///                   (`capillary repose --packing-only --save-packing`): packing.bin, log.txt
+///                   (checkpoint.bin while the settle is unfinished: resumed like a run)
 ///   runs/ID/        one `capillary repose --out` directory per run (result.json when done,
 ///                   checkpoint.bin while unfinished), plus stdout.json and log.txt
 ///   results.csv     one row per finished run, in plan order (rewritten after every run)
@@ -84,6 +85,12 @@ std::optional<cli::json> finished(const fs::path& run_dir) {
   auto j = read_json(run_dir / "result.json");
   if (j && j->contains("alpha_deg")) return j;
   return std::nullopt;
+}
+
+/// The options of a resumed run that the checkpoint does not hold (they do not change the result).
+void add_run_time_options(std::vector<std::string>& args, const st::options& opts) {
+  for (const auto& k : {"threads", "progress", "checkpoint-every"})
+    if (opts.count(k)) args.insert(args.end(), {std::string("--") + k, opts.at(k)});
 }
 
 pid_t spawn(const std::string& exe, const job& j) {
@@ -257,8 +264,7 @@ int run_study(const study_options& o) {
     const fs::path pk = out / "packings" / r.packing / "packing.bin";
     if (fs::exists(d / "checkpoint.bin")) {
       j.args = {"repose", "--resume", d.string(), "--no-render"};
-      for (const auto& k : {"threads", "progress", "checkpoint-every"})
-        if (r.opts.count(k)) j.args.insert(j.args.end(), {std::string("--") + k, r.opts.at(k)});
+      add_run_time_options(j.args, r.opts);
     } else {
       j.args = {"repose"};
       for (const std::string& a : st::repose_args(r.opts)) j.args.push_back(a);
@@ -268,10 +274,15 @@ int run_study(const study_options& o) {
         p.packing = true;
         p.name = r.packing;
         p.dir = out / "packings" / r.packing;
-        p.args = {"repose"};
-        for (const std::string& a : st::repose_args(r.opts, st::post_settle_options())) p.args.push_back(a);
-        p.args.insert(p.args.end(), {"--w", "0", "--packing-only", "--no-render", "--out", p.dir.string(),
-                                     "--save-packing", pk.string()});
+        if (fs::exists(p.dir / "checkpoint.bin")) {  // an interrupted settle goes on from its checkpoint
+          p.args = {"repose", "--resume", p.dir.string()};
+          add_run_time_options(p.args, r.opts);
+        } else {
+          p.args = {"repose"};
+          for (const std::string& a : st::repose_args(r.opts, st::post_settle_options())) p.args.push_back(a);
+          p.args.insert(p.args.end(), {"--w", "0", "--out", p.dir.string()});
+        }
+        p.args.insert(p.args.end(), {"--packing-only", "--no-render", "--save-packing", pk.string()});
         packings.push_back(std::move(p));
       }
     }
@@ -363,6 +374,7 @@ int run_study(const study_options& o) {
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     const double secs = seconds_since(j.started);
     if (j.packing) {
+      if (!ok && g_stop) continue;  // interrupted: it checkpointed, the next invocation resumes it
       if (!ok) {
         ++failed;
         std::cerr << fmt::format("capillary study: packing {} FAILED (status {}): {}\n", j.name, status,

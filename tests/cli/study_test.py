@@ -141,6 +141,45 @@ def study_resumes_after_interrupt():
 
 
 @case
+def study_resumes_an_interrupted_packing():
+    """A packing interrupted in its settle (checkpoint.bin in its directory) is resumed, not
+    settled again from the start, and the run from it gives the angle of the run from scratch."""
+    plan = {"base": TINY, "rows": [{"seed": 3, "w": "1%"}]}
+    with tempfile.TemporaryDirectory() as tmp:
+        p = study(tmp, plan, "--dry-run")
+        check(p.returncode == 0, p.stderr)
+        jobs = json.loads(p.stdout)["jobs"]
+        packing = [j for j in jobs if j["kind"] == "packing"]
+        check(len(packing) == 1 and "--resume" not in packing[0]["command"], f"jobs {jobs}")
+        # the packing interrupted 3,000 steps into its settle of 12,500, as SIGINT would leave it
+        args = packing[0]["command"].split()[1:]
+        q = subprocess.run([BIN, *args, "--stop-at-step", "3000"], capture_output=True, text=True, timeout=120)
+        check(q.returncode == 130, f"interrupted packing exit {q.returncode}: {q.stderr[-400:]}")
+        pdir = args[args.index("--out") + 1]
+        check(os.path.exists(os.path.join(pdir, "checkpoint.bin")), f"no checkpoint in {os.listdir(pdir)}")
+        p = study(tmp, plan, "--dry-run")
+        cmd = [j for j in json.loads(p.stdout)["jobs"] if j["kind"] == "packing"][0]["command"].split()
+        check(cmd[1:3] == ["repose", "--resume"] and "--save-packing" in cmd and "--packing-only" in cmd,
+              f"packing not resumed: {cmd}")
+        p = study(tmp, plan)
+        check(p.returncode == 0, p.stderr)
+        with open(os.path.join(pdir, "stdout.json")) as f:
+            packed = json.load(f)
+        check(packed["status"] == "packed" and packed["steps"] == 12501, f"resumed packing {packed}")
+        with open(os.path.join(pdir, "log.txt")) as f:
+            log = f.read()
+        check("resumed in phase settle at t = 0.0600 s (step 3000)" in log and "phase settle at t = 0.0000" not in log,
+              f"the packing was not resumed from its checkpoint: {log}")
+        row = rows(tmp)[0]
+        cmd = row["command"].split()
+        cmd[cmd.index("--out") + 1] = os.path.join(tmp, "again")
+        q = subprocess.run([BIN, *cmd[1:], "--no-render"], capture_output=True, text=True, timeout=120)
+        check(q.returncode == 0, q.stderr)
+        check(float(row["alpha_deg"]) == json.loads(q.stdout)["alpha_deg"],
+              f"from the resumed packing {row['alpha_deg']}, from scratch {json.loads(q.stdout)['alpha_deg']!r}")
+
+
+@case
 def study_bad_plans():
     with tempfile.TemporaryDirectory() as tmp:
         for plan, word in (({"matrix": [{"w": [0]}], "extra": 1}, "extra"),
