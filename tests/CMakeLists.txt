@@ -18,6 +18,8 @@ target_compile_options(capillary_catch_main PRIVATE -O0)
 # build they compile at -O0, in about half the time of -O1; AddressSanitizer and UBSan
 # instrument the same operations at every level, and at -O0 none is optimised away
 # (docs/performance.md, "Build and test time").
+option(CAPILLARY_TEST_UNITY "Compile each Catch2 test executable as one unit (OFF: file by file, for editing one test)" ON)
+
 function(capillary_add_catch_test name)
   cmake_parse_arguments(ARG "LIGHT" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:capillary_catch_main>)
@@ -27,6 +29,14 @@ function(capillary_add_catch_test name)
   target_link_libraries(${name} PRIVATE capillary::capillary Catch2::Catch2 capillary_project_flags ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_features(${name} PRIVATE cxx_std_17)
+  # One translation unit per test executable (CAPILLARY_TEST_UNITY, default ON): the files of a
+  # target parse Catch2 and the library once and instantiate what they share (the DEM system,
+  # the laws over the unit policies) once; the Release test targets compile in about two
+  # thirds of the CPU time (docs/performance.md, "Build and test time"). Each file's body
+  # lives in a namespace named after the file (tests/README.md), so their names cannot collide.
+  if(CAPILLARY_TEST_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   # OpenMP threads wait passively at barriers (as the CLI runs them, examples/cli/main.cpp):
   # ctest runs tests side by side, so a test's default team shares the cores with other
   # tests, and libgomp's spinning threads then hold a core that the thread they wait for needs

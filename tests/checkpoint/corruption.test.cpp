@@ -22,6 +22,8 @@
 
 #include <unistd.h>
 
+namespace corruption_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace sc = capillary::dem::scenario;
 namespace fs = std::filesystem;
 using cyl = sc::hollow_cylinder<>;
@@ -238,3 +240,5 @@ TEST_CASE("checkpoint: the caller's record comes back as it was written", "[dem]
   std::stringstream too_long;
   CHECK_THROWS_AS(a.save(too_long, std::string((1u << 20) + 1, 'r')), capillary::invalid_argument);
 }
+
+}  // namespace corruption_test

@@ -20,6 +20,8 @@
 #include <sstream>
 #include <string>
 
+namespace loader_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace sc = capillary::dem::scenario;
 using cyl = sc::hollow_cylinder<>;
 
@@ -124,3 +126,5 @@ TEST_CASE("checkpoint: a bead very far away loads and runs (the fuzzer's first f
   for (int k = 0; k < 3; ++k) h.advance();
   CHECK(h.steps() == ref.steps() + 3);
 }
+
+}  // namespace loader_test

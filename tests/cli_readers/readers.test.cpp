@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+namespace readers_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace cli = capillary_cli;
 using Catch::Matchers::Contains;
 
@@ -71,3 +73,5 @@ TEST_CASE("CSV batch: rows echoed with the result, blank lines skipped, bad rows
   CHECK_THROWS_WITH(run("a,b\n1,2\n1,2furlong\n"), Contains("unknown unit 'furlong'") && Contains("in.csv line 3"));
   CHECK_THROWS_WITH(run("\n\n"), Contains("empty, expected a header a,b"));
 }
+
+}  // namespace readers_test

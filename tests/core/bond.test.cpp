@@ -12,6 +12,8 @@
 #include <cmath>
 #include <limits>
 
+namespace bond_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::bond_convention;
 using capillary::bond_inputs;
 using capillary::raw;
@@ -230,3 +232,5 @@ TEST_CASE("bond: validation names parameter, value and range", "[core][bond][err
                          1000.0 * kilogram_per_cubic_meter, 9.81 * meters_per_second_squared, 0.01};
   CHECK_THROWS_WITH(capillary::validate(s), Contains("theta = 95 deg"));
 }
+
+}  // namespace bond_test

@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+namespace bridge_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::bridge;
 using capillary::bridge_event;
 using capillary::fluid;
@@ -117,3 +119,5 @@ TEST_CASE("bridge: two-argument update forms with the stored volume; wall pairs"
   CHECK(w.update(2.0, 1.0) == bridge_event::ruptured);
   CHECK(w.force(law, g, f) == 0.0);
 }
+
+}  // namespace bridge_test

@@ -11,6 +11,8 @@
 
 #include <cmath>
 
+namespace hysteresis_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -103,3 +105,5 @@ TEST_CASE("hysteresis: a receding angle above the advancing one is refused", "[c
   f.receding_contact_angle = 5 * deg;
   CHECK_NOTHROW(capillary::validate(f));
 }
+
+}  // namespace hysteresis_test

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+namespace liquid_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::liquid_convention;
 using capillary::raw;
 
@@ -197,3 +199,5 @@ TEST_CASE("liquid: validation names parameter, value and range", "[core][liquid]
     CHECK_THAT(e.parameter(), Contains("V_i"));
   }
 }
+
+}  // namespace liquid_test

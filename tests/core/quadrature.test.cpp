@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+namespace quadrature_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace q = capillary::quadrature;
 
 // The 15-point Kronrod rule integrates polynomials up to degree 3*7+1 = 22 exactly, its
@@ -56,3 +58,5 @@ TEST_CASE("quadrature: an interval budget too small is reported, not hidden", "[
   CHECK_FALSE(r.converged);
   CHECK(r.intervals == 3);
 }
+
+}  // namespace quadrature_test

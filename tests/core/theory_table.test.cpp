@@ -16,6 +16,8 @@
 #include <cmath>
 #include <cstdio>
 
+namespace theory_table_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::bond_convention;
 using capillary::raw;
 using R = raw<double>;
@@ -109,3 +111,5 @@ TEST_CASE("theory tables for docs/theory.md", "[.theory_table]") {
   std::printf("\n");
   SUCCEED();
 }
+
+}  // namespace theory_table_test

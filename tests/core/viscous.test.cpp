@@ -10,6 +10,8 @@
 #include <cmath>
 #include <functional>
 
+namespace viscous_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -183,3 +185,5 @@ TEST_CASE("viscous: si<double> gives the same newtons, eta in Pa s", "[core][vis
   CHECK_THAT(Fn.value(), test::within_rel(viscous_bridge{}.normal_force(G::spheres(1e-3, 1e-3, 1e-5), f, 1e-11, -0.05), 1e-14));
   CHECK_THAT(Ft.value(), test::within_rel(viscous_bridge{}.tangential_force(G::spheres(1e-3, 1e-3, 1e-5), f, 1e-11, -0.05), 1e-14));
 }
+
+}  // namespace viscous_test

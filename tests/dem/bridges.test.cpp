@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
+namespace bridges_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::dem::contact_params;
 using capillary::dem::liquid_params;
 using capillary::dem::run_params;
@@ -263,3 +265,5 @@ TEST_CASE("max_rupture_distance bounds every pair's rupture distance, for a crit
   CHECK(s.max_rupture_distance() >= worst);
   CHECK(s.max_rupture_distance() <= worst * (1 + 1e-15));
 }
+
+}  // namespace bridges_test

@@ -12,6 +12,8 @@
 
 #include <cmath>
 
+namespace contact_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::dem::contact_params;
 using capillary::dem::dashpot_mode;
 using capillary::dem::liquid_params;
@@ -332,3 +334,5 @@ TEST_CASE("wall history: cleared when a sphere leaves the wall, fresh when it co
   CHECK(f_back[1] == f_fresh[1]);
   CHECK(f_back[2] == f_fresh[2]);
 }
+
+}  // namespace contact_test

@@ -16,14 +16,16 @@
 #  include <omp.h>
 #endif
 
+// Explicit instantiation: every member compiles for both scalar types.
+template class capillary::dem::system<double>;
+template class capillary::dem::system<float>;
+
+namespace determinism_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::dem::contact_params;
 using capillary::dem::liquid_params;
 using capillary::dem::run_params;
 using capillary::dem::wall;
-
-// Explicit instantiation: every member compiles for both scalar types.
-template class capillary::dem::system<double>;
-template class capillary::dem::system<float>;
 
 namespace {
 template <class S>
@@ -220,3 +222,5 @@ TEST_CASE("removing particles keeps the others' history", "[dem][remove]") {
   a.run(200);
   CHECK(std::isfinite(a.kinetic_energy()));
 }
+
+}  // namespace determinism_test

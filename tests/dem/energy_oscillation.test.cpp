@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <cmath>
 
+namespace energy_oscillation_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace {
 constexpr double pi = capillary::constants<double>::pi;
 constexpr double r = 1.0e-3, rho = 2500.0;  // the paper's glass beads (Table 2)
@@ -137,3 +139,5 @@ TEST_CASE("wet pair oscillation conserves kinetic + elastic + capillary energy: 
           "[dem][energy][capillary]") {
   check_energy_invariant(capillary::laws::willett_numeric{}, 25);
 }
+
+}  // namespace energy_oscillation_test

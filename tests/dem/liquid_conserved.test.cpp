@@ -26,6 +26,8 @@
 #  include <omp.h>
 #endif
 
+namespace liquid_conserved_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::dem::contact_params;
 using capillary::dem::liquid_model;
 using capillary::dem::liquid_params;
@@ -399,3 +401,5 @@ TEST_CASE("conserved liquid: liquid migrates from the wet to the dry half of a r
   CHECK(on_dry > 0.04 * initial);
   CHECK(worst <= 1e-12);
 }
+
+}  // namespace liquid_conserved_test

@@ -21,6 +21,8 @@
 #include <sstream>
 #include <string>
 
+namespace state_blob_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::dem::contact_params;
 using capillary::dem::liquid_params;
 using capillary::dem::run_params;
@@ -225,3 +227,5 @@ TEST_CASE("pair list: particles very far apart get their pairs without overflow"
     CHECK(s.contacts() == 1);
   }
 }
+
+}  // namespace state_blob_test

@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <vector>
 
+namespace threads_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::dem::thread_partition;
 
 namespace {
@@ -46,3 +48,5 @@ TEST_CASE("no balanced chunk falls below a quarter of the equal share", "[dem][t
   // keeps 10/12 -> bounds {0, 1000, 2000, 12000}
   CHECK(balanced_split(12000, {1 / 0.001, 1 / 0.085, 1 / 0.914}) == std::vector<std::size_t>{0, 1000, 2000, 12000});
 }
+
+}  // namespace threads_test

@@ -39,6 +39,8 @@
 #include <fstream>
 #include <memory>
 
+namespace wet_restitution_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace {
 constexpr double pi = capillary::constants<double>::pi;
 constexpr double r = 1.0e-3, rho = 2500.0;  // the paper's glass beads
@@ -158,3 +160,5 @@ TEST_CASE("wet normal collision: eta = 0 is the dry contact", "[dem][viscous][re
   const double expected = std::exp(-pi * beta / std::sqrt(1 - beta * beta));
   CHECK(std::abs(e - expected) <= 1e-3 * expected);
 }
+
+}  // namespace wet_restitution_test

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+namespace hollow_cylinder_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace sc = capillary::dem::scenario;
 
 namespace {
@@ -212,3 +214,5 @@ TEST_CASE("invalid cards are rejected with the parameter named", "[dem][scenario
   CHECK_THROWS_WITH(sc::validate(c), Catch::Matchers::Contains("skin"));
   CHECK_NOTHROW(sc::validate(tiny(0.01)));
 }
+
+}  // namespace hollow_cylinder_test

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+namespace io_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace io = capillary::dem::io;
 namespace an = capillary::dem::analysis;
 namespace fs = std::filesystem;
@@ -210,3 +212,5 @@ TEST_CASE("render_deposit.py draws a PNG of a cone and of an inverted bowl", "[d
   }
 }
 #endif
+
+}  // namespace io_test

@@ -13,6 +13,8 @@
 #include <random>
 #include <vector>
 
+namespace packing_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace an = capillary::dem::analysis;
 
 namespace {
@@ -165,3 +167,5 @@ TEST_CASE("packing measurement rejects bad input with the parameter named", "[de
   o.margin = 20e-3;
   CHECK_THROWS_WITH(an::measure_packing(x, y, z, r, o), Catch::Contains("margin"));
 }
+
+}  // namespace packing_test

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+namespace packing_branch_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace sc = capillary::dem::scenario;
 
 namespace {
@@ -145,3 +147,5 @@ TEST_CASE("the settle's low friction packs the fill denser than the test's frict
   CHECK(a.state().porosity_bulk < b.state().porosity_bulk);
   CHECK(a.state().fill_height < b.state().fill_height);
 }
+
+}  // namespace packing_branch_test

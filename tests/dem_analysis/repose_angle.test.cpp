@@ -13,6 +13,8 @@
 #include <limits>
 #include <string>
 
+namespace repose_angle_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace an = capillary::dem::analysis;
 using synth::pi;
 
@@ -350,3 +352,5 @@ TEST_CASE("a small heap of a few hundred beads gives finite numbers everywhere",
   CHECK(res.alpha_deg > 20);
   CHECK(res.alpha_deg < 40);
 }
+
+}  // namespace repose_angle_test

@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+namespace exact_table_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -199,3 +201,5 @@ TEST_CASE("exact_table: outside the range the inputs are clamped, in_range and c
   // The plate has no ratio.
   CHECK(laws::exact_table::in_range(pair_geometry<raw<double>>::sphere_wall(r1, 0), f, V_in));
 }
+
+}  // namespace exact_table_test

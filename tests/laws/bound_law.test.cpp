@@ -11,6 +11,8 @@
 #include "laws/zoo_support.hpp"
 #include "support/approx.hpp"
 
+namespace bound_law_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::bind;
 using capillary::fluid;
 using capillary::pair_geometry;
@@ -72,3 +74,5 @@ TEMPLATE_LIST_TEST_CASE("bound_law: equals law.force in every policy", "[laws][b
     }
   }
 }
+
+}  // namespace bound_law_test

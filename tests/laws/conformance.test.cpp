@@ -21,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+namespace conformance_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -135,3 +137,5 @@ TEMPLATE_LIST_TEST_CASE("every law: zero volume gives zero force", "[laws][confo
       CHECK(law.force(pair_geometry<raw<double>>::sphere_wall(1e-3, h), f, 0.0) == 0.0);
     }
 }
+
+}  // namespace conformance_test

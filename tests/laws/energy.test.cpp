@@ -17,6 +17,8 @@
 #include <type_traits>
 #include <vector>
 
+namespace energy_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -182,3 +184,5 @@ TEST_CASE("bridge energy: the si<double> policy gives the same joules", "[laws][
   CHECK_THAT(Wq.value(), test::within_rel(capillary::bridge_energy(capillary::laws::willett_numeric{}, g, f, 1e-11), 1e-14));
   CHECK_THAT(Wc.value(), test::within_rel(capillary::bridge_energy(capillary::laws::toroidal{}, g, f, 1e-11), 1e-13));
 }
+
+}  // namespace energy_test

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <type_traits>
 
+namespace lambert_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::laws::lambert;
 using capillary::laws::toroidal;
 using capillary::laws::wall_reading;
@@ -52,3 +54,5 @@ TEST_CASE("lambert: Eq. 65 reference value", "[laws][lambert][reference]") {
 TEST_CASE("lambert: policies agree (float, si, batch lane by lane)", "[laws][lambert][units]") {
   zoo::check_policies(lambert{}, 1e-5);
 }
+
+}  // namespace lambert_test

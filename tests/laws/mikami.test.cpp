@@ -9,6 +9,8 @@
 #include <cstring>
 #include <type_traits>
 
+namespace mikami_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -98,3 +100,5 @@ TEST_CASE("mikami: structure and limits", "[laws][mikami][limits]") {
 TEST_CASE("mikami: policies agree (float, si, batch lane by lane)", "[laws][mikami][units]") {
   zoo::check_policies(mikami{}, 2e-5);
 }
+
+}  // namespace mikami_test

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+namespace rabinovich_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::laws::lambert;
 using capillary::laws::rabinovich;
 using zoo::deg;
@@ -89,3 +91,5 @@ TEST_CASE("rabinovich: limits", "[laws][rabinovich][limits]") {
 TEST_CASE("rabinovich: policies agree (float, si, batch lane by lane)", "[laws][rabinovich][units]") {
   zoo::check_policies(rabinovich{}, 1e-5);
 }
+
+}  // namespace rabinovich_test

@@ -12,6 +12,8 @@
 #include <set>
 #include <string>
 
+namespace rupture_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -126,3 +128,5 @@ TEST_CASE("rupture: policies (float, si<double>, batch<8>)", "[laws][rupture][po
     CHECK_THAT(dl[i], test::within_rel(dist<lian_rupture>(r1[i], r2[i], V[i], th[i]), test::eps_tol<double>(4)));
   }
 }
+
+}  // namespace rupture_test

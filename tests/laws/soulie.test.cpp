@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+namespace soulie_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::laws::mikami;
 using capillary::laws::soulie;
 using zoo::deg;
@@ -65,3 +67,5 @@ TEST_CASE("soulie: structure and limits", "[laws][soulie][limits]") {
 TEST_CASE("soulie: policies agree (float, si, batch lane by lane)", "[laws][soulie][units]") {
   zoo::check_policies(soulie{}, 2e-5);
 }
+
+}  // namespace soulie_test

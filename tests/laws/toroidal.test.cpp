@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+namespace toroidal_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -90,3 +92,5 @@ TEST_CASE("toroidal: units policy gives the raw value", "[laws][toroidal][units]
   const S::force F = toroidal{}.force(g, f, S::volume(5e-11 * cubic_meters));
   CHECK_THAT(F.value(), test::within_rel(6.095748346632086e-05, 1e-12));
 }
+
+}  // namespace toroidal_test

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+namespace weigert_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::laws::weigert;
 using zoo::deg;
 using zoo::pi;
@@ -70,3 +72,5 @@ TEST_CASE("weigert: limits and domain", "[laws][weigert][limits]") {
 TEST_CASE("weigert: policies agree (float, si, batch lane by lane)", "[laws][weigert][units]") {
   zoo::check_policies(weigert{}, 2e-4);
 }
+
+}  // namespace weigert_test

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+namespace willett_analytic_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -128,3 +130,5 @@ TEST_CASE("willett_analytic: raw<batch<8>> equals the scalar law lane by lane", 
     }
   }
 }
+
+}  // namespace willett_analytic_test

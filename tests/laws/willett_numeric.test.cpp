@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+namespace willett_numeric_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -155,3 +157,5 @@ TEST_CASE("willett_numeric: raw<batch<8>> equals the scalar law lane by lane", "
     }
   }
 }
+
+}  // namespace willett_numeric_test

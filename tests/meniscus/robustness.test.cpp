@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+namespace robustness_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace m = capillary::meniscus;
 
 namespace {
@@ -284,3 +286,5 @@ TEST_CASE("meniscus: agrees with the former shooting solver where that one conve
     CHECK_THAT(s.psi1, test::within_rel(r.psi1, 1e-9));
   }
 }
+
+}  // namespace robustness_test

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 
+namespace young_laplace_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace m = capillary::meniscus;
 
 namespace {
@@ -280,3 +282,5 @@ TEST_CASE("meniscus: rupture distance separates solvable from unsolvable gaps", 
     CHECK(solver.solve(p).state == m::status::no_solution);
   }
 }
+
+}  // namespace young_laplace_test

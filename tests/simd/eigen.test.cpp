@@ -10,6 +10,8 @@
 #include <cstring>
 #include <limits>
 
+namespace eigen_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 namespace {
 
 template <class B>
@@ -127,3 +129,5 @@ TEMPLATE_TEST_CASE("batch pow with a scalar exponent is std::pow per lane", "[si
   const B z = m::pow(B::Constant(S(16)), e);
   for (int i = 0; i < B::SizeAtCompileTime; ++i) CHECK(std::abs(z[i] - S(2)) <= S(1e-6) * S(2));
 }
+
+}  // namespace eigen_test

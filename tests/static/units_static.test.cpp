@@ -15,6 +15,8 @@
 #include <type_traits>
 #include <utility>
 
+namespace units_static_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::fluid;
 using capillary::pair_geometry;
 using capillary::raw;
@@ -328,3 +330,5 @@ TEST_CASE("static: batch liquid bookkeeping equals the scalar one lane by lane",
     }
   }
 }
+
+}  // namespace units_static_test
