@@ -305,11 +305,13 @@ def repose_liquid_models():
     # resumes to the uninterrupted result; a bad value names the option and the valid values.
     with tempfile.TemporaryDirectory() as d:
         runs = {}
-        for model in ("default", "eq5", "conserved"):
-            extra = [] if model == "default" else ["--liquid", model]
-            rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", *extra)
+        for model in ("eq5", "conserved"):
+            rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--liquid", model)
             check(rc == 0, err[-400:])
             runs[model] = json.loads(out)
+        # the default is eq5: the same card (the engine runs from the card alone), read from a
+        # packing-only run of a few steps instead of a third full run
+        check(_packed_card() == _packed_card("--liquid", "eq5"), "the default card is not --liquid eq5")
         run_dir = os.path.join(d, "run")
         rc, _, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--liquid", "conserved", "--out", run_dir,
                          "--stop-at-step", "3000")
@@ -318,8 +320,6 @@ def repose_liquid_models():
         check(rc == 0, err[-400:])
         resumed = json.loads(out)
     eq5, cons = runs["eq5"], runs["conserved"]
-    for k in ("alpha_deg", "steps", "liquid"):
-        check(runs["default"][k] == eq5[k], k)
     check(_paths(eq5) == _paths(cons), f"keys differ: {sorted(_paths(eq5) ^ _paths(cons))}")
     check(eq5["card"]["liquid"]["model"] == "eq5" and cons["card"]["liquid"]["model"] == "conserved", cons["card"])
     le, lc = eq5["liquid"], cons["liquid"]
