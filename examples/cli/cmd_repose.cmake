@@ -21,6 +21,10 @@ if(TARGET capillary::dem)
   if(CAPILLARY_REPOSE_LAWS)
     string(REPLACE ";" "," _repose_laws "${CAPILLARY_REPOSE_LAWS}")
     target_compile_definitions(capillary_repose_run PUBLIC "CAPILLARY_REPOSE_LAWS=\"${_repose_laws}\"")
+    # the few laws in one file: parts 1 and 2 would hold none and still parse the DEM
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/repose_run_part1.cpp
+                                ${CMAKE_CURRENT_SOURCE_DIR}/repose_run_part2.cpp PROPERTIES HEADER_FILE_ONLY ON)
+    target_compile_definitions(capillary_repose_run PRIVATE CAPILLARY_REPOSE_RUN_PARTS=1)
     message(STATUS "capillary: repose compiled for the laws ${_repose_laws} only (CAPILLARY_REPOSE_LAWS)")
   endif()
   configure_file(${PROJECT_SOURCE_DIR}/scripts/render_deposit.py

@@ -16,7 +16,14 @@
 
 namespace capillary_cli {
 
+/// How many files the laws are spread over (CMake compiles repose_run_part0.cpp to
+/// part<N-1>.cpp): 3, or 1 in a build restricted by CAPILLARY_REPOSE_LAWS (the listed laws
+/// in part 0; the other parts, empty, would still parse the DEM's headers).
+#if defined(CAPILLARY_REPOSE_RUN_PARTS)
+inline constexpr std::size_t repose_run_parts = CAPILLARY_REPOSE_RUN_PARTS;
+#else
 inline constexpr std::size_t repose_run_parts = 3;
+#endif
 
 /// The laws whose hollow-cylinder run this build compiles, comma-separated (CMake's
 /// CAPILLARY_REPOSE_LAWS; empty: every law of all_laws). A build that runs no `repose` with
