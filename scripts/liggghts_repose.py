@@ -11,7 +11,7 @@ For each of our run directories given (written by
     card's friction and liquid act) and writes into WORK/NAME/: packing.data (LIGGGHTS data file,
     the same beads at the same positions, at rest), coefficients.in (hooke/stiffness coefficients
     per pair of atom types, the types being radius classes, see below);
- 2. runs `capillary-liggghts -in in.hollow_cylinder` (one rank, nice 10) there, unless
+ 2. runs `capillary-liggghts -in in.hollow_cylinder` (one rank) there, unless
     WORK/NAME/final.dump exists already (resumable: a finished run is not repeated);
  3. writes WORK/NAME/particles_final.csv (our particle CSV: deposit tag 0, beads stuck to the
     wall tag 1), runs capillary-measure-deposit on it (fits.csv, profile.csv) and writes one row
@@ -185,7 +185,7 @@ def main():
         final = os.path.join(work, "final.dump")
         cpu = float(done[name]["cpu_s"]) if name in done else float("nan")
         if not os.path.exists(final):
-            cmd = ["nice", "-n", "10", os.path.abspath(a.engine), "-in", os.path.abspath(INPUT), "-log", "log.lammps",
+            cmd = [os.path.abspath(a.engine), "-in", os.path.abspath(INPUT), "-log", "log.lammps",
                    "-var", "dir", "."]
             for k, val in v.items():
                 cmd += ["-var", k, str(val)]
@@ -221,13 +221,18 @@ def main():
             "steps": step, "rest_capped": log_value(log, "capillary: done at step ").split("rest_capped ")[-1],
             "cpu_s": "%.1f" % cpu, "engine": "LIGGGHTS 3.8.0 + fix capillary, 1 rank",
         }
+        # re-read the CSV before writing: another invocation (e.g. the wet runs beside the dry
+        # ones) may have added rows since this one started
+        if os.path.exists(a.csv):
+            for r in csv.DictReader(open(a.csv)):
+                done.setdefault(r["name"], r)
         done[name] = row
-        with open(a.csv + ".tmp", "w", newline="") as f:
+        with open(a.csv + ".tmp%d" % os.getpid(), "w", newline="") as f:
             wr = csv.DictWriter(f, fieldnames=fields)
             wr.writeheader()
             for k in sorted(done):
                 wr.writerow({fk: done[k].get(fk, "") for fk in fields})
-        os.replace(a.csv + ".tmp", a.csv)
+        os.replace(a.csv + ".tmp%d" % os.getpid(), a.csv)
         print("liggghts_repose: %s alpha %.2f (ours %.2f), cpu %.0f s" %
               (name, m["alpha_deg"], res["alpha_deg"], cpu), flush=True)
 
