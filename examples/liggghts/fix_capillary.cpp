@@ -29,6 +29,7 @@
 #include <exception>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::FixConst;
@@ -176,7 +177,7 @@ void FixCapillary::parse(int narg, char** arg) {
   }
 }
 
-int FixCapillary::setmask() { return POST_FORCE; }
+int FixCapillary::setmask() { return PRE_EXCHANGE | POST_FORCE; }
 
 void FixCapillary::init() {
   if (force->newton_pair)
@@ -262,6 +263,12 @@ void FixCapillary::check_cutoff() const {
     error->all(FLERR, "fix capillary needs 'neigh_modify every 1 delay 0' (bridges must stay in the list)");
 }
 
+void FixCapillary::setup_pre_exchange() { store_by_tag(); }
+
+void FixCapillary::pre_exchange() { store_by_tag(); }
+
+void FixCapillary::post_run() { store_by_tag(); }
+
 void FixCapillary::post_force(int /*vflag*/) {
   comm->forward_comm_fix(this);  // count_prev_ of the ghosts
 
@@ -271,31 +278,46 @@ void FixCapillary::post_force(int /*vflag*/) {
   const int* tag = atom->tag;
   const int* mask = atom->mask;
   const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
 
   // Eq. 5 with the previous step's count: what each bridge of particle i receives from it
-  // (a new bridge counts itself, N >= 1)
-  auto share = [&](int i) { return liquid_of(i) / std::max(count_prev_[std::size_t(i)], 1.0); };
+  // (a new bridge counts itself, N >= 1), once per particle
+  share_.resize(std::size_t(nall));
+  for (int i = 0; i < nall; ++i)
+    if (mask[i] & groupbit) share_[std::size_t(i)] = liquid_of(i) / std::max(count_prev_[std::size_t(i)], 1.0);
 
   bridges_ = 0.0;
   wall_bridges_ = 0.0;
   liquid_ = 0.0;
   for (int i = 0; i < nlocal; ++i) count_now_[i] = 0.0;
 
-  // Last step's bridges in old_, this step's built in partners_ (a swap, no copy).
-  partners_.swap(old_);
-  partners_.resize(old_.size());
-  for (int i = 0; i < nlocal; ++i) partners_[std::size_t(i)].n = 0;
+  // Last step's bridges: in list order if the list is the one they were recorded in, else by
+  // partner tag (the first step after a rebuild, or of a run)
+  if (records_valid_ && records_build_ != neighbor->ncalls) store_by_tag();  // rebuilt without pre_exchange
+  const bool in_list_order = records_valid_;
+  std::swap(records_old_, records_);
+  records_.record.clear();
+  records_.first.assign(std::size_t(list_->inum) + 1, 0);
+  records_.owner.assign(list_->ilist, list_->ilist + list_->inum);
   auto find = [](const partner_list& p, int key) {
     int k = 0;
     while (k < p.n && p.tag[k] != key) ++k;
-    return k < p.n ? k : -1;
+    return k < p.n;
   };
 
   for (int ii = 0; ii < list_->inum; ++ii) {
     const int i = list_->ilist[ii];
+    records_.first[std::size_t(ii)] = int(records_.record.size());
     if (!(mask[i] & groupbit)) continue;
-    const partner_list& old = old_[std::size_t(i)];
-    const double share_i = share(i);
+    // last step's records of this list entry: [c, c_end), walked with jj
+    std::size_t c = 0, c_end = 0;
+    if (in_list_order) {
+      c = std::size_t(records_old_.first[std::size_t(ii)]);
+      c_end = std::size_t(records_old_.first[std::size_t(ii) + 1]);
+    }
+    const std::size_t c_begin = c;
+    const partner_list& by_tag = partners_[std::size_t(i)];
+    const double share_i = share_[std::size_t(i)];
     const int* jlist = list_->firstneigh[i];
     for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
       const int j = jlist[jj] & neighbour_mask;
@@ -308,8 +330,13 @@ void FixCapillary::post_force(int /*vflag*/) {
       const double radsum = radius[i] + radius[j];
       const double reach = radsum + reach_;
       if (rsq > reach * reach) continue;  // beyond any bridge: the common case, no look-up
-      const int k = find(old, tag[j]);
-      const bool had = k >= 0;
+      bool had = false;
+      if (in_list_order) {
+        while (c < c_end && records_old_.record[c].key >= 0 && records_old_.record[c].key < jj) ++c;
+        had = c < c_end && records_old_.record[c].key == jj;
+      } else {
+        had = find(by_tag, tag[j]);
+      }
       if (!had && rsq > radsum * radsum) continue;  // apart and no bridge
       if (rsq <= 0.0) continue;
       const double dist = std::sqrt(rsq);
@@ -319,21 +346,22 @@ void FixCapillary::post_force(int /*vflag*/) {
       const bool i_first = tag[i] < tag[j];
       const int lo = i_first ? i : j, hi = i_first ? j : i;
       const geometry g = geometry::spheres(radius[lo], radius[hi], gap);
-      const double V = (i_first ? share_i : share(j)) + (i_first ? share(j) : share_i);  // Eq. 5
-      capillary::bridge<policy> b = had ? old.bridge[k] : capillary::bridge<policy>{};
-      b.set_volume(V);
+      const double share_j = share_[std::size_t(j)];
+      const double V = (i_first ? share_i : share_j) + (i_first ? share_j : share_i);  // Eq. 5
+      capillary::bridge<policy> b(V, had);
       // touching (h <= 0): the bridge forms or holds whatever L_r is, so the criterion is
       // evaluated only for separated surfaces (as capillary::dem)
       b.update(gap, gap > 0.0 ? rupture_(g, fluid_, V) : 0.0);
       if (!b.exists()) continue;
-      append(i, tag[j], b);
+      records_.record.push_back({jj, j, V});
+      count_bridge(i);
       // attractive: pulls i towards j (and j towards i)
       const double scale = force_(g, fluid_, V) / dist;
       f[i][0] += scale * dx;
       f[i][1] += scale * dy;
       f[i][2] += scale * dz;
       if (j_local) {
-        append(j, tag[i], b);
+        count_bridge(j);
         f[j][0] -= scale * dx;
         f[j][1] -= scale * dy;
         f[j][2] -= scale * dz;
@@ -345,9 +373,27 @@ void FixCapillary::post_force(int /*vflag*/) {
         liquid_ += V;
       }
     }
-    for (int w = 0; w < int(walls_.size()); ++w) wall_bridge(i, w, old, share_i);
+    for (int w = 0; w < int(walls_.size()); ++w) {
+      const int key = -(w + 1);
+      bool had = false;
+      if (in_list_order) {
+        for (std::size_t e = c_begin; e < c_end && !had; ++e) had = records_old_.record[e].key == key;
+      } else {
+        had = find(by_tag, key);
+      }
+      wall_bridge(i, w, had, share_i);
+    }
   }
+  records_.first[std::size_t(list_->inum)] = int(records_.record.size());
+  records_valid_ = true;
+  records_build_ = neighbor->ncalls;
   for (int i = 0; i < nlocal; ++i) count_prev_[std::size_t(i)] = count_now_[i];
+}
+
+void FixCapillary::count_bridge(int i) {
+  if (count_now_[i] >= double(max_partners))
+    error->one(FLERR, "fix capillary: a particle has more than 32 bridges");
+  count_now_[i] += 1.0;
 }
 
 void FixCapillary::append(int i, int key, const capillary::bridge<policy>& b) {
@@ -356,15 +402,33 @@ void FixCapillary::append(int i, int key, const capillary::bridge<policy>& b) {
   now.tag[now.n] = key;
   now.bridge[now.n] = b;
   ++now.n;
-  count_now_[i] += 1.0;
 }
 
-void FixCapillary::wall_bridge(int i, int k, const partner_list& old, double share_i) {
+void FixCapillary::store_by_tag() {
+  if (!records_valid_) return;
+  // The records' indices are those of the list they were found in: no particle has moved in
+  // the arrays since (copy_arrays and pack_exchange come after this, see there).
+  const int* tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) partners_[std::size_t(i)].n = 0;
+  for (std::size_t ii = 0; ii < records_.owner.size(); ++ii) {
+    const int i = records_.owner[ii];
+    for (int e = records_.first[ii]; e < records_.first[ii + 1]; ++e) {
+      const bridge_record& r = records_.record[std::size_t(e)];
+      const capillary::bridge<policy> b(r.volume, true);
+      if (r.key < 0) {
+        append(i, r.key, b);  // wall -(k+1)
+        continue;
+      }
+      append(i, tag[r.partner], b);
+      if (r.partner < nlocal) append(r.partner, tag[i], b);
+    }
+  }
+  records_valid_ = false;
+}
+
+void FixCapillary::wall_bridge(int i, int k, bool had, double share_i) {
   const liquid_wall& wl = walls_[std::size_t(k)];
-  const int key = -(k + 1);  // wall k's entry in the partner list (atom tags are > 0)
-  int e = 0;
-  while (e < old.n && old.tag[e] != key) ++e;
-  const bool had = e < old.n;
   const double* xi = atom->x[i];
   const double ri = atom->radius[i];
   double dist = 0, n[3] = {0.0, 0.0, 0.0};  // centre to surface; unit normal towards the wall
@@ -389,11 +453,11 @@ void FixCapillary::wall_bridge(int i, int k, const partner_list& old, double sha
   const geometry g = geometry::sphere_wall(ri, gap);
   // the wall carries no liquid: the bridge holds particle i's share only (Eq. 5 with V_j = 0)
   const double V = share_i;
-  capillary::bridge<policy> b = had ? old.bridge[e] : capillary::bridge<policy>{};
-  b.set_volume(V);
+  capillary::bridge<policy> b(V, had);
   b.update(gap, gap > 0.0 ? rupture_(g, fluid_, V) : 0.0);
   if (!b.exists()) return;
-  append(i, key, b);
+  records_.record.push_back({-(k + 1), -1, V});
+  count_bridge(i);
   const double F = force_(g, fluid_, V);  // attractive: pulls i towards the wall
   double** f = atom->f;
   f[i][0] += F * n[0];
@@ -401,6 +465,16 @@ void FixCapillary::wall_bridge(int i, int k, const partner_list& old, double sha
   f[i][2] += F * n[2];
   wall_bridges_ += 1.0;
   liquid_ += V;
+}
+
+void FixCapillary::stale_records(const char* what) const {
+  // store_by_tag() must run before particles move in the arrays; LIGGGHTS calls it through
+  // pre_exchange, setup_pre_exchange and post_run. A fix whose own pre_exchange moves particles
+  // and runs before this one's would break that.
+  error->one(FLERR, (std::string("fix capillary: particles ") + what +
+                     " before the bridges were stored by partner (a fix moving or deleting particles in its pre_exchange: "
+                     "define fix capillary before it)")
+                        .c_str());
 }
 
 double FixCapillary::compute_vector(int n) {
@@ -418,12 +492,14 @@ void FixCapillary::grow_arrays(int nmax) {
 }
 
 void FixCapillary::copy_arrays(int i, int j, int /*delflag*/) {
+  if (records_valid_) stale_records("reordered");
   partners_[std::size_t(j)] = partners_[std::size_t(i)];
   count_prev_[std::size_t(j)] = count_prev_[std::size_t(i)];
   count_now_[j] = count_now_[i];
 }
 
 int FixCapillary::pack_exchange(int i, double* buf) {
+  if (records_valid_) stale_records("sent to another process");
   const partner_list& p = partners_[std::size_t(i)];
   int m = 0;
   buf[m++] = count_prev_[std::size_t(i)];

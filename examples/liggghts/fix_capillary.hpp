@@ -18,13 +18,20 @@
 ///    the bridge count N_i of the previous step (Eq. 5: V = V_i/N_i + V_j/N_j), as capillary::dem;
 ///  - advances each pair's capillary::bridge (forms on contact, h <= 0; breaks when the gap
 ///    exceeds the rupture distance) and adds the law's attractive force to f.
-/// Per-pair state (the capillary::bridge value) is kept per particle, keyed by the partner's
-/// atom tag, so it survives neighbour-list rebuilds; it migrates with the particle between MPI
-/// subdomains (pack_exchange). With `newton off` and a full neighbour list a pair of two local
-/// particles is evaluated once (from the lower tag) and written to both; a pair with a ghost
-/// partner is evaluated by each rank for its own particle only; both copies of a pair's state
-/// see the same inputs (the pair is ordered by tag) and stay equal bit for bit. The previous step's counts of ghosts come by forward
-/// communication.
+/// Per-pair state (whether a capillary::bridge exists, and its volume) is kept in two forms, as
+/// LIGGGHTS keeps its own contact history:
+///  - between neighbour-list rebuilds, one compact record per bridge in the order of the fix's
+///    half neighbour list (the list's position of the partner), so that each step reads last
+///    step's bridges and writes this step's in one sequential pass;
+///  - at each rebuild (pre_exchange), at the end of each run and before the run's set-up, the
+///    records are stored per particle, keyed by the partner's atom tag: that copy migrates with
+///    the particle between MPI subdomains (pack_exchange), is reordered with it (copy_arrays,
+///    delete_atoms) and is where the first step after a rebuild finds last step's bridges.
+/// With `newton off` the half list holds a pair of two local particles once (evaluated once,
+/// the force and the bridge count written to both) and a pair with a ghost partner on each of
+/// the two ranks, each evaluating it for its own particle; both see the same inputs (the pair
+/// is ordered by tag) and stay equal bit for bit. The previous step's counts of ghosts come by
+/// forward communication.
 ///
 /// Particle-wall bridges (wall_bridges yes): the wall carries no liquid, so a particle-wall
 /// bridge holds V_i / N_i; the law's sphere-plate geometry (pair_geometry::sphere_wall) at the
@@ -71,7 +78,10 @@ class FixCapillary : public LAMMPS_NS::Fix {
   void init() override;
   void init_list(int id, LAMMPS_NS::NeighList* list) override;
   void setup(int vflag) override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
   void post_force(int vflag) override;
+  void post_run() override;
 
   double compute_vector(int n) override;
 
@@ -83,11 +93,28 @@ class FixCapillary : public LAMMPS_NS::Fix {
   void unpack_comm(int n, int first, double* buf) override;
 
  private:
-  /// The bridges one particle holds: partner tags and their capillary::bridge values.
+  /// The bridges one particle holds: partner tags and their capillary::bridge values (the form
+  /// that travels with the particle; valid when records_valid_ is false).
   struct partner_list {
     int n = 0;
     int tag[max_partners];
     capillary::bridge<policy> bridge[max_partners];
+  };
+
+  /// One bridge of one step, in the order of the neighbour list it was found in (valid until
+  /// the next rebuild; only existing bridges are recorded).
+  struct bridge_record {
+    int key;        // the partner's position jj in i's neighbour list, or -(k+1) for wall k
+    int partner;    // the partner's index (local or ghost) in this list; -1 for a wall
+    double volume;  // the bridge's liquid [m^3]
+  };
+
+  /// A step's bridges, list entry by list entry: entry ii (particle owner[ii]) holds
+  /// record[first[ii]] .. record[first[ii + 1] - 1], pairs first (ascending jj), then walls.
+  struct bridge_records {
+    std::vector<bridge_record> record;
+    std::vector<int> first;
+    std::vector<int> owner;
   };
 
   /// A wall's geometry for particle-wall bridges (LIGGGHTS's `fix wall/gran` keeps its own
@@ -104,9 +131,16 @@ class FixCapillary : public LAMMPS_NS::Fix {
   void parse(int narg, char** arg);
   /// Enters bridge b with partner `key` (a tag, or a wall's key) in i's list; counts it in N_i.
   void append(int i, int key, const capillary::bridge<policy>& b);
+  /// Counts one more bridge of local particle i this step (N_i), within max_partners.
+  void count_bridge(int i);
+  /// Stores the records of the last step per particle by partner tag (partners_) and marks
+  /// the records stale; nothing to do when they are stale already.
+  void store_by_tag();
+  /// Stops with an error: particles were `what` while the records still held their old indices.
+  void stale_records(const char* what) const;
   /// Particle i's bridge with wall k (formed on contact, broken beyond the rupture distance,
-  /// volume V_i / N_i); adds its force to f and its entry to i's partner list.
-  void wall_bridge(int i, int k, const partner_list& old, double share_i);
+  /// volume V_i / N_i); adds its force to f and records it. `had`: it existed last step.
+  void wall_bridge(int i, int k, bool had, double share_i);
   /// V_i of local or ghost particle i (Eq. 6, corrected reading).
   double liquid_of(int i) const;
   /// The largest rupture distance any bridge can reach: the largest particle's liquid with
@@ -124,8 +158,12 @@ class FixCapillary : public LAMMPS_NS::Fix {
   double w_ = 0, rho_w_ = 1000.0;
 
   LAMMPS_NS::NeighList* list_ = nullptr;
-  std::vector<partner_list> partners_;  // per local particle
-  std::vector<partner_list> old_;       // the previous step's (post_force only)
+  std::vector<partner_list> partners_;  // per local particle, by tag (see records_valid_)
+  bridge_records records_;              // this step's bridges in list order
+  bridge_records records_old_;          // the previous step's (post_force only)
+  bool records_valid_ = false;          // records_ hold the last step's bridges (else partners_)
+  LAMMPS_NS::bigint records_build_ = -1;  // neighbor->ncalls when records_ were written
+  std::vector<double> share_;           // V_i / max(N_i, 1) of local and ghost particles this step
   std::vector<double> count_prev_;      // N_i of the previous step (local + ghost, forward comm)
   double* count_now_ = nullptr;         // N_i of this step (per-atom output vector)
   int nmax_ = 0;

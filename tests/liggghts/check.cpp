@@ -19,6 +19,13 @@
 ///       the law's rupture distance for that geometry, and 0 from then on (1e-12 relative).
 ///   check same DUMP_A DUMP_B
 ///       Same steps, atoms and forces (1e-12 relative): a 1-rank run against a 2-rank run.
+///   check same_bridges DUMP_A DUMP_B
+///       The same packing run twice with different neighbour-list histories (e.g. rebuilt every
+///       step against rebuilt only when needed, or on another number of ranks): at every step
+///       every particle holds the same number of bridges (column f_cap, exactly) and sits at
+///       the same place to 1e-15 m (1e-12 of the 1 mm radius: lists built at other steps sum the
+///       contact forces in another order, which moves the last bits only). A bridge the fix
+///       lost or kept wrongly across a rebuild changes a count.
 ///   check liquid DUMP PRINTFILE W RHO_S RHO_W
 ///       Liquid bookkeeping of a packing: with N_i(t) from the per-atom output (column f_cap),
 ///       the liquid in bridges the fix reports (PRINTFILE: "step bridges liquid" per line) must be
@@ -199,6 +206,29 @@ int same(char** a) {
   return failures ? 1 : 0;
 }
 
+int same_bridges(char** a) {
+  const auto fa = read_dump(a[0]), fb = read_dump(a[1]);
+  expect(fa.size() == fb.size(), "different numbers of frames");
+  std::size_t compared = 0;
+  int changed = 0;
+  for (std::size_t t = 0; t < std::min(fa.size(), fb.size()); ++t) {
+    expect(fa[t].step == fb[t].step, "different steps");
+    expect(fa[t].atoms.size() == fb[t].atoms.size(), "different numbers of atoms");
+    for (const auto& [id, row] : fa[t].atoms) {
+      const std::string at = "step " + std::to_string(fa[t].step) + " atom " + std::to_string(id);
+      const double na = row.at("f_cap"), nb = fb[t].at(id, "f_cap");
+      expect(na == nb, at + ": bridges " + std::to_string(na) + " != " + std::to_string(nb));
+      if (t > 0 && na != fa[t - 1].at(id, "f_cap")) ++changed;
+      for (const char* c : {"x", "y", "z"})
+        expect(std::abs(row.at(c) - fb[t].at(id, c)) <= 1e-15, at + ": " + c + " differs by more than 1e-15 m");
+      ++compared;
+    }
+  }
+  expect(changed > 0, "no bridge count changed during the run (formation and rupture were not exercised)");
+  std::printf("%zu particle-steps compared, %d count changes, %d failures\n", compared, changed, failures);
+  return failures ? 1 : 0;
+}
+
 int liquid(char** a) {
   const auto frames = read_dump(a[0]);
   std::map<long, std::pair<double, double>> printed;  // step -> (bridges, liquid)
@@ -250,6 +280,7 @@ int main(int argc, char** argv) {
     if (mode == "sphere_wall" && argc == 11) return sphere_wall(argv + 2);
     if (mode == "same" && argc == 4) return same(argv + 2);
     if (mode == "liquid" && argc == 7) return liquid(argv + 2);
+    if (mode == "same_bridges" && argc == 4) return same_bridges(argv + 2);
   } catch (const std::exception& e) {
     std::printf("FAIL %s\n", e.what());
     return 1;

@@ -15,6 +15,9 @@ TWO = ["0.072", "20", "0.01", "2500", "1000"]  # gamma, theta_deg, w, rho_s, rho
 # both spheres move right; on 2 ranks the pair straddles x = 0.002, then both particles migrate
 MIGRATE = {"vleft": "3.0", "vright": "3.6", "steps": "1300", "xhi": "0.008"}
 
+# the wet packing slower (components up to 0.3 m/s) and longer: bridges hold for hundreds of steps
+SLOW = {"vmax": "0.3", "steps": "2000"}
+
 CASES = {
     # name: list of (ranks, input, variables) runs, then the checks
     "two_spheres_toroidal": ([(1, "in.two_spheres", {})], [("two_spheres", 0, "toroidal")]),
@@ -26,6 +29,12 @@ CASES = {
                              (2, "in.two_spheres", MIGRATE)],
                             [("two_spheres", 1, "toroidal"), ("same", 0, 1)]),
     "wet_packing_2_ranks": ([(2, "in.wet_packing", {})], [("liquid", 0)]),
+    # the bridges kept in list order between rebuilds (a few rebuilds in 2,000 steps) against
+    # the lists rebuilt every step (every step from the bridges stored by partner tag), on 1
+    # and 2 ranks
+    "wet_packing_kept_lists": ([(1, "in.wet_packing", SLOW), (1, "in.wet_packing", dict(SLOW, neighcheck="yes")),
+                                (2, "in.wet_packing", dict(SLOW, neighcheck="yes"))],
+                               [("liquid", 1), ("liquid", 2), ("same_bridges", 0, 1), ("same_bridges", 0, 2)]),
     # particle-wall bridges (wall_bridges yes): one sphere pulled off the plane z = 0 / off the
     # inner surface of the cylinder R = 5 mm (examples/liggghts/in.sphere_wall)
     "sphere_plane": ([(1, "in.sphere_wall", {})], [("sphere_wall", 0, "toroidal", "plane", "0")]),
@@ -97,8 +106,8 @@ def main():
             args = ["two_spheres", dumps[check[1]], check[2]] + TWO
         elif check[0] == "sphere_wall":
             args = ["sphere_wall", dumps[check[1]], check[2]] + TWO + [check[3], check[4]]
-        elif check[0] == "same":
-            args = ["same", dumps[check[1]], dumps[check[2]]]
+        elif check[0] in ("same", "same_bridges"):
+            args = [check[0], dumps[check[1]], dumps[check[2]]]
         else:  # liquid: the packing's w, rho_s, rho_w (examples/liggghts/in.wet_packing)
             args = ["liquid", dumps[check[1]], prints[check[1]], "0.0001", "2500", "1000"]
         r = subprocess.run([checker] + args, capture_output=True, text=True, errors="replace")
