@@ -129,7 +129,7 @@ class FixCapillary : public LAMMPS_NS::Fix {
   };
 
   void parse(int narg, char** arg);
-  /// Enters bridge b with partner `key` (a tag, or a wall's key) in i's list; counts it in N_i.
+  /// Enters bridge b with partner `key` (a tag, or a wall's key) in i's partner list by tag.
   void append(int i, int key, const capillary::bridge<policy>& b);
   /// Counts one more bridge of local particle i this step (N_i), within max_partners.
   void count_bridge(int i);
