@@ -174,17 +174,18 @@ TEST_CASE("a resumed run equals the uninterrupted one, bitwise", "[dem][determin
 
 TEST_CASE("a blob of format 1 or of another kind is refused by name", "[dem][checkpoint]") {
   // Format 1 ("1CAPDEM1", a 72-byte pair record) was written only before 0.1.0, format 2
-  // ("2CAPDEM1") before the conserved liquid model, and every checkpoint this version reads
-  // (format 5) holds a format-3 engine blob: both are refused by name.
+  // ("2CAPDEM1") before the conserved liquid model, format 3 ("3CAPDEM1") before the viscous
+  // force and hysteresis (a shorter liquid record), and every checkpoint this version reads
+  // (format 6) holds a format-4 engine blob: all three are refused by name.
   auto a = heap<double>(0.01, 40);
   a.run(10);
   std::stringstream blob;
   a.serialize(blob);
   std::string bytes = blob.str();
-  // the tag is a little-endian u64 whose bytes read "3CAPDEM1"; the older ones "1CAPDEM1", "2CAPDEM1"
-  REQUIRE(bytes.compare(0, 8, "3CAPDEM1") == 0);
+  // the tag is a little-endian u64 whose bytes read "4CAPDEM1"; the older ones "1CAPDEM1" to "3CAPDEM1"
+  REQUIRE(bytes.compare(0, 8, "4CAPDEM1") == 0);
   capillary::dem::system<double> c;
-  for (const char format : {'1', '2'}) {
+  for (const char format : {'1', '2', '3'}) {
     bytes[0] = format;
     std::stringstream old(bytes);
     CHECK_THROWS_WITH(c.deserialize(old), Catch::Contains(std::string("format ") + format));

@@ -111,7 +111,7 @@ void poke(std::string& bytes, std::size_t element, const T& value) {
 // Array numbers in state_fields(): x, v, w, f, t, x0 per axis (0..17), r 18, rho 19, m 20,
 // inv_m 21, inv_I 22, nb_prev 23, walls 24, one wall record array per wall (25, 26), then the
 // pair list: start 27, partner 28, records 29, then (format 3) the free liquid 30. Records:
-// contact 0, liquid 1, run 2, ...
+// contact 0, liquid 1 (format 4: with the viscosity, minimum gap and receding angle), run 2, ...
 constexpr int a_x = 0, a_r = 18, a_inv_m = 21, a_walls = 24, a_wall_records = 25, a_start = 27, a_partner = 28,
               a_pair_records = 29, a_free = 30, n_blob_arrays = 31;
 constexpr int r_liquid = 1;
@@ -197,6 +197,24 @@ TEST_CASE("state blob: out-of-range values are refused by name", "[dem][checkpoi
     if (i == r_liquid) poke(b, offsetof(liquid_params, model) / sizeof(int), 5);
   });
   CHECK_THAT(refusal(model), Catch::Contains("liquid model"));
+  // format 4: the viscous force's and the hysteresis' parameters of a blob are checked as
+  // set_liquid() checks them (capillary::invalid_argument naming the field)
+  struct param_case {
+    std::size_t offset;
+    double value;
+    const char* name;
+  };
+  for (const param_case& c : {param_case{offsetof(liquid_params, viscosity), -1e-3, "invalid viscosity"},
+                              param_case{offsetof(liquid_params, viscous_min_gap_ratio), 0.0, "viscous_min_gap_ratio"},
+                              param_case{offsetof(liquid_params, receding_contact_angle), 2.0, "receding_contact_angle"}}) {
+    const std::string bytes = tampered(s, {}, [&](int i, std::uint64_t&, std::string& b) {
+      if (i == r_liquid) poke(b, c.offset / sizeof(double), c.value);
+    });
+    std::istringstream is(bytes);
+    sys_t d;
+    CAPTURE(c.name);
+    CHECK_THROWS_WITH(d.deserialize(is), Catch::Contains(c.name));
+  }
 }
 
 TEST_CASE("state blob: an array count beyond the data is refused without allocating it", "[dem][checkpoint][blob]") {

@@ -15,11 +15,13 @@
 #include <capillary/fluid.hpp>
 #include <capillary/geometry.hpp>
 #include <capillary/units.hpp>
+#include <capillary/viscous.hpp>
 
 #include <capillary/dem/contact.hpp>
 #include <capillary/dem/liquid_conserved.hpp>
 #include <capillary/dem/pair_state.hpp>
 #include <capillary/dem/vec3.hpp>
+#include <capillary/dem/viscous_pair.hpp>
 #include <capillary/dem/walls.hpp>
 
 #include <cmath>
@@ -43,16 +45,70 @@ struct particle_view {
 };
 
 /// The liquid side of an interaction: the bound force law, the rupture criterion, the
-/// fluid, whether bridges are on, and the liquid model (docs/liquid-migration.md).
+/// fluid, whether bridges are on, the liquid model (docs/liquid-migration.md), contact-angle
+/// hysteresis (hysteresis.hpp) and the viscous force (viscous_pair.hpp).
 template <class S, class Kernel, class Rupture>
 struct bridge_model {
-  const Kernel& kernel;
+  const Kernel& kernel;           ///< the law bound to the fluid with the advancing angle theta_a
   const Rupture& rupture;
+  /// The fluid with the receding angle theta_r (theta_a without hysteresis) and the viscosity:
+  /// what the rupture criterion (a bridge ruptures while stretched) and the viscous force read.
   const fluid<raw<S>>& fl;
   bool on;
   bool conserved;      ///< liquid_model::conserved (else Eq. 5)
   double f_max, f_min;  ///< conserved: liquid_params::bridge_max_fraction, bridge_min_fraction
+  const Kernel& kernel_receding;  ///< the law bound to the fluid with theta_r
+  bool hysteresis;     ///< theta_r != theta_a: a bridge whose gap grows uses kernel_receding
+  bool viscous;        ///< viscosity > 0: the viscous force of `visc` is added
+  viscous_bridge visc; ///< its minimum gap
 };
+
+/// The fluid of liquid l in the simulation's scalar type with theta_a = contact_angle (what the
+/// force law is bound to, unchanged by hysteresis and viscosity).
+template <class S>
+fluid<raw<S>> advancing_fluid(const liquid_params& l) noexcept {
+  return fluid<raw<S>>{S(l.surface_tension), S(l.contact_angle)};
+}
+/// The same with the receding angle theta_r as its contact angle (hysteresis.hpp's receding()) and
+/// the viscosity: bridge_model::fl. Without hysteresis its angle is theta_a.
+template <class S>
+fluid<raw<S>> receding_fluid(const liquid_params& l) noexcept {
+  fluid<raw<S>> f{S(l.surface_tension), S(receding_angle(l))};
+  f.viscosity = S(l.viscosity);
+  return f;
+}
+
+/// The forces of an existing bridge of volume V in geometry g with normal nrm (from body 1 to
+/// body 2), as the force on body 2 and the torques on 1 and 2 added to f2, t1, t2: the law's
+/// capillary force (attractive; with theta_r while the gap grows if there is hysteresis) and the
+/// viscous force. `motion` gives the bodies' relative motion (viscous_pair.hpp); it is called
+/// only when hysteresis or viscosity needs it, so that the plain bridge costs what it did.
+template <class S, class Kernel, class Rupture, class Motion>
+CAPILLARY_DEM_INLINE void add_bridge_force(const bridge_model<S, Kernel, Rupture>& liq, const pair_geometry<raw<S>>& g,
+                                           S volume, const v3<S>& nrm, Motion motion, v3<S>& f2, v3<S>& t1,
+                                           v3<S>& t2) noexcept {
+  if (!(liq.hysteresis || liq.viscous)) {
+    f2 -= liq.kernel.force(g, volume) * nrm;  // attractive: pulls 2 towards 1
+    return;
+  }
+  const bridge_motion<S> m = motion();
+  // hysteresis.hpp's moving_bridge_fluid(): theta_r while dh/dt > 0, theta_a otherwise
+  const Kernel& k = liq.hysteresis && m.gap_rate > S(0) ? liq.kernel_receding : liq.kernel;
+  f2 -= k.force(g, volume) * nrm;
+  if (liq.viscous) {
+    const viscous_result<S> v = viscous_force(liq.visc, g, liq.fl, volume, nrm, m);
+    f2 += v.f2;
+    t1 -= m.a1 * v.nxt;
+    t2 -= m.a2 * v.nxt;
+  }
+}
+
+/// Particle i's velocity and angular velocity.
+template <class S, class I>
+CAPILLARY_DEM_INLINE void particle_motion(const particle_view<S>& pv, I i, v3<S>& v, v3<S>& w) noexcept {
+  v = v3<S>{pv.v[0][i], pv.v[1][i], pv.v[2][i]};
+  w = v3<S>{pv.w[0][i], pv.w[1][i], pv.w[2][i]};
+}
 
 /// Conserved model, the bridge of a record with surface gap `gap` (liquid_conserved.hpp): a
 /// candidate forms with the volume of rule F (or W: eq6_j = 0) from the offers, if it reaches
@@ -137,6 +193,13 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
     h.touching = 0;
     h.slip = 0;
   }
+  // the relative motion at the bridge (only read with hysteresis or viscosity)
+  const auto motion = [&] {
+    v3<S> vi, wi, vj, wj;
+    particle_motion(pv, i, vi, wi);
+    particle_motion(pv, j, vj, wj);
+    return pair_motion(vi, wi, ri, vj, wj, rj, nrm, gap);
+  };
   if (liq.on && liq.conserved) {
     const pair_geometry<policy> g = pair_geometry<policy>::spheres(ri, rj, gap);
     const bridge_draw<S> draw =
@@ -144,7 +207,7 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
             ? pair_draw(pv.share[i], pv.share[j], bridge_volume_bound(liq.f_max, pv.eq6[i], pv.eq6[j]))
             : bridge_draw<S>{S(0), S(0), S(0)};
     if (conserved_bridge(liq, g, h, gap, draw, pv.eq6[i] + pv.eq6[j])) {
-      res.f2 -= liq.kernel.force(g, h.volume) * nrm;  // attractive: pulls j towards i
+      add_bridge_force(liq, g, h.volume, nrm, motion, res.f2, res.t1, res.t2);
       res.bridged = 1;
     }
   } else if (liq.on) {
@@ -156,8 +219,7 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
     b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));
     h.set_bridge(b);
     if (b.exists()) {
-      const S fc = liq.kernel.force(g, b.volume());
-      res.f2 -= fc * nrm;  // attractive: pulls j towards i
+      add_bridge_force(liq, g, b.volume(), nrm, motion, res.f2, res.t1, res.t2);
       res.bridged = 1;
     }
   } else if (h.bridged) {
@@ -254,6 +316,23 @@ CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const 
     return 0;
   }
   const pair_geometry<policy> g = pair_geometry<policy>::sphere_wall(ri, gap);
+  // the bridge's forces with the particle as body 1 and the wall as body 2 (add_bridge_force()):
+  // the particle gets -f2 and the torque t1 (t2 would be the wall's)
+  const auto add_wall_bridge_force = [&](S volume) {
+    const auto motion = [&] {
+      v3<S> vi, wi;
+      particle_motion(pv, i, vi, wi);
+      return wall_motion(vi, wi, ri, v3<S>{w.vx, w.vy, w.vz}, nrm, gap);
+    };
+    if (!(liq.hysteresis || liq.viscous)) {
+      F += liq.kernel.force(g, volume) * nrm;  // attractive: towards the wall
+      return;
+    }
+    v3<S> f2{S(0), S(0), S(0)}, t1 = f2, t2 = f2;
+    add_bridge_force(liq, g, volume, nrm, motion, f2, t1, t2);
+    F -= f2;
+    T += t1;
+  };
   if (liq.conserved) {
     const bridge_draw<S> draw = h.event == liquid_event::candidate
                                     ? wall_draw(pv.share[i], bridge_volume_bound(liq.f_max, pv.eq6[i], S(0)))
@@ -261,7 +340,7 @@ CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const 
     const bool on = conserved_bridge(liq, g, h, gap, draw, pv.eq6[i]);
     live = (unsigned char)(h.touching | h.bridged);
     if (!on) return 0;
-    F += liq.kernel.force(g, h.volume) * nrm;  // attractive: towards the wall
+    add_wall_bridge_force(h.volume);
     return 1;
   }
   bridge<policy> b = h.b();
@@ -270,8 +349,7 @@ CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const 
   h.set_bridge(b);
   live = (unsigned char)(h.touching | h.bridged);
   if (!b.exists()) return 0;
-  const S fc = liq.kernel.force(g, b.volume());
-  F += fc * nrm;  // attractive: towards the wall
+  add_wall_bridge_force(b.volume());
   return 1;
 }
 

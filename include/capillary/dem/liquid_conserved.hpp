@@ -280,7 +280,8 @@ class liquid_accounts {
     const auto [r_min, r_max] = std::minmax_element(s.r_.begin(), s.r_.end());
     const S rho_max = s.liquid_.rho_s > 0 ? S(s.liquid_.rho_s) : *std::max_element(s.rho_.begin(), s.rho_.end());
     const S v_max = S(2) * liquid_per_particle<policy>(*r_max, S(s.liquid_.w), rho_max, S(s.liquid_.rho_w));
-    const fluid<policy> fl{S(s.liquid_.surface_tension), S(s.liquid_.contact_angle)};
+    // the rupture distance is that of a stretched bridge: the receding angle (hysteresis.hpp)
+    const fluid<policy> fl{S(s.liquid_.surface_tension), S(receding_angle(s.liquid_))};
     return longest_rupture_distance<policy>(
         [&](const pair_geometry<policy>& g) { return s.rupture_.template distance<policy>(g, fl, v_max); }, *r_min, *r_max);
   }

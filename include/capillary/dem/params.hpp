@@ -67,7 +67,28 @@ struct liquid_params {
   /// Conserved model: no bridge forms below V_min = this x (V_i + V_j), in [0, bridge_max_fraction]
   /// (a bridge forms only with V > 0 in any case; docs/liquid-migration.md rule F).
   double bridge_min_fraction = 0.01;
+  /// Dynamic viscosity eta of the liquid [Pa s]: every bridge adds the normal and tangential
+  /// lubrication force of viscous.hpp (viscous_pair.hpp, docs/viscous-bridge.md); 0 (default):
+  /// none. The explicit step then needs dt within validate_viscous_dt()'s bound.
+  double viscosity = 0.0;
+  /// viscous.hpp's min_gap_ratio: below h_min = this x R* the viscous force is that at h_min, in (0, 1).
+  double viscous_min_gap_ratio = 1e-3;
+  /// Receding contact angle theta_r [rad], in [0, contact_angle] (hysteresis.hpp, docs/hysteresis.md):
+  /// a bridge whose gap grows and its rupture distance use it, a forming, resting or approaching
+  /// bridge contact_angle (the advancing angle). same_angle (default): equal to contact_angle,
+  /// no hysteresis.
+  double receding_contact_angle = same_angle;
+
+  /// The value of receding_contact_angle that means "equal to contact_angle".
+  static constexpr double same_angle = -1.0;
 };
+
+/// The receding contact angle theta_r of l [rad] (contact_angle unless set).
+inline double receding_angle(const liquid_params& l) noexcept {
+  return l.receding_contact_angle == liquid_params::same_angle ? l.contact_angle : l.receding_contact_angle;
+}
+/// Whether l's bridges have contact-angle hysteresis (theta_r != theta_a).
+inline bool has_hysteresis(const liquid_params& l) noexcept { return receding_angle(l) != l.contact_angle; }
 
 /// The run.
 struct run_params {
@@ -105,6 +126,11 @@ inline void validate(const liquid_params& l) {
   if (!(l.bridge_max_fraction > 0 && l.bridge_max_fraction <= 1))
     throw invalid_argument("bridge_max_fraction", l.bridge_max_fraction, "(0, 1]");
   check::in_range("bridge_min_fraction", l.bridge_min_fraction, 0.0, l.bridge_max_fraction, true);
+  check::non_negative("viscosity", l.viscosity, "Pa s");
+  if (!(l.viscous_min_gap_ratio > 0 && l.viscous_min_gap_ratio < 1))
+    throw invalid_argument("viscous_min_gap_ratio", l.viscous_min_gap_ratio, "(0, 1)");
+  if (l.receding_contact_angle != liquid_params::same_angle)
+    check::in_range("receding_contact_angle", l.receding_contact_angle, 0.0, l.contact_angle, true, "rad");
 }
 /// Checks the run parameters except dt, whose limit depends on the particles (the system
 /// checks it before its first step).

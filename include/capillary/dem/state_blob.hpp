@@ -88,13 +88,15 @@ template <class T>
 
 // ---- the engine's state blob ---------------------------------------------------------
 
-/// Format tag of the engine's state blob, "3CAPDEM1" (format 3: the liquid model and the
-/// conserved liquid; format 2 had the 64-byte pair record without them).
-inline constexpr std::uint64_t engine_magic = 0x314d454450414333ull;
-/// The tags of formats 1 ("1CAPDEM1", before 0.1.0) and 2 ("2CAPDEM1", before the conserved
-/// liquid model), refused by name.
+/// Format tag of the engine's state blob, "4CAPDEM1" (format 4: the liquid's viscosity, minimum
+/// gap and receding contact angle in liquid_params; format 3 had the liquid model and the
+/// conserved liquid without them, format 2 the 64-byte pair record without those).
+inline constexpr std::uint64_t engine_magic = 0x314d454450414334ull;
+/// The tags of formats 1 ("1CAPDEM1", before 0.1.0), 2 ("2CAPDEM1", before the conserved
+/// liquid model) and 3 ("3CAPDEM1", before the viscous force and hysteresis), refused by name.
 inline constexpr std::uint64_t engine_magic_v1 = 0x314d454450414331ull;
 inline constexpr std::uint64_t engine_magic_v2 = 0x314d454450414332ull;
+inline constexpr std::uint64_t engine_magic_v3 = 0x314d454450414333ull;
 
 /// Writes the fields that state_fields() lists (a bool as one byte).
 class writer {
@@ -261,10 +263,13 @@ void read_state(std::istream& is, System& s) {
   r(tag);
   if (tag == engine_magic_v1)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 1 (written before 0.1.0); this build reads "
-                             "format 3");
+                             "format 4");
   if (tag == engine_magic_v2)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 2 (written before the conserved liquid "
-                             "model); this build reads format 3");
+                             "model); this build reads format 4");
+  if (tag == engine_magic_v3)
+    throw std::runtime_error("capillary::dem: a DEM state blob of format 3 (written before the viscous bridge force "
+                             "and contact-angle hysteresis); this build reads format 4");
   if (tag != engine_magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
   std::uint32_t scalar_size = 0;
   r(scalar_size);

@@ -191,8 +191,11 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
       validate_dt(run_.dt, double(critical_dt()));
       coeffs_ = make_contact_coeffs<S>(contact_, run_.dt);
       pc_valid_ = false;
-      fluid_ = fluid<policy>{S(liquid_.surface_tension), S(liquid_.contact_angle)};
+      validate_viscous_dt(run_.dt, liquid_, min_mass_per_radius(m_, r_));
+      fluid_ = advancing_fluid<S>(liquid_);
       kernel_ = bind(law_, fluid_);
+      fluid_r_ = receding_fluid<S>(liquid_);  // hysteresis and viscosity (interactions.hpp)
+      kernel_r_ = bind(law_, fluid_r_);
       for (std::size_t i = 0; i < size(); ++i) liq_[i] = wet() ? eq6_liquid(i) : S(0);
       wall_rec_.resize(size());
       if (conserved() && wet() && !liquid_loaded_) this->load_conserved_liquid();
@@ -451,13 +454,16 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
     const bool liquid_on = wet();
     const bool cons = conserved();
     const double fx = liquid_.bridge_max_fraction, fn = liquid_.bridge_min_fraction;
+    const bool hyst = has_hysteresis(liquid_), visc = liquid_.viscosity > 0;
+    const viscous_bridge vb{liquid_.viscous_min_gap_ratio};
     return pass_data{view(), {f_[0].data(), f_[1].data(), f_[2].data()}, {t_[0].data(), t_[1].data(), t_[2].data()},
                      {v_[0].data(), v_[1].data(), v_[2].data()}, {w_[0].data(), w_[1].data(), w_[2].data()},
                      inv_I_.data(), nb_next_.data(),
                      list_.start.data(), list_.partner.data(), list_.in_start.data(), list_.in_pair.data(),
                      list_.in_i.data(), list_.hist.data(), pc_.data(), out_.data(),
-                     coeffs_, {kernel_, rupture_, fluid_, liquid_on, cons, fx, fn},
-                     {kernel_, rupture_, fluid_, liquid_on && liquid_.wall_bridges, cons, fx, fn},
+                     coeffs_, {kernel_, rupture_, fluid_r_, liquid_on, cons, fx, fn, kernel_r_, hyst, visc, vb},
+                     {kernel_, rupture_, fluid_r_, liquid_on && liquid_.wall_bridges, cons, fx, fn, kernel_r_, hyst,
+                      visc, vb},
                      {S(run_.gx), S(run_.gy), S(run_.gz)}, S(contact_.local_damping), S(0.5) * S(run_.dt), kick,
                      walls_.data(), walls_.size(), wall_rec_.records(), wall_rec_.live(),
                      work_.cand.data(), work_.cand_d.data(), &work_.sync, work_.pass};
@@ -478,6 +484,8 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
   contact_coeffs<S> coeffs_{};
   fluid<policy> fluid_{};
   bound_law<Law, policy> kernel_{};  ///< law_ bound to fluid_ (prepare(); derived, not serialised)
+  fluid<policy> fluid_r_{};          ///< receding angle and viscosity (receding_fluid(); derived)
+  bound_law<Law, policy> kernel_r_{};  ///< law_ bound to fluid_r_ (derived, not serialised)
 
   // particles (structure of arrays): position, velocity, angular velocity, force, torque,
   // position at the last list build

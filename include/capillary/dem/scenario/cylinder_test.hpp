@@ -10,6 +10,7 @@
 
 #include <capillary/constants.hpp>
 #include <capillary/dem/params.hpp>
+#include <capillary/dem/viscous_pair.hpp>
 #include <capillary/errors.hpp>
 
 #include <cstdint>
@@ -103,6 +104,10 @@ inline void validate(const cylinder_test& c) {
   check::positive("dt", c.run.dt, "s");
   if (c.check_interval < c.run.dt) throw invalid_argument("check_interval", c.check_interval, "[dt, inf)", "s");
   validate_params(c.contact, c.liquid, c.run);  // the engine's own checks
+  // the viscous force's time-step bound (the engine checks it when the liquid is switched on,
+  // after the settle: refused here before the run starts); the lightest bead per radius is
+  // the smallest, m/r = (4/3) pi rho_s r_min^2
+  validate_viscous_dt(c.run.dt, c.liquid, 4.0 / 3.0 * constants<double>::pi * c.rho_s * c.r_min * c.r_min);
 }
 
 /// The first card field that the generation and settle read and that differs between a and b
