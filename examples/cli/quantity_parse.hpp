@@ -4,7 +4,7 @@
 ///
 /// A value is a number with an optional unit, with or without a space: "1e-3", "1mm",
 /// "1 mm", "20deg", "1%", "5nL", "72mN/m", "10us". A plain number is in SI (m, m^3, N/m, a
-/// fraction, kg/m^3, m/s^2, s, m/s, kg, Pa) unless the caller states another plain unit (a
+/// fraction, kg/m^3, m/s^2, s, m/s, kg, Pa, Pa s) unless the caller states another plain unit (a
 /// CSV column whose name carries the unit, theta_deg: degrees). An angle is the exception:
 /// its plain number is refused (a bare 0 excepted), since "20" could mean degrees or
 /// radians; the user writes 20deg or 0.35rad. "nan" and "inf" parse as numbers, so that the library's range
@@ -33,7 +33,8 @@ namespace capillary_cli {
 
 /// What a value measures; decides the accepted units.
 enum class quantity_kind {
-  length, volume, surface_tension, angle, fraction, mass_density, acceleration, time, speed, mass, pressure, number
+  length, volume, surface_tension, angle, fraction, mass_density, acceleration, time, speed, mass, pressure, viscosity,
+  number
 };
 
 struct unit_factor {
@@ -73,6 +74,9 @@ inline const unit_table& units_of(quantity_kind k) {
   static const unit_table mass{"a mass", "kg", 2, {{"kg", 1, 1}, {"g", 1, 1e3}, {"mg", 1, 1e6}}};
   static const unit_table pressure{"a pressure", "Pa", 4,
       {{"Pa", 1, 1}, {"kPa", 1e3, 1}, {"MPa", 1e6, 1}, {"GPa", 1e9, 1}}};
+  static const unit_table viscosity{"a viscosity", "Pa s", 2,
+      {{"Pa.s", 1, 1}, {"mPa.s", 1, 1e3}, {"Pa*s", 1, 1}, {"mPa*s", 1, 1e3}, {"Pas", 1, 1}, {"mPas", 1, 1e3},
+       {"cP", 1, 1e3}}};
   static const unit_table number{"a number", "a plain number", 0, {}};
   switch (k) {
     case quantity_kind::length: return length;
@@ -86,6 +90,7 @@ inline const unit_table& units_of(quantity_kind k) {
     case quantity_kind::speed: return speed;
     case quantity_kind::mass: return mass;
     case quantity_kind::pressure: return pressure;
+    case quantity_kind::viscosity: return viscosity;
     case quantity_kind::number: break;
   }
   return number;

@@ -43,7 +43,8 @@ inline const std::set<std::string>& post_settle_options() {
   static const std::set<std::string> s{"w",           "gamma",        "theta",         "rho-w",
                                        "convention",  "liquid-convention", "no-wall-bridges", "wall-reading", "lambda",
                                        "mu",          "mu-r",         "local-damping", "lift-speed",
-                                       "wet-settle",  "rest-max",     "base-radius",   "lift-to-fill-top"};
+                                       "wet-settle",  "rest-max",     "base-radius",   "lift-to-fill-top",
+                                       "viscosity",   "viscous-min-gap", "receding-angle"};
   return s;
 }
 /// Options the study sets itself.

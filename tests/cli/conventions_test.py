@@ -337,6 +337,47 @@ def repose_liquid_models():
     check(rc == 2 and out == "" and "--liquid" in err and "eq5" in err and "conserved" in err, err)
 
 
+@case
+def repose_viscosity_and_receding_angle():
+    # --viscosity (units Pa.s, mPa.s, cP; a plain number is Pa s; default 0: off) and
+    # --receding-angle (needs a unit; default: --theta, no hysteresis) are in the card; a tiny
+    # wet run with both finishes with the card's values in its result; bad values and a dt beyond
+    # the viscous bound are refused in one line naming the parameter.
+    deg = math.pi / 180
+    default = _packed_card()["liquid"]
+    check(default["viscosity_Pa_s"] == 0 and default["viscous_min_gap_ratio"] == 1e-3, default)
+    check(default["receding_theta_rad"] == default["theta_rad"], default)
+    cards = [_packed_card("--viscosity", v, "--theta", "40deg", "--receding-angle", a)["liquid"]
+             for v, a in [("1mPa.s", "15deg"), ("0.001", "15 deg"), ("1 cP", "15deg"), ("1e-3Pa*s", "15deg")]]
+    for c in cards:
+        check(c == cards[0], f"unit spellings differ: {c} vs {cards[0]}")
+    c = cards[0]
+    check(c["viscosity_Pa_s"] == 1e-3, c)  # 1 mPa s: 1 / 1e3, correctly rounded
+    check(abs(c["receding_theta_rad"] - 15 * deg) <= 1e-16 and abs(c["receding_theta_deg"] - 15) <= 1e-13, c)
+    check(abs(c["theta_deg"] - 40) <= 1e-13, c)
+    # the tiny heap is two beads high (alpha_deg is no angle), but each option changes the run;
+    # each is run on its own (the tiny deposit with both is too flat for metric A to fit)
+    results = {}
+    for name, extra in [("plain", []), ("viscous", ["--viscosity", "1mPa.s"]), ("theta", ["--theta", "30deg"]),
+                        ("hysteresis", ["--theta", "30deg", "--receding-angle", "10deg"])]:
+        rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", *extra)
+        check(rc == 0, f"{extra}: {err[-400:]}")
+        results[name] = json.loads(out)
+    v, h = results["viscous"], results["hysteresis"]
+    check(v["card"]["liquid"]["viscosity_Pa_s"] == 1e-3 and v["liquid"]["bridges"] > 0, v["liquid"])
+    check(abs(h["card"]["liquid"]["receding_theta_deg"] - 10) <= 1e-13, h["card"]["liquid"])
+    check(v["alpha_deg"] != results["plain"]["alpha_deg"], "--viscosity changed nothing")
+    check(h["alpha_deg"] != results["theta"]["alpha_deg"], "--receding-angle changed nothing")
+    # bad input: one line naming the parameter, its value and the range
+    expect_bad_input(["repose", "--w", "1%", *TINY, "--viscosity", "-1mPa.s"], "viscosity", "-0.001", "[0, inf)")
+    expect_bad_input(["repose", "--w", "1%", "--viscosity", "1 parsec"], "viscosity", "parsec", "mPa.s")
+    expect_bad_input(["repose", "--w", "1%", "--receding-angle", "15"], "receding-angle")  # an angle needs its unit
+    expect_bad_input(["repose", "--w", "1%", *TINY, "--theta", "20deg", "--receding-angle", "30deg"],
+                     "receding_contact_angle", None, "[0, 0.349")
+    # 100 mPa s at the default dt of 1e-5 s is beyond the explicit bound for 1 mm beads
+    expect_bad_input(["repose", "--w", "1%", "--viscosity", "100mPa.s"], "invalid dt", None, "viscosity = 0.1 Pa s")
+
+
 # ---- force: validity warning; CSV carries the JSON's fields -----------------------------------
 
 def _validity(text):

@@ -88,6 +88,25 @@ def study_end_to_end():
 
 
 @case
+def study_viscosity_and_receding_angle_share_a_packing():
+    """--viscosity and --receding-angle act after the settle: runs differing only in them share
+    one packing, and each run's card carries its own values."""
+    with tempfile.TemporaryDirectory() as tmp:
+        base = dict(TINY, seed=1, w="1%", theta="30deg")
+        plan = {"base": base, "matrix": [{"viscosity": [0, "1mPa.s"]}], "rows": [{"receding-angle": "10deg"}]}
+        p = study(tmp, plan)
+        check(p.returncode == 0, f"study failed: {p.stderr}")
+        check(len(rows(tmp)) == 3, f"{len(rows(tmp))} rows")
+        check(len(os.listdir(os.path.join(tmp, "s", "packings"))) == 1, "one packing for the three runs")
+        cards = []
+        for d in sorted(os.listdir(os.path.join(tmp, "s", "runs"))):
+            with open(os.path.join(tmp, "s", "runs", d, "result.json")) as f:
+                cards.append(json.load(f)["card"]["liquid"])
+        check(sorted(c["viscosity_Pa_s"] for c in cards) == [0, 0, 1e-3], cards)
+        check(sorted(round(c["receding_theta_deg"], 9) for c in cards) == [10, 30, 30], cards)
+
+
+@case
 def study_resumes_after_interrupt():
     """SIGINT during the study, then the same command: finished runs are skipped, the CSV is
     that of an uninterrupted study."""

@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       cli::quantity_kind::length,       cli::quantity_kind::volume,       cli::quantity_kind::surface_tension,
       cli::quantity_kind::angle,        cli::quantity_kind::fraction,     cli::quantity_kind::mass_density,
       cli::quantity_kind::acceleration, cli::quantity_kind::time,         cli::quantity_kind::speed,
-      cli::quantity_kind::mass,         cli::quantity_kind::pressure,     cli::quantity_kind::number};
+      cli::quantity_kind::mass,         cli::quantity_kind::pressure,     cli::quantity_kind::viscosity,
+      cli::quantity_kind::number};
   for (const cli::quantity_kind k : kinds) {
     double v = 0;
     const auto [ok, message] = cli::try_parse_quantity(text, k, "value", v);

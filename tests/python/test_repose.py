@@ -119,6 +119,22 @@ def test_conserved_liquid_equals_cli():
         capillary.repose(W, liquid="wet", progress=False, **TINY)
 
 
+def test_viscosity_and_receding_angle_equal_cli():
+    # viscosity= and receding_angle= (SI: Pa s, rad) are `--viscosity`, `--receding-angle`: the
+    # same JSON; a receding angle above the contact angle is refused by name
+    _, out, _ = run_cli("repose", "--w", repr(W), "--threads", "1", "--no-render", "--progress", "1e9",
+                        "--viscosity", "1mPa.s", "--theta", "0.5rad", "--receding-angle", "0.25rad",
+                        *cli_flags(TINY))
+    cli = json.loads(out)
+    cli.pop("version")
+    got = capillary.repose(W, threads=1, progress=False, viscosity=1e-3, theta=0.5, receding_angle=0.25, **TINY)
+    assert strip(got) == strip(cli)
+    card = got["card"]["liquid"]
+    assert card["viscosity_Pa_s"] == 1e-3 and card["receding_theta_rad"] == 0.25
+    with pytest.raises(ValueError, match="receding_contact_angle"):
+        capillary.repose(W, progress=False, theta=0.2, receding_angle=0.3, **TINY)
+
+
 def test_card_options_cover_the_cli_flags():
     _, out, _ = run_cli("repose", "--help")
     flags = set(re.findall(r"^\s+--([a-z][a-z0-9-]*)", out, re.M))
