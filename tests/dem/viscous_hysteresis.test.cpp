@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The viscous bridge force and contact-angle hysteresis in capillary::dem::system
-// (viscous_pair.hpp, interactions.hpp): two spheres separating in a bridge against the
-// closed-form lubrication solution, the tangential force and its torques against Goldman et
-// al.'s expression, the refusal of a dt beyond the viscous bound (at the bound derived in
-// docs/viscous-bridge.md), a stretched bridge rupturing at the receding angle's Lian distance,
-// the force switching between the two angles with the sign of dh/dt, and the same bits for 1
-// and 2 threads and for a resumed run with both on.
+// (viscous_pair.hpp, interactions.hpp): two spheres separating and approaching again in a
+// bridge against the closed-form lubrication solution, the tangential force and its torques
+// against Goldman et al.'s expression, the refusal of a dt beyond the viscous bound (at the
+// bound derived in docs/viscous-bridge.md), a stretched bridge rupturing at the receding
+// angle's Lian distance, the force switching between the two angles with the sign of dh/dt,
+// and the same bits for 1 and 2 threads and for a resumed run with both on.
 #include <capillary/dem/system.hpp>
 #include <capillary/laws/lian_rupture.hpp>
 #include <capillary/laws/toroidal.hpp>
@@ -69,14 +69,25 @@ struct separation_solution {
   double u0, c_over_m, h_min, b;
   double X(double h) const { return 1 - h / std::sqrt(h * h + b * b); }
   double G(double s) const { return std::log(s) - 2 * std::asinh(s / b) + 0.5 * std::log(s * s + b * b); }
-  double speed(double h) const {
+  /// The integral of X(h_e)^2 / h_e from 0 to h.
+  double F(double h) const {
     const double below = X(h_min) * X(h_min) * std::min(h, h_min) / h_min;
-    return u0 - c_over_m * (below + (h > h_min ? G(h) - G(h_min) : 0.0));
+    return below + (h > h_min ? G(h) - G(h_min) : 0.0);
   }
+  double speed(double h) const { return u0 - c_over_m * F(h); }
+  /// Approaching from h1 at u1 < 0: the same du/dh, so u(h) = u1 + (c/m*) (F(h1) - F(h)).
+  double approach_speed(double h1, double u1, double h) const { return u1 + c_over_m * (F(h1) - F(h)); }
 };
 
-/// The largest |u_DEM(h) - u(h)| over a separation from 0 to h_end, relative to the speed lost.
-double separation_error(double dt, double* lost = nullptr) {
+/// The largest errors of lubrication_error(): while separating, and while approaching again.
+struct lubrication_errors {
+  double separation, approach;
+};
+
+/// The largest |u_DEM(h) - u(h)| over a separation from 0 to h_end, relative to the speed lost;
+/// then the beads are sent back towards each other at u0 and the same over the approach from
+/// h_end down to contact (h > 0: the surfaces do not touch, so no contact force acts).
+lubrication_errors lubrication_error(double dt, double* lost = nullptr) {
   const double eta = 1e-3, u0 = 0.01, h_end = 20e-6;
   liquid_params l = lubrication_only(eta);
   sys_t s = touching_pair(l, dt, u0);
@@ -97,7 +108,21 @@ double separation_error(double dt, double* lost = nullptr) {
   }
   const double loss = u0 - ref.speed(h_end);
   if (lost) *lost = loss / u0;
-  return worst / loss;
+  // the approach: bead 1 sent back at -u0, bead 0 at rest (the bridge of the separation kept)
+  s.set_velocity(0, vec(0, 0, 0));
+  s.set_velocity(1, vec(-u0, 0, 0));
+  const double h1 = s.position_of(1).x() - s.position_of(0).x() - 2 * r;
+  double worst_back = 0;
+  while (true) {
+    s.step();
+    const double h = s.position_of(1).x() - s.position_of(0).x() - 2 * r;
+    if (h <= 0) break;
+    REQUIRE(s.bridges() == 1);
+    const double u = s.velocity_of(1).x() - s.velocity_of(0).x();
+    worst_back = std::max(worst_back, std::abs(u - ref.approach_speed(h1, -u0, h)));
+  }
+  // the speed it loses on the way in is about the same (c/m*) F(h1)
+  return {worst / loss, worst_back / (ref.approach_speed(h1, -u0, 0) + u0)};
 }
 
 /// A heap of 400 beads (above the threads' minimum) in a lifted cylinder on a floor, wet, with
@@ -148,7 +173,7 @@ run_params probe_run() {
 
 }  // namespace
 
-TEST_CASE("viscous: two beads separating in a bridge follow the closed-form lubrication solution",
+TEST_CASE("viscous: two beads separating and approaching in a bridge follow the closed-form lubrication solution",
           "[dem][viscous]") {
   // The integrator's error in u(h) is first order in dt here: the kick of each step uses the
   // damping at the end of the step's drift, a one-sided sum of -(c/m*) X^2/h dh with steps
@@ -157,15 +182,19 @@ TEST_CASE("viscous: two beads separating in a bridge follow the closed-form lubr
   // about 4 (c/m*) (1 + ln(20 um / h_min)): below 3e-4 of the loss, the tolerance. Halving dt
   // must halve the error (first order), which shows the DEM converges to the closed form
   // rather than agreeing by chance.
+  // The approach back to contact has the same error bound (the same sum, the other way).
   double lost = 0;
-  const double e1 = separation_error(1e-7, &lost);
-  const double e2 = separation_error(0.5e-7);
-  CAPTURE(e1, e2, lost);
+  const lubrication_errors e1 = lubrication_error(1e-7, &lost);
+  const lubrication_errors e2 = lubrication_error(0.5e-7);
+  CAPTURE(e1.separation, e2.separation, e1.approach, e2.approach, lost);
   CHECK(lost > 0.3);   // the lubrication takes a third of the speed: a real test of it
   CHECK(lost < 0.7);
-  CHECK(e1 < 3e-4);
-  CHECK(e1 / e2 > 1.6);
-  CHECK(e1 / e2 < 2.4);
+  CHECK(e1.separation < 3e-4);
+  CHECK(e1.separation / e2.separation > 1.6);
+  CHECK(e1.separation / e2.separation < 2.4);
+  CHECK(e1.approach < 3e-4);
+  CHECK(e1.approach / e2.approach > 1.6);
+  CHECK(e1.approach / e2.approach < 2.4);
 }
 
 TEST_CASE("viscous: the tangential force and its torques are Goldman et al.'s at the mid-gap point",
