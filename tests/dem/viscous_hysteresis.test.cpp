@@ -23,6 +23,8 @@
 #  include <omp.h>
 #endif
 
+namespace viscous_hysteresis_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
+
 using capillary::dem::contact_params;
 using capillary::dem::liquid_params;
 using capillary::dem::run_params;
@@ -405,3 +407,5 @@ TEST_CASE("hysteresis off: a receding angle equal to the contact angle gives the
   b.run(800);
   CHECK(same_bits(a, b));
 }
+
+}  // namespace viscous_hysteresis_test
