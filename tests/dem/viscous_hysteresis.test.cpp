@@ -173,6 +173,18 @@ run_params probe_run() {
   return run;
 }
 
+/// Two beads of radius r whose bridge formed at contact, then moved apart to gap h (the list
+/// keeps the pair), under probe_run().
+sys_t bridged_pair_at_gap(const liquid_params& l, double h) {
+  sys_t s(contact_params{}, l, probe_run());
+  s.add_particle(vec(0, 0, 0), r, rho);
+  s.add_particle(vec(2 * r, 0, 0), r, rho);
+  s.prepare();
+  REQUIRE(s.bridges() == 1);
+  s.set_position(1, vec(2 * r + h, 0, 0));
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("viscous: two beads separating and approaching in a bridge follow the closed-form lubrication solution",
@@ -203,13 +215,7 @@ TEST_CASE("viscous: the tangential force and its torques are Goldman et al.'s at
           "[dem][viscous]") {
   const double eta = 1e-3, h = 10e-6, vt = 0.02, w1 = 3.0;
   liquid_params l = lubrication_only(eta);
-  sys_t s(contact_params{}, l, probe_run());
-  // a bridge forms at contact; then the beads are moved to gap h (the list keeps the pair)
-  s.add_particle(vec(0, 0, 0), r, rho);
-  s.add_particle(vec(2 * r, 0, 0), r, rho);
-  s.prepare();
-  REQUIRE(s.bridges() == 1);
-  s.set_position(1, vec(2 * r + h, 0, 0));
+  sys_t s = bridged_pair_at_gap(l, h);
   // bead 1 slides along +y at vt, bead 0 spins about z at w1: the relative velocity at the
   // mid-gap point x_c = a1 e_x (a1 = r + h/2) is vt - w1 a1 along y (w x a1 e_x = w1 a1 e_y)
   s.set_velocity(1, vec(0, vt, 0));
@@ -333,12 +339,7 @@ TEST_CASE("hysteresis: the bridge pulls with theta_r while stretched, theta_a wh
   l.w = 0.01;
   l.contact_angle = theta_a;
   l.receding_contact_angle = theta_r;
-  sys_t s(contact_params{}, l, probe_run());
-  s.add_particle(vec(0, 0, 0), r, rho);
-  s.add_particle(vec(2 * r, 0, 0), r, rho);
-  s.prepare();
-  REQUIRE(s.bridges() == 1);
-  s.set_position(1, vec(2 * r + h, 0, 0));
+  sys_t s = bridged_pair_at_gap(l, h);
   const double V = 2 * s.liquid_per_particle_volume()[0];
   using U = capillary::raw<double>;
   const auto g = capillary::pair_geometry<U>::spheres(r, r, h);
