@@ -90,20 +90,26 @@ def study_end_to_end():
 @case
 def study_viscosity_and_receding_angle_share_a_packing():
     """--viscosity and --receding-angle act after the settle: runs differing only in them share
-    one packing, and each run's card carries its own values."""
+    one packing, and each run is started with its own values. Read from the study's plan of
+    jobs (--dry-run): the runs themselves would only repeat what cli_conventions'
+    repose_viscosity_and_receding_angle checks of the card."""
     with tempfile.TemporaryDirectory() as tmp:
         base = dict(TINY, seed=1, w="1%", theta="30deg")
         plan = {"base": base, "matrix": [{"viscosity": [0, "1mPa.s"]}], "rows": [{"receding-angle": "10deg"}]}
-        p = study(tmp, plan)
+        p = study(tmp, plan, "--dry-run")
         check(p.returncode == 0, f"study failed: {p.stderr}")
-        check(len(rows(tmp)) == 3, f"{len(rows(tmp))} rows")
-        check(len(os.listdir(os.path.join(tmp, "s", "packings"))) == 1, "one packing for the three runs")
-        cards = []
-        for d in sorted(os.listdir(os.path.join(tmp, "s", "runs"))):
-            with open(os.path.join(tmp, "s", "runs", d, "result.json")) as f:
-                cards.append(json.load(f)["card"]["liquid"])
-        check(sorted(c["viscosity_Pa_s"] for c in cards) == [0, 0, 1e-3], cards)
-        check(sorted(round(c["receding_theta_deg"], 9) for c in cards) == [10, 30, 30], cards)
+        jobs = json.loads(p.stdout)["jobs"]
+        packings = [j["command"].split() for j in jobs if j["kind"] == "packing"]
+        runs = [j["command"].split() for j in jobs if j["kind"] == "run"]
+        check(len(packings) == 1 and len(runs) == 3, f"jobs {jobs}")
+        pk = packings[0][packings[0].index("--save-packing") + 1]
+        check(all(r[r.index("--from-packing") + 1] == pk for r in runs), "the three runs share one packing")
+        check(all(o not in packings[0] for o in ("--viscosity", "--receding-angle")),
+              f"the packing's settle got a post-settle option: {packings[0]}")
+        def value(r, o):
+            return r[r.index(o) + 1] if o in r else None
+        check(sorted(str(value(r, "--viscosity")) for r in runs) == ["0", "1mPa.s", "None"], runs)
+        check(sorted(str(value(r, "--receding-angle")) for r in runs) == ["10deg", "None", "None"], runs)
 
 
 @case
