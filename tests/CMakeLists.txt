@@ -31,8 +31,8 @@ function(capillary_add_catch_test name)
   target_compile_features(${name} PRIVATE cxx_std_17)
   # One translation unit per test executable (CAPILLARY_TEST_UNITY, default ON): the files of a
   # target parse Catch2 and the library once and instantiate what they share (the DEM system,
-  # the laws over the unit policies) once; the Release test targets compile in about two
-  # thirds of the CPU time (docs/performance.md, "Build and test time"). Each file's body
+  # the laws over the unit policies) once (measured in docs/performance.md, "Build and test
+  # time", session 11). Each file's body
   # lives in a namespace named after the file (tests/README.md), so their names cannot collide.
   if(CAPILLARY_TEST_UNITY)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)

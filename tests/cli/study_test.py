@@ -190,6 +190,8 @@ def study_resumes_an_interrupted_packing():
         check(p.returncode == 0, p.stderr)
         with open(os.path.join(pdir, "stdout.json")) as f:
             packed = json.load(f)
+        # the tiny card's settle ends at its cap, settle-max 0.25 s / dt 2e-5 s = 12,500 steps, and the
+        # packing is saved after the step that starts the next phase: 12,501, as an uninterrupted packing
         check(packed["status"] == "packed" and packed["steps"] == 12501, f"resumed packing {packed}")
         with open(os.path.join(pdir, "log.txt")) as f:
             log = f.read()
