@@ -24,6 +24,8 @@ endif()
 add_executable(liggghts_check check.cpp)
 target_link_libraries(liggghts_check PRIVATE capillary::capillary capillary_project_flags)
 target_compile_features(liggghts_check PRIVATE cxx_std_17)
+# not instrumented (no project flags): preloaded into an engine that may be
+add_library(liggghts_tip_rand MODULE tip_of_the_day_rand.cpp)
 
 set(_script ${CMAKE_CURRENT_SOURCE_DIR}/run_cases.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_script})
@@ -38,10 +40,13 @@ foreach(_case IN LISTS _cases)
                    $<TARGET_FILE:liggghts_check> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/liggghts
                    ${CMAKE_CURRENT_BINARY_DIR}/${_case})
   # OpenMPI refuses root without these (CI containers run as root). Under ASan the leak check is
-  # off for these runs: OpenMPI and libliggghts do not free everything at exit.
-  set(_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # off for these runs: OpenMPI and libliggghts do not free everything at exit. The suppressions
+  # cover a use-after-free inside LIGGGHTS's error exit (liggghts.asan.supp); the link-order
+  # check is off for the preloaded rand() of error_law_tip_of_the_day (GCC's shared libasan).
+  set(_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+           "CAPILLARY_TIP_RAND=$<TARGET_FILE:liggghts_tip_rand>")
   if(CAPILLARY_SANITIZE)
-    list(APPEND _env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    list(APPEND _env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:verify_asan_link_order=0:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/liggghts.asan.supp")
   endif()
   set_tests_properties(liggghts:${_case} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT "${_env}")
 endforeach()

@@ -48,7 +48,15 @@ ERRORS = {
     "error_law": ({"law": "no_such_law"}, "fix capillary: law: invalid law = 'no_such_law': valid values are toroidal"),
     "error_theta": ({"theta": "95"}, "fix capillary: theta = 95.000000 deg: valid range is [0, 90)"),
     "error_wall_bridges": ({"wall_bridges": "yes"}, "fix capillary: wall_bridges yes needs the walls' geometry"),
+    # the same bad law with LIGGGHTS's random "Tip of the day" forced (liggghts.asan.supp): the
+    # error must still reach the output, and the tip's line (the text of a freed string, then
+    # "(fix_capillary.cpp:LINE)" as on the ERROR line) must follow to show the path was taken
+    "error_law_tip_of_the_day": ({"law": "no_such_law"},
+                                 "fix capillary: law: invalid law = 'no_such_law': valid values are toroidal"),
 }
+# the cases run with rand() returning 1 (the library built from tip_of_the_day_rand.cpp, its
+# path in the environment variable CAPILLARY_TIP_RAND)
+FORCED_TIP = {"error_law_tip_of_the_day"}
 
 
 def run(engine, mpiexec, ranks, input_path, variables, dump, printfile, log):
@@ -78,10 +86,18 @@ def main():
         for k, v in variables.items():
             cmd += ["-var", k, v]
         os.makedirs(work, exist_ok=True)
-        r = subprocess.run(cmd, capture_output=True, text=True, errors="replace", cwd=work)
-        if r.returncode != 0 and "ERROR: " + message in r.stdout + r.stderr:
+        env = dict(os.environ)
+        if case in FORCED_TIP:
+            env["LD_PRELOAD"] = os.environ["CAPILLARY_TIP_RAND"]
+        r = subprocess.run(cmd, capture_output=True, text=True, errors="replace", cwd=work, env=env)
+        out = r.stdout + r.stderr
+        tip_ok = case not in FORCED_TIP or out.count("fix_capillary.cpp:") >= 2
+        if r.returncode != 0 and "ERROR: " + message in out and tip_ok:
             print("stopped with:", message)
             return 0
+        if not tip_ok:
+            print("FAIL no line after the ERROR line: the forced 'Tip of the day' was not taken; LD_PRELOAD =",
+                  env["LD_PRELOAD"])
         print("FAIL expected a LIGGGHTS error containing:", message)
         print("exit code", r.returncode, r.stdout[-2000:], r.stderr[-2000:])
         return 1
