@@ -41,6 +41,9 @@ endif()
 set(CAPILLARY_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/capillary)
 file(GLOB _capillary_py_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(capillary_python MODULE NO_EXTRAS ${_capillary_py_sources})
+# One translation unit: the seven sources each parsed pybind11 and the library's headers
+# (docs/performance.md, "Build and test time"); their file-local names are distinct for it.
+set_target_properties(capillary_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 0)
 set_target_properties(capillary_python PROPERTIES
   OUTPUT_NAME _capillary
   LIBRARY_OUTPUT_DIRECTORY ${CAPILLARY_PYTHON_PACKAGE_DIR})

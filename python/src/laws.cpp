@@ -28,7 +28,7 @@ namespace {
 namespace cli = capillary_cli;
 
 // Column order of a force evaluation.
-enum : std::size_t { c_r1, c_r2, c_gap, c_volume, c_gamma, c_theta, n_force_columns };
+enum : std::size_t { fc_r1, fc_r2, fc_gap, fc_volume, fc_gamma, fc_theta, n_force_columns };
 
 /// Calls f(Tag{}) for the entry of the type list whose name is `name` (known to exist).
 template <class List, class F>
@@ -54,9 +54,9 @@ constexpr input_range ranges[n_force_columns] = {
 /// The library's checks, pair by pair, so that bad input gets its own message (throws).
 void validate_each(const std::vector<column>& c, bool wall, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
-    const double r1 = c[c_r1].at(i), gap = c[c_gap].at(i);
-    const cli::geometry g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, c[c_r2].at(i), gap);
-    cli::validate_force_inputs(g, cli::fluid{c[c_gamma].at(i), c[c_theta].at(i)}, c[c_volume].at(i));
+    const double r1 = c[fc_r1].at(i), gap = c[fc_gap].at(i);
+    const cli::geometry g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, c[fc_r2].at(i), gap);
+    cli::validate_force_inputs(g, cli::fluid{c[fc_gamma].at(i), c[fc_theta].at(i)}, c[fc_volume].at(i));
   }
 }
 
@@ -90,13 +90,13 @@ struct input_summary {
   /// Whether every input gathered lies in its range (ranges[]).
   bool holds() const {
     return ((sum - sum) == 0.0).all() && least_radius.minCoeff() > 0 && least_other.minCoeff() >= 0 &&
-           largest_theta.maxCoeff() < ranges[c_theta].hi;
+           largest_theta.maxCoeff() < ranges[fc_theta].hi;
   }
 };
-static_assert(ranges[c_r1].lo == 0 && ranges[c_r1].open_lo && ranges[c_r2].lo == 0 && ranges[c_r2].open_lo &&
-                  ranges[c_gap].lo == 0 && !ranges[c_gap].open_lo && ranges[c_volume].lo == 0 &&
-                  !ranges[c_volume].open_lo && ranges[c_gamma].lo == 0 && !ranges[c_gamma].open_lo &&
-                  ranges[c_theta].lo == 0 && !ranges[c_theta].open_lo,
+static_assert(ranges[fc_r1].lo == 0 && ranges[fc_r1].open_lo && ranges[fc_r2].lo == 0 && ranges[fc_r2].open_lo &&
+                  ranges[fc_gap].lo == 0 && !ranges[fc_gap].open_lo && ranges[fc_volume].lo == 0 &&
+                  !ranges[fc_volume].open_lo && ranges[fc_gamma].lo == 0 && !ranges[fc_gamma].open_lo &&
+                  ranges[fc_theta].lo == 0 && !ranges[fc_theta].open_lo,
               "input_summary groups the columns by these lower bounds");
 
 /// A batch's least, largest and sum, folded to two lanes.
@@ -107,9 +107,9 @@ static_assert(lanes == 4, "fold_min/fold_max/fold_sum take four lanes");
 
 /// Adds the per-pair columns r1, r2, gap, V of one batch to the summary.
 inline void gather(input_summary& s, const batch* in) {
-  s.least_radius = s.least_radius.min(fold_min(in[c_r1].min(in[c_r2])));
-  s.least_other = s.least_other.min(fold_min(in[c_gap].min(in[c_volume])));
-  s.sum += fold_sum((in[c_r1] + in[c_r2]) + (in[c_gap] + in[c_volume]));
+  s.least_radius = s.least_radius.min(fold_min(in[fc_r1].min(in[fc_r2])));
+  s.least_other = s.least_other.min(fold_min(in[fc_gap].min(in[fc_volume])));
+  s.sum += fold_sum((in[fc_r1] + in[fc_r2]) + (in[fc_gap] + in[fc_volume]));
 }
 
 /// out[i] for the batches i = 0, 4, ..., < n (n a multiple of 4). Column col is read at
@@ -124,13 +124,13 @@ template <bool Wall, class Kernel>
     batch in[n_force_columns];
     for (std::size_t col = 0; col < n_force_columns; ++col) in[col] = Eigen::Map<const batch>(p[col] + i * step[col]);
     gather(s, in);
-    s.least_other = s.least_other.min(fold_min(in[c_gamma].min(in[c_theta])));
-    s.sum += fold_sum(in[c_gamma] + in[c_theta]);
-    s.largest_theta = s.largest_theta.max(fold_max(in[c_theta]));
-    const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[c_r1], in[c_gap])
-                        : capillary::pair_geometry<U>::spheres(in[c_r1], in[c_r2], in[c_gap]);
+    s.least_other = s.least_other.min(fold_min(in[fc_gamma].min(in[fc_theta])));
+    s.sum += fold_sum(in[fc_gamma] + in[fc_theta]);
+    s.largest_theta = s.largest_theta.max(fold_max(in[fc_theta]));
+    const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[fc_r1], in[fc_gap])
+                        : capillary::pair_geometry<U>::spheres(in[fc_r1], in[fc_r2], in[fc_gap]);
     Eigen::Map<batch>(out + i) =
-        k.template operator()<U>(g, capillary::fluid<U>{in[c_gamma], in[c_theta]}, in[c_volume]);
+        k.template operator()<U>(g, capillary::fluid<U>{in[fc_gamma], in[fc_theta]}, in[fc_volume]);
   }
 }
 
@@ -142,22 +142,22 @@ template <bool Wall, class Bound>
 [[gnu::flatten]] void batches_one_fluid(const Bound& bound, const double* const* p, const std::size_t* step,
                                         std::size_t n, double* out, input_summary& s) {
   using U = capillary::raw<batch>;
-  const double* at[c_gamma];  // advanced by pointer increments (not i * step: a multiply per column)
-  std::size_t stride[c_gamma];
-  for (std::size_t col = 0; col < c_gamma; ++col) {
+  const double* at[fc_gamma];  // advanced by pointer increments (not i * step: a multiply per column)
+  std::size_t stride[fc_gamma];
+  for (std::size_t col = 0; col < fc_gamma; ++col) {
     at[col] = p[col];
     stride[col] = lanes * step[col];
   }
   for (std::size_t i = 0; i < n; i += lanes) {
-    batch in[c_gamma];
-    for (std::size_t col = 0; col < c_gamma; ++col) {
+    batch in[fc_gamma];
+    for (std::size_t col = 0; col < fc_gamma; ++col) {
       in[col] = Eigen::Map<const batch>(at[col]);
       at[col] += stride[col];
     }
     gather(s, in);
-    const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[c_r1], in[c_gap])
-                        : capillary::pair_geometry<U>::spheres(in[c_r1], in[c_r2], in[c_gap]);
-    Eigen::Map<batch>(out + i) = bound(g, in[c_volume]);
+    const auto g = Wall ? capillary::pair_geometry<U>::sphere_wall(in[fc_r1], in[fc_gap])
+                        : capillary::pair_geometry<U>::spheres(in[fc_r1], in[fc_r2], in[fc_gap]);
+    Eigen::Map<batch>(out + i) = bound(g, in[fc_volume]);
   }
 }
 #endif
@@ -171,7 +171,7 @@ template <bool Wall, class Bound>
 template <class Kernel>
 void evaluate(const Kernel& k, const std::vector<column>& c, bool wall, std::size_t n, double* out) {
   for (std::size_t col = 0; col < n_force_columns; ++col)
-    if (!c[col].p && !(wall && col == c_r2) && !ranges[col].holds(c[col].c)) validate_each(c, wall, n);
+    if (!c[col].p && !(wall && col == fc_r2) && !ranges[col].holds(c[col].c)) validate_each(c, wall, n);
   if (n == 0) return;
 #if defined(CAPILLARY_PY_SIMD)
   // Constants as four copies; the ignored r2 of a wall as r1 (which is checked).
@@ -179,16 +179,16 @@ void evaluate(const Kernel& k, const std::vector<column>& c, bool wall, std::siz
   const double* p[n_force_columns];
   std::size_t step[n_force_columns];
   for (std::size_t col = 0; col < n_force_columns; ++col) {
-    const column& from = wall && col == c_r2 ? c[c_r1] : c[col];
+    const column& from = wall && col == fc_r2 ? c[fc_r1] : c[col];
     std::fill(constant[col], constant[col] + lanes, from.c);
     p[col] = from.p ? from.p : constant[col];
     step[col] = from.p ? 1 : 0;
   }
   input_summary s;
   using U = capillary::raw<batch>;
-  const bool one_fluid = !c[c_gamma].p && !c[c_theta].p;
+  const bool one_fluid = !c[fc_gamma].p && !c[fc_theta].p;
   const auto bound = k.template bind<U>(
-      capillary::fluid<U>{batch::Constant(c[c_gamma].c), batch::Constant(c[c_theta].c)});
+      capillary::fluid<U>{batch::Constant(c[fc_gamma].c), batch::Constant(c[fc_theta].c)});
   const auto run = [&](std::size_t count, double* to) {
     if (one_fluid && wall) batches_one_fluid<true>(bound, p, step, count, to, s);
     else if (one_fluid) batches_one_fluid<false>(bound, p, step, count, to, s);
@@ -211,9 +211,9 @@ void evaluate(const Kernel& k, const std::vector<column>& c, bool wall, std::siz
   validate_each(c, wall, n);
   using U = capillary::raw<double>;
   for (std::size_t i = 0; i < n; ++i) {
-    const double r1 = c[c_r1].at(i), gap = c[c_gap].at(i);
-    const auto g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, c[c_r2].at(i), gap);
-    out[i] = k.template operator()<U>(g, capillary::fluid<U>{c[c_gamma].at(i), c[c_theta].at(i)}, c[c_volume].at(i));
+    const double r1 = c[fc_r1].at(i), gap = c[fc_gap].at(i);
+    const auto g = wall ? cli::geometry::sphere_wall(r1, gap) : cli::geometry::spheres(r1, c[fc_r2].at(i), gap);
+    out[i] = k.template operator()<U>(g, capillary::fluid<U>{c[fc_gamma].at(i), c[fc_theta].at(i)}, c[fc_volume].at(i));
   }
 #endif
 }

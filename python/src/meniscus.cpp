@@ -28,7 +28,7 @@ struct meniscus_result {
       half_filling_angle_2, contact_radius_1, contact_radius_2, volume, status, rupture_status, message, x, y;
 };
 
-enum : std::size_t { c_r1, c_r2, c_gap, c_volume, c_gamma, c_theta, c_theta2 };
+enum : std::size_t { mc_r1, mc_r2, mc_gap, mc_volume, mc_gamma, mc_theta, mc_theta2 };
 
 py::object profile_array(const m::bridge& b, bool axial) {
   if (b.state != m::status::success) return py::none();
@@ -48,14 +48,14 @@ meniscus_result solve_all(const py::object& r1, const py::object& r2, const py::
   std::vector<m::bridge_input> in(n);
   for (std::size_t i = 0; i < n; ++i) {
     m::bridge_input& b = in[i];
-    b.r1 = a[c_r1].at(i);
+    b.r1 = a[mc_r1].at(i);
     b.wall = wall;
-    b.r2 = wall ? b.r1 : a[c_r2].at(i);
-    b.gap = a[c_gap].at(i);
-    b.volume = a[c_volume].at(i);
-    b.surface_tension = a[c_gamma].at(i);
-    b.theta1 = a[c_theta].at(i);
-    b.theta2 = a[c_theta2].at(i);
+    b.r2 = wall ? b.r1 : a[mc_r2].at(i);
+    b.gap = a[mc_gap].at(i);
+    b.volume = a[mc_volume].at(i);
+    b.surface_tension = a[mc_gamma].at(i);
+    b.theta1 = a[mc_theta].at(i);
+    b.theta2 = a[mc_theta2].at(i);
     capillary_cli::check_meniscus_input(b);
   }
   // The CLI's settings: the volume cross-check for one bridge, none for a batch (CSV mode).

@@ -16,7 +16,7 @@ namespace {
 
 namespace cli = capillary_cli;
 
-enum : std::size_t { c_w, c_gamma, c_theta, c_r_min, c_rho_s, c_rho_w, c_g, c_lambda, c_n_avg };
+enum : std::size_t { pc_w, pc_gamma, pc_theta, pc_r_min, pc_rho_s, pc_rho_w, pc_g, pc_lambda, pc_n_avg };
 
 /// The numbers and bools of a JSON value, depth first.
 void flatten(const cli::json& j, std::vector<double>& out) {
@@ -61,15 +61,15 @@ py::object predict(const py::object& w, const py::object& gamma, const py::objec
                      {"rho_w", rho_w}, {"g", g}, {"lambda", lambda}, {"n_avg", n_avg}});
   const auto inputs = [&](std::size_t i) {
     cli::predict_inputs in;
-    in.w = a[c_w].at(i);
-    in.gamma = a[c_gamma].at(i);
-    in.theta = a[c_theta].at(i);
-    in.r_min = a[c_r_min].at(i);
-    in.rho_s = a[c_rho_s].at(i);
-    in.rho_w = a[c_rho_w].at(i);
-    in.g = a[c_g].at(i);
-    in.lambda = a[c_lambda].at(i);
-    in.n_avg = a[c_n_avg].at(i);
+    in.w = a[pc_w].at(i);
+    in.gamma = a[pc_gamma].at(i);
+    in.theta = a[pc_theta].at(i);
+    in.r_min = a[pc_r_min].at(i);
+    in.rho_s = a[pc_rho_s].at(i);
+    in.rho_w = a[pc_rho_w].at(i);
+    in.g = a[pc_g].at(i);
+    in.lambda = a[pc_lambda].at(i);
+    in.n_avg = a[pc_n_avg].at(i);
     in.bond_convention = bond_convention;
     return in;
   };
