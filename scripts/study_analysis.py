@@ -96,6 +96,7 @@ def main():
     ap.add_argument("--csv", default="docs/study/results.csv")
     ap.add_argument("--out", default="docs/study")
     a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
