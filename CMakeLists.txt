@@ -79,6 +79,18 @@ if(CAPILLARY_SANITIZE)
   target_link_options(capillary_project_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+# ---- the default engine's force pass, compiled once ------------------------------------
+# The project's own targets that step a capillary::dem::system<double> link this and see the
+# pass declared extern (src/dem_default_force_pass.cpp says why). Not installed: for users the
+# library stays header-only.
+if(TARGET capillary::dem)
+  add_library(capillary_dem_default STATIC src/dem_default_force_pass.cpp)
+  set_target_properties(capillary_dem_default PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(capillary_dem_default PUBLIC cxx_std_17)
+  target_link_libraries(capillary_dem_default PUBLIC capillary::dem PRIVATE capillary_project_flags)
+  target_compile_definitions(capillary_dem_default PUBLIC CAPILLARY_DEM_DEFAULT_FORCE_PASS_COMPILED=1)
+endif()
+
 # ---- install and package config --------------------------------------------------------
 if(CAPILLARY_INSTALL)
   set(_cfgdir ${CMAKE_INSTALL_DATADIR}/cmake/capillary)

@@ -1,6 +1,6 @@
 # `capillary bench-dem` needs the DEM component (Eigen, OpenMP when found).
 if(TARGET capillary::dem)
-  target_link_libraries(capillary_cli PRIVATE capillary::dem)
+  target_link_libraries(capillary_cli PRIVATE capillary_dem_default)
   # Optional: a second executable with only bench-dem, compiled for the build machine's CPU
   # (-march=native; a separate program so that no other TU shares its inline functions).
   option(CAPILLARY_BENCH_NATIVE "Also build capillary-bench-dem-native (-march=native)" OFF)

@@ -10,9 +10,9 @@ if(TARGET capillary::dem)
   set_target_properties(capillary_repose_run PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(capillary_repose_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_features(capillary_repose_run PUBLIC cxx_std_17)
-  target_link_libraries(capillary_repose_run PUBLIC capillary::dem nlohmann_json::nlohmann_json fmt::fmt
+  target_link_libraries(capillary_repose_run PUBLIC capillary_dem_default nlohmann_json::nlohmann_json fmt::fmt
                                              PRIVATE capillary_project_flags)
-  target_link_libraries(capillary_cli PRIVATE capillary::dem capillary_repose_run)
+  target_link_libraries(capillary_cli PRIVATE capillary_dem_default capillary_repose_run)
   # The laws whose run is compiled (repose_run_parts.hpp): each law's DEM and scenario is a
   # large instantiation, and a build whose tests run `repose` with one law only (the sanitizer
   # build of scripts/test.sh) need not compile the others.

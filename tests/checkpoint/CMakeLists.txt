@@ -3,7 +3,7 @@
 if(TARGET capillary::dem)
   capillary_add_catch_test(checkpoint_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/corruption.test.cpp
                                                    ${CMAKE_CURRENT_SOURCE_DIR}/loader.test.cpp
-                           LIBS capillary::dem)
+                           LIBS capillary_dem_default)
 endif()
 if(TARGET capillary_cli AND TARGET capillary::dem)
   find_program(CAPILLARY_PYTHON3 NAMES python3 HINTS /usr/bin)

@@ -7,7 +7,7 @@ target_compile_definitions(dem_analysis_tests PRIVATE CAPILLARY_SOURCE_DIR="${PR
 if(TARGET capillary::dem)
   capillary_add_catch_test(dem_scenario_tests
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hollow_cylinder.test.cpp
-            ${CMAKE_CURRENT_SOURCE_DIR}/packing_branch.test.cpp LIBS capillary::dem)
+            ${CMAKE_CURRENT_SOURCE_DIR}/packing_branch.test.cpp LIBS capillary_dem_default)
 endif()
 if(TARGET capillary_cli)
   add_test(NAME dem_analysis:repose_cli

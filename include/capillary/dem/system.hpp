@@ -508,4 +508,15 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
   bool list_dirty_ = true, forces_valid_ = false, prepared_ = false, pc_valid_ = false;
 };
 
+/// The force pass of the default engine, system<double> (toroidal law, Lian rupture).
+using default_force_pass_data = force_pass_data<double, bound_law<laws::toroidal, raw<double>>, laws::lian_rupture>;
+
+#if defined(CAPILLARY_DEM_DEFAULT_FORCE_PASS_COMPILED)
+// Compiled once elsewhere (explicit instantiation, e.g. the project's capillary_dem_default
+// library): a translation unit that steps a system<double> then only calls it. It is the largest
+// function of the engine to optimise; the result is the same code, so the same bits.
+extern template void force_pass(const default_force_pass_data&, std::ptrdiff_t, std::ptrdiff_t, std::ptrdiff_t,
+                                std::ptrdiff_t, busy_clock&) noexcept;
+#endif
+
 }  // namespace capillary::dem
