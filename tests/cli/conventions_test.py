@@ -304,17 +304,24 @@ def repose_liquid_models():
     # content put in, w m_s / rho_w (for both models); a conserved run stopped at a checkpoint
     # resumes to the uninterrupted result; a bad value names the option and the valid values.
     with tempfile.TemporaryDirectory() as d:
+        # every run from one settled packing (the liquid model acts after the settle)
+        packing = os.path.join(d, "packing.bin")
+        rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--packing-only", "--save-packing", packing)
+        check(rc == 0, err[-400:])
+        packed_steps = json.loads(out)["steps"]
         runs = {}
         for model in ("eq5", "conserved"):
-            rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--liquid", model)
+            rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--liquid", model, "--from-packing", packing)
             check(rc == 0, err[-400:])
             runs[model] = json.loads(out)
         # the default is eq5: the same card (the engine runs from the card alone), read from a
         # packing-only run of a few steps instead of a third full run
         check(_packed_card() == _packed_card("--liquid", "eq5"), "the default card is not --liquid eq5")
         run_dir = os.path.join(d, "run")
+        # stopped 3,000 steps after the packing: in the lift, the liquid in bridges (the wet settle is
+        # 1,000 steps), so the checkpoint carries the conserved liquid
         rc, _, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--liquid", "conserved", "--out", run_dir,
-                         "--stop-at-step", "3000")
+                         "--from-packing", packing, "--stop-at-step", str(packed_steps + 3000))
         check(rc == 130, f"{rc} {err[-400:]}")
         rc, out, err = raw("repose", "--resume", run_dir, "--no-render")
         check(rc == 0, err[-400:])
@@ -356,13 +363,18 @@ def repose_viscosity_and_receding_angle():
     check(abs(c["receding_theta_rad"] - 15 * deg) <= 1e-16 and abs(c["receding_theta_deg"] - 15) <= 1e-13, c)
     check(abs(c["theta_deg"] - 40) <= 1e-13, c)
     # the tiny heap is two beads high (alpha_deg is no angle), but each option changes the run;
-    # each is run on its own (the tiny deposit with both is too flat for metric A to fit)
+    # each is run on its own (the tiny deposit with both is too flat for metric A to fit), all
+    # from one settled packing (the three options act after the settle)
     results = {}
-    for name, extra in [("plain", []), ("viscous", ["--viscosity", "1mPa.s"]), ("theta", ["--theta", "30deg"]),
-                        ("hysteresis", ["--theta", "30deg", "--receding-angle", "10deg"])]:
-        rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", *extra)
-        check(rc == 0, f"{extra}: {err[-400:]}")
-        results[name] = json.loads(out)
+    with tempfile.TemporaryDirectory() as d:
+        packing = os.path.join(d, "packing.bin")
+        rc, _, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--packing-only", "--save-packing", packing)
+        check(rc == 0, err[-400:])
+        for name, extra in [("plain", []), ("viscous", ["--viscosity", "1mPa.s"]), ("theta", ["--theta", "30deg"]),
+                            ("hysteresis", ["--theta", "30deg", "--receding-angle", "10deg"])]:
+            rc, out, err = raw("repose", "--w", "1%", *TINY, "--no-render", "--from-packing", packing, *extra)
+            check(rc == 0, f"{extra}: {err[-400:]}")
+            results[name] = json.loads(out)
     v, h = results["viscous"], results["hysteresis"]
     check(v["card"]["liquid"]["viscosity_Pa_s"] == 1e-3 and v["liquid"]["bridges"] > 0, v["liquid"])
     check(abs(h["card"]["liquid"]["receding_theta_deg"] - 10) <= 1e-13, h["card"]["liquid"])

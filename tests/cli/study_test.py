@@ -12,6 +12,7 @@ Bo_consistent equal `capillary predict` for the row's parameters (an independent
 an interrupted study, run again, ends with the same CSV angles as an uninterrupted one.
 """
 import csv
+import glob
 import json
 import os
 import signal
@@ -114,15 +115,13 @@ def study_viscosity_and_receding_angle_share_a_packing():
 
 @case
 def study_resumes_after_interrupt():
-    """SIGINT during the study, then the same command: finished runs are skipped, the CSV is
-    that of an uninterrupted study."""
-    # two runs and a slow lift (3 cm/s): a run takes a few seconds, so the signal lands inside
-    # the second one (the first finished, the second with a checkpoint to resume)
-    plan = {"base": dict(TINY, **{"lift-speed": 0.03}), "matrix": [{"seed": [3], "w": [0, "1%"]}]}
-    with tempfile.TemporaryDirectory() as ref_tmp, tempfile.TemporaryDirectory() as tmp:
-        p = study(ref_tmp, plan)
-        check(p.returncode == 0, p.stderr)
-        ref = rows(ref_tmp)
+    """SIGINT during the study, then the same command: the finished run is skipped, the
+    interrupted one resumes from its checkpoint, and the CSV holds both rows in plan order, the
+    resumed one with the angle its run gives uninterrupted."""
+    # a short dry run, then a wet one with a slow lift (3 cm/s): the signal, sent as soon as the
+    # second run is stepping, lands inside it (the first finished, the second with a checkpoint)
+    plan = {"base": TINY, "rows": [{"seed": 3, "w": 0}, {"seed": 3, "w": "1%", "lift-speed": 0.03}]}
+    with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "plan.json")
         with open(path, "w") as f:
             json.dump(plan, f)
@@ -154,12 +153,26 @@ def study_resumes_after_interrupt():
         runs = os.path.join(tmp, "s", "runs")
         halfway = [d for d in os.listdir(runs) if os.path.exists(os.path.join(runs, d, "checkpoint.bin"))
                    and not os.path.exists(os.path.join(runs, d, "result.json"))]
-        check(len(halfway) >= 1, f"no run left with a checkpoint to resume: {os.listdir(runs)}")
+        check(len(halfway) == 1, f"no run left with a checkpoint to resume: {os.listdir(runs)}")
+        first = rows(tmp)[0]
         p = study(tmp, plan)
         check(p.returncode == 0, p.stderr)
+        check("1 done, 1 to run" in p.stderr, f"the finished run was not skipped: {p.stderr}")
+        with open(os.path.join(runs, halfway[0], "log.txt")) as f:
+            check("resumed in phase " in f.read(), "the interrupted run was not resumed from its checkpoint")
         got = rows(tmp)
-        check([x["alpha_deg"] for x in got] == [x["alpha_deg"] for x in ref],
-              f"{[x['alpha_deg'] for x in got]} vs {[x['alpha_deg'] for x in ref]}")
+        check([x["w"] for x in got] == ["0", "0.01"] and got[0] == first, f"rows {got}")
+        # the resumed row against its run uninterrupted: the row's command, from the study's packing
+        # (the same bits as from scratch: study_resumes_an_interrupted_packing, study_end_to_end)
+        cmd = got[1]["command"].split()
+        cmd[cmd.index("--out") + 1] = os.path.join(tmp, "again")
+        packing = glob.glob(os.path.join(tmp, "s", "packings", "*", "packing.bin"))
+        check(len(packing) == 1, f"packings {packing}")
+        q = subprocess.run([BIN, *cmd[1:], "--no-render", "--from-packing", packing[0]], capture_output=True,
+                           text=True, timeout=120)
+        check(q.returncode == 0, q.stderr[-400:])
+        check(float(got[1]["alpha_deg"]) == json.loads(q.stdout)["alpha_deg"],
+              f"resumed {got[1]['alpha_deg']}, uninterrupted {json.loads(q.stdout)['alpha_deg']!r}")
         # a third invocation has nothing to do
         p = study(tmp, plan)
         check(p.returncode == 0 and "2 done, 0 to run" in p.stderr, p.stderr)
