@@ -90,27 +90,30 @@ def study_end_to_end():
 
 @case
 def study_viscosity_and_receding_angle_share_a_packing():
-    """--viscosity and --receding-angle act after the settle: runs differing only in them share
-    one packing, and each run is started with its own values. Read from the study's plan of
-    jobs (--dry-run): the runs themselves would only repeat what cli_conventions'
-    repose_viscosity_and_receding_angle checks of the card."""
+    """--viscosity, --receding-angle and --liquid act after the settle: runs differing only in
+    them share one packing, and each run is started with its own values. Read from the study's
+    plan of jobs (--dry-run): the runs themselves would only repeat what cli_conventions'
+    repose_viscosity_and_receding_angle and repose_liquid_models check (both also run from one
+    packing)."""
     with tempfile.TemporaryDirectory() as tmp:
         base = dict(TINY, seed=1, w="1%", theta="30deg")
-        plan = {"base": base, "matrix": [{"viscosity": [0, "1mPa.s"]}], "rows": [{"receding-angle": "10deg"}]}
+        plan = {"base": base, "matrix": [{"viscosity": [0, "1mPa.s"]}],
+                "rows": [{"receding-angle": "10deg"}, {"liquid": "conserved"}]}
         p = study(tmp, plan, "--dry-run")
         check(p.returncode == 0, f"study failed: {p.stderr}")
         jobs = json.loads(p.stdout)["jobs"]
         packings = [j["command"].split() for j in jobs if j["kind"] == "packing"]
         runs = [j["command"].split() for j in jobs if j["kind"] == "run"]
-        check(len(packings) == 1 and len(runs) == 3, f"jobs {jobs}")
+        check(len(packings) == 1 and len(runs) == 4, f"jobs {jobs}")
         pk = packings[0][packings[0].index("--save-packing") + 1]
-        check(all(r[r.index("--from-packing") + 1] == pk for r in runs), "the three runs share one packing")
-        check(all(o not in packings[0] for o in ("--viscosity", "--receding-angle")),
+        check(all(r[r.index("--from-packing") + 1] == pk for r in runs), "the four runs share one packing")
+        check(all(o not in packings[0] for o in ("--viscosity", "--receding-angle", "--liquid")),
               f"the packing's settle got a post-settle option: {packings[0]}")
         def value(r, o):
             return r[r.index(o) + 1] if o in r else None
-        check(sorted(str(value(r, "--viscosity")) for r in runs) == ["0", "1mPa.s", "None"], runs)
-        check(sorted(str(value(r, "--receding-angle")) for r in runs) == ["10deg", "None", "None"], runs)
+        check(sorted(str(value(r, "--viscosity")) for r in runs) == ["0", "1mPa.s", "None", "None"], runs)
+        check(sorted(str(value(r, "--receding-angle")) for r in runs) == ["10deg", "None", "None", "None"], runs)
+        check(sorted(str(value(r, "--liquid")) for r in runs) == ["None", "None", "None", "conserved"], runs)
 
 
 @case

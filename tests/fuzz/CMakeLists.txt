@@ -59,7 +59,7 @@ if(TARGET capillary::dem)
   # and layout): make_checkpoint_seeds writes fresh ones before each run, next to the committed
   # ones (written by the same program, kept for scripts/fuzz.sh and for a reader's example).
   add_executable(fuzz_make_checkpoint_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_checkpoint_seeds.cpp)
-  target_link_libraries(fuzz_make_checkpoint_seeds PRIVATE capillary::dem capillary_project_flags)
+  target_link_libraries(fuzz_make_checkpoint_seeds PRIVATE capillary_dem_default capillary_project_flags)
   target_include_directories(fuzz_make_checkpoint_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_features(fuzz_make_checkpoint_seeds PRIVATE cxx_std_17)
   capillary_add_fuzzer(checkpoint LIBS capillary::dem SEEDS_FROM fuzz_make_checkpoint_seeds)
