@@ -9,6 +9,11 @@
 #include <capillary/geometry.hpp>
 #include <capillary/liquid.hpp>
 #include <capillary/rupture_reach.hpp>
+#include <capillary/viscous.hpp>
+
+#include <capillary/dem/params.hpp>
+#include <capillary/dem/vec3.hpp>
+#include <capillary/dem/viscous_pair.hpp>
 
 #include <liggghts/atom.h>
 #include <liggghts/comm.h>
@@ -19,6 +24,7 @@
 #include <liggghts/neigh_list.h>
 #include <liggghts/neigh_request.h>
 #include <liggghts/neighbor.h>
+#include <liggghts/update.h>
 
 #include <mpi.h>
 
@@ -54,6 +60,9 @@ FixCapillary::FixCapillary(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "fix capillary needs per-particle radius and mass (atom_style granular/sphere)");
   parse(narg, arg);
+  if (moving_ && !(atom->omega_flag && atom->torque_flag))
+    error->all(FLERR, "fix capillary: viscosity and receding_theta need per-particle omega and torque (atom_style "
+                      "granular/sphere)");
 
   vector_flag = 1;
   size_vector = 3;
@@ -83,8 +92,9 @@ void FixCapillary::parse(int narg, char** arg) {
     return v;
   };
   bool have_gamma = false, have_theta = false, have_w = false;
-  bool have_lambda = false;
-  double gamma = 0, theta_deg = 0, lambda = 0;
+  bool have_lambda = false, have_receding = false;
+  double gamma = 0, theta_deg = 0, lambda = 0, receding_deg = 0;
+  double viscosity = 0, min_gap_ratio = capillary::viscous_bridge{}.min_gap_ratio;
   bool wall_bridges = false;
   for (int a = 3; a < narg; a += 2) {
     const std::string key = arg[a];
@@ -108,6 +118,13 @@ void FixCapillary::parse(int narg, char** arg) {
       have_lambda = true;
     } else if (key == "rupture") {
       rupture_name_ = value;
+    } else if (key == "viscosity") {
+      viscosity = number("viscosity", value);
+    } else if (key == "viscous_min_gap") {
+      min_gap_ratio = number("viscous_min_gap", value);
+    } else if (key == "receding_theta") {
+      receding_deg = number("receding_theta", value);
+      have_receding = true;
     } else if (key == "wall_bridges") {
       const std::string v = value;
       if (v != "yes" && v != "no") stop("wall_bridges = '" + v + "': valid values are yes, no");
@@ -140,7 +157,8 @@ void FixCapillary::parse(int narg, char** arg) {
       walls_.push_back(wl);
     } else {
       stop("unknown keyword '" + key +
-           "': valid keywords are law, gamma, theta, w, rho_w, lambda, rupture, wall_bridges, wall");
+           "': valid keywords are law, gamma, theta, w, rho_w, lambda, rupture, viscosity, viscous_min_gap, "
+           "receding_theta, wall_bridges, wall");
     }
   }
   if (wall_bridges && walls_.empty())
@@ -156,7 +174,22 @@ void FixCapillary::parse(int narg, char** arg) {
   if (!(w_ > 0 && w_ <= 1)) stop("w = " + std::to_string(w_) + ": valid range is (0, 1]");
   if (!(rho_w_ > 0)) stop("rho_w = " + std::to_string(rho_w_) + " kg/m^3: must be > 0");
   if (have_lambda && !(lambda >= 0)) stop("lambda = " + std::to_string(lambda) + ": must be >= 0");
+  if (!(viscosity >= 0)) stop("viscosity = " + std::to_string(viscosity) + " Pa s: must be >= 0 (0: no viscous force)");
+  // capillary::dem's ranges (liquid_params: viscous_min_gap_ratio in (0, 1), receding angle in [0, theta])
+  if (!(min_gap_ratio > 0 && min_gap_ratio < 1))
+    stop("viscous_min_gap = " + std::to_string(min_gap_ratio) + ": valid range is (0, 1) (h_min / R*)");
+  if (!have_receding) receding_deg = theta_deg;
+  if (!(receding_deg >= 0 && receding_deg <= theta_deg))
+    stop("receding_theta = " + std::to_string(receding_deg) + " deg: valid range is [0, theta = " +
+         std::to_string(theta_deg) + "]");
   fluid_ = fluid{gamma, theta_deg * capillary::constants<double>::deg};
+  // as capillary::dem's receding_fluid(): theta_r as the contact angle, and the viscosity
+  fluid_receding_ = fluid{gamma, receding_deg == theta_deg ? fluid_.contact_angle
+                                                            : receding_deg * capillary::constants<double>::deg};
+  fluid_receding_.viscosity = viscosity;
+  hysteresis_ = fluid_receding_.contact_angle != fluid_.contact_angle;
+  viscous_.min_gap_ratio = min_gap_ratio;
+  moving_ = hysteresis_ || viscosity > 0;
 
   try {
     const capillary_cli::law_entry& law = capillary_cli::find_law(law_name_);
@@ -183,6 +216,7 @@ void FixCapillary::init() {
   if (force->newton_pair)
     error->all(FLERR, "fix capillary requires 'newton off' (each rank evaluates the pairs of its own particles)");
   register_contact_distance();  // takes effect at the next run (the pair cutoff is set already)
+  check_viscous();
   // A half list: with newton off it holds each pair of two local particles once and each
   // pair of a local particle and a ghost on the local particle's rank (so on both ranks of a
   // pair that straddles them), which is what post_force() evaluates.
@@ -194,6 +228,30 @@ void FixCapillary::init() {
 }
 
 void FixCapillary::init_list(int /*id*/, NeighList* list) { list_ = list; }
+
+void FixCapillary::check_viscous() const {
+  // a ghost partner's v and omega enter the gap rate and the mid-gap velocity
+  if (moving_ && !comm->ghost_velocity)
+    error->all(FLERR, "fix capillary: viscosity > 0 or receding_theta < theta needs the ghost particles' velocities: "
+                      "'communicate single vel yes' before the run");
+  if (!(fluid_receding_.viscosity > 0)) return;
+  // capillary::dem's explicit bound dt c_max / m* <= 0.1 (docs/viscous-bridge.md), with
+  // m* / R* >= min_i m_i / r_i over the fix's particles
+  double local = std::numeric_limits<double>::infinity(), q = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) local = std::min(local, atom->rmass[i] / atom->radius[i]);
+  MPI_Allreduce(&local, &q, 1, MPI_DOUBLE, MPI_MIN, world);
+  capillary::dem::liquid_params l;
+  l.viscosity = fluid_receding_.viscosity;
+  l.viscous_min_gap_ratio = viscous_.min_gap_ratio;
+  try {
+    capillary::dem::validate_viscous_dt(update->dt, l, q);
+  } catch (const std::exception& e) {
+    error->all(FLERR, (std::string("fix capillary: ") + e.what() +
+                       " (LIGGGHTS timestep; fix capillary keywords viscosity and viscous_min_gap)")
+                          .c_str());
+  }
+}
 
 void FixCapillary::setup(int vflag) {
   reach_ = max_rupture_distance();
@@ -222,8 +280,8 @@ double FixCapillary::max_rupture_distance() const {
   const double r_max = global[0], r_min = -global[2], v_max = 2.0 * global[1];
   // both particles' liquid, each with N = 1 (Eq. 5), at both ends of the pair radius
   // (capillary/rupture_reach.hpp: a criterion may rise or fall with it)
-  return capillary::longest_rupture_distance<policy>([&](const geometry& g) { return rupture_(g, fluid_, v_max); },
-                                                     r_min, r_max);
+  return capillary::longest_rupture_distance<policy>(
+      [&](const geometry& g) { return rupture_(g, fluid_receding_, v_max); }, r_min, r_max);
 }
 
 void FixCapillary::register_contact_distance() {
@@ -274,6 +332,7 @@ void FixCapillary::post_force(int /*vflag*/) {
 
   double** x = atom->x;
   double** f = atom->f;
+  double** torque = atom->torque;
   const double* radius = atom->radius;
   const int* tag = atom->tag;
   const int* mask = atom->mask;
@@ -351,20 +410,39 @@ void FixCapillary::post_force(int /*vflag*/) {
       capillary::bridge<policy> b(V, had);
       // touching (h <= 0): the bridge forms or holds whatever L_r is, so the criterion is
       // evaluated only for separated surfaces (as capillary::dem)
-      b.update(gap, gap > 0.0 ? rupture_(g, fluid_, V) : 0.0);
+      // the rupture distance with theta_r (theta without hysteresis), as capillary::dem
+      b.update(gap, gap > 0.0 ? rupture_(g, fluid_receding_, V) : 0.0);
       if (!b.exists()) continue;
       records_.record.push_back({jj, j, V});
       count_bridge(i);
-      // attractive: pulls i towards j (and j towards i)
-      const double scale = force_(g, fluid_, V) / dist;
-      f[i][0] += scale * dx;
-      f[i][1] += scale * dy;
-      f[i][2] += scale * dz;
-      if (j_local) {
-        count_bridge(j);
-        f[j][0] -= scale * dx;
-        f[j][1] -= scale * dy;
-        f[j][2] -= scale * dz;
+      if (j_local) count_bridge(j);
+      if (moving_) {
+        // n from the lower tag to the higher: both ranks of a pair evaluate the same expressions
+        const double inv = 1.0 / dist;
+        const double n[3] = {inv * (x[hi][0] - x[lo][0]), inv * (x[hi][1] - x[lo][1]), inv * (x[hi][2] - x[lo][2])};
+        double f2[3], t1[3], t2[3];
+        moving_bridge_force(g, V, n, lo, hi, f2, t1, t2);
+        for (int c = 0; c < 3; ++c) {
+          if (i == hi || j_local) {
+            f[hi][c] += f2[c];
+            torque[hi][c] += t2[c];
+          }
+          if (i == lo || j_local) {
+            f[lo][c] -= f2[c];
+            torque[lo][c] += t1[c];
+          }
+        }
+      } else {
+        // attractive: pulls i towards j (and j towards i)
+        const double scale = force_(g, fluid_, V) / dist;
+        f[i][0] += scale * dx;
+        f[i][1] += scale * dy;
+        f[i][2] += scale * dz;
+        if (j_local) {
+          f[j][0] -= scale * dx;
+          f[j][1] -= scale * dy;
+          f[j][2] -= scale * dz;
+        }
       }
       // each bridge counted once: a local pair where it is evaluated, a pair with a ghost by
       // the lower-tag particle's owner
@@ -454,17 +532,60 @@ void FixCapillary::wall_bridge(int i, int k, bool had, double share_i) {
   // the wall carries no liquid: the bridge holds particle i's share only (Eq. 5 with V_j = 0)
   const double V = share_i;
   capillary::bridge<policy> b(V, had);
-  b.update(gap, gap > 0.0 ? rupture_(g, fluid_, V) : 0.0);
+  b.update(gap, gap > 0.0 ? rupture_(g, fluid_receding_, V) : 0.0);
   if (!b.exists()) return;
   records_.record.push_back({-(k + 1), -1, V});
   count_bridge(i);
-  const double F = force_(g, fluid_, V);  // attractive: pulls i towards the wall
   double** f = atom->f;
-  f[i][0] += F * n[0];
-  f[i][1] += F * n[1];
-  f[i][2] += F * n[2];
+  if (moving_) {
+    // the particle is body 1, the wall (at rest) body 2: the particle gets -f2 and t1
+    double f2[3], t1[3], t2[3];
+    moving_bridge_force(g, V, n, i, -1, f2, t1, t2);
+    for (int c = 0; c < 3; ++c) {
+      f[i][c] -= f2[c];
+      atom->torque[i][c] += t1[c];
+    }
+  } else {
+    const double F = force_(g, fluid_, V);  // attractive: pulls i towards the wall
+    f[i][0] += F * n[0];
+    f[i][1] += F * n[1];
+    f[i][2] += F * n[2];
+  }
   wall_bridges_ += 1.0;
   liquid_ += V;
+}
+
+void FixCapillary::moving_bridge_force(const geometry& g, double V, const double n[3], int lo, int hi, double f2[3],
+                                       double t1[3], double t2[3]) const {
+  using capillary::dem::v3;
+  const auto vec = [](const double* a) { return v3<double>{a[0], a[1], a[2]}; };
+  const v3<double> nrm{n[0], n[1], n[2]};
+  const double gap = g.separation;
+  // the relative motion at the mid-gap point (capillary/dem/viscous_pair.hpp)
+  const capillary::dem::bridge_motion<double> m =
+      hi >= 0 ? capillary::dem::pair_motion(vec(atom->v[lo]), vec(atom->omega[lo]), atom->radius[lo], vec(atom->v[hi]),
+                                            vec(atom->omega[hi]), atom->radius[hi], nrm, gap)
+              : capillary::dem::wall_motion(vec(atom->v[lo]), vec(atom->omega[lo]), atom->radius[lo],
+                                            v3<double>{0.0, 0.0, 0.0}, nrm, gap);
+  // capillary::dem's add_bridge_force(): theta_r while dh/dt > 0, theta otherwise
+  const fluid& angle = hysteresis_ && m.gap_rate > 0.0 ? fluid_receding_ : fluid_;
+  v3<double> force = v3<double>{0.0, 0.0, 0.0} - force_(g, angle, V) * nrm;  // attractive: 2 towards 1
+  v3<double> torque1{0.0, 0.0, 0.0}, torque2{0.0, 0.0, 0.0};
+  if (fluid_receding_.viscosity > 0) {
+    const capillary::dem::viscous_result<double> v =
+        capillary::dem::viscous_force(viscous_, g, fluid_receding_, V, nrm, m);
+    force += v.f2;
+    torque1 -= m.a1 * v.nxt;
+    torque2 -= m.a2 * v.nxt;
+  }
+  const auto out = [](const v3<double>& a, double* o) {
+    o[0] = a.x;
+    o[1] = a.y;
+    o[2] = a.z;
+  };
+  out(force, f2);
+  out(torque1, t1);
+  out(torque2, t2);
 }
 
 void FixCapillary::stale_records(const char* what) const {

@@ -4,7 +4,8 @@
 ///        between the particles of a group.
 ///
 ///     fix ID GROUP capillary law NAME gamma G theta T w W [rho_w R] [lambda L]
-///         [rupture NAME] [wall_bridges no | wall_bridges yes wall STYLE ARGS [wall ...]]
+///         [rupture NAME] [viscosity ETA] [viscous_min_gap RATIO] [receding_theta TR]
+///         [wall_bridges no | wall_bridges yes wall STYLE ARGS [wall ...]]
 ///     wall xplane|yplane|zplane C        the plane x|y|z = C (both sides)
 ///     wall zcylinder R CX CY GROUP       inner surface of the cylinder of radius R around the
 ///                                        z-parallel axis through (CX, CY), for the particles
@@ -33,9 +34,22 @@
 /// is ordered by tag) and stay equal bit for bit. The previous step's counts of ghosts come by
 /// forward communication.
 ///
+/// Viscous force and hysteresis (as capillary::dem, include/capillary/dem/interactions.hpp):
+/// `viscosity` ETA [Pa s] > 0 adds to every bridge the viscous force of capillary/viscous.hpp
+/// (normal lubrication with Pitois et al.'s finite-bridge factor, Goldman et al.'s tangential
+/// term, both at max(h, RATIO R*)) from the relative velocity at the mid-gap point and its
+/// torques (capillary/dem/viscous_pair.hpp); it needs ghost velocities (`communicate single vel
+/// yes`) and dt within the DEM's explicit bound dt c_max / m* <= 0.1 (checked at init).
+/// `receding_theta` TR [deg] in [0, theta]: a bridge whose gap grows (dh/dt > 0 at the mid-gap
+/// point) has the law's force with TR, otherwise (forming, resting, approaching) with theta,
+/// and the rupture distance is always the one with TR (the bridge ruptures while stretched).
+/// Defaults: viscosity 0 (no viscous force), viscous_min_gap 1e-3, receding_theta = theta (no
+/// hysteresis): the plain bridge, evaluated by the same expressions as without the keywords.
+///
 /// Particle-wall bridges (wall_bridges yes): the wall carries no liquid, so a particle-wall
 /// bridge holds V_i / N_i; the law's sphere-plate geometry (pair_geometry::sphere_wall) at the
-/// gap to the wall's surface, the same hysteresis, counted in N_i; as capillary::dem. LIGGGHTS's
+/// gap to the wall's surface, the same hysteresis and viscous force (the wall at rest), counted
+/// in N_i; as capillary::dem. LIGGGHTS's
 /// `fix wall/gran` keeps its wall geometry private, so the fix is given it with `wall` keywords.
 ///
 /// Global vector (thermo_style custom f_ID[1] f_ID[2] f_ID[3]): [1] number of particle-particle
@@ -51,6 +65,7 @@
 #include <capillary/bridge.hpp>
 #include <capillary/fluid.hpp>
 #include <capillary/units.hpp>
+#include <capillary/viscous.hpp>
 
 #include <functional>
 #include <string>
@@ -129,6 +144,15 @@ class FixCapillary : public LAMMPS_NS::Fix {
   };
 
   void parse(int narg, char** arg);
+  /// The force of an existing bridge on body 2 (`hi`, or the wall: nullptr) and the torques on
+  /// 1 and 2 of a pair with unit normal n from 1 to 2, when hysteresis or viscosity is on: the
+  /// law's force with the angle of the gap rate (theta_r while dh/dt > 0, else theta) and the
+  /// viscous force (capillary/dem/viscous_pair.hpp), as capillary::dem's add_bridge_force().
+  void moving_bridge_force(const geometry& g, double V, const double n[3], int lo, int hi, double f2[3],
+                           double t1[3], double t2[3]) const;
+  /// Stops with an error when the viscous force needs what the run lacks: ghost velocities, or
+  /// a time step within the explicit bound.
+  void check_viscous() const;
   /// Enters bridge b with partner `key` (a tag, or a wall's key) in i's partner list by tag.
   void append(int i, int key, const capillary::bridge<policy>& b);
   /// Counts one more bridge of local particle i this step (N_i), within max_partners.
@@ -154,7 +178,12 @@ class FixCapillary : public LAMMPS_NS::Fix {
 
   std::string law_name_, rupture_name_;
   law_fn force_, rupture_;
-  fluid fluid_{0.0, 0.0};
+  fluid fluid_{0.0, 0.0};           // theta (the advancing angle): the force of a bridge at rest
+  fluid fluid_receding_{0.0, 0.0};  // theta_r and the viscosity: the rupture, a stretched bridge's
+                                    // force and the viscous force (capillary::dem's bridge_model::fl)
+  bool hysteresis_ = false;         // theta_r != theta
+  capillary::viscous_bridge viscous_;  // its min_gap_ratio
+  bool moving_ = false;             // hysteresis_ or viscosity > 0: the bridges read the velocities
   double w_ = 0, rho_w_ = 1000.0;
 
   LAMMPS_NS::NeighList* list_ = nullptr;

@@ -17,8 +17,29 @@
 ///       type called directly) at the dumped gap (z - r, or R - rho - r) with V = V_1 (the wall
 ///       carries no liquid, N = 1), towards the wall, from contact until the first step beyond
 ///       the law's rupture distance for that geometry, and 0 from then on (1e-12 relative).
+///   check moving_pair DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO REQUIRE
+///   check moving_wall DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO plane|cylinder R REQUIRE
+///       The same two spheres (or the sphere at the wall, as sphere_wall) in any motion given by
+///       fix move, with hysteresis (RECEDING_DEG < THETA_DEG) and the viscous force (viscosity ETA,
+///       minimum gap RATIO R*). Expected, from the dumped positions, velocities and angular
+///       velocities: the relative velocity at the mid-gap point, written out here from its
+///       definition, vc = (v_2 + w_2 x (x_c - x_2)) - (v_1 + w_1 x (x_c - x_1)), x_c = x_1 +
+///       (r_1 + h/2) n (a wall: v_2 = 0), its normal part dh/dt = n.vc and tangential part v_t;
+///       the law type's force with the receding angle when dh/dt > 0, else with THETA_DEG; the
+///       rupture criterion with the receding angle; plus viscous_bridge's normal force at dh/dt
+///       and its tangential force along v_t (capillary/viscous.hpp, called directly), whose
+///       torques are -(r_k + h/2) n x F_t on each sphere. Force and torque of each atom: 1e-12
+///       of the vector's magnitude per component (the same double kernels; the mid-gap velocity
+///       is summed in another order here, which moves the last bits of it only). REQUIRE is a
+///       comma list of what the run must cover, so that the check cannot pass vacuously:
+///       `rupture` (>= 10 steps after the rupture), `approach` (>= 10 bridged steps with
+///       dh/dt < 0), `tangential` (>= 10 steps with a tangential force above 1 % of the
+///       capillary one); always >= 10 stretched steps, and with hysteresis >= 10 steps where the
+///       two angles' forces differ by more than 1 %, with a viscosity >= 10 steps where the
+///       viscous normal force exceeds 1 % of the capillary one.
 ///   check same DUMP_A DUMP_B
-///       Same steps, atoms and forces (1e-12 relative): a 1-rank run against a 2-rank run.
+///       Same steps, atoms, forces and torques (1e-12 relative): a 1-rank run against a 2-rank
+///       run.
 ///   check same_bridges DUMP_A DUMP_B
 ///       The same packing run twice with different neighbour-list histories (e.g. rebuilt every
 ///       step against rebuilt only when needed, or on another number of ranks): at every step
@@ -39,6 +60,7 @@
 #include <capillary/constants.hpp>
 #include <capillary/laws.hpp>
 #include <capillary/liquid.hpp>
+#include <capillary/viscous.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -47,6 +69,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -188,6 +211,140 @@ int sphere_wall(char** a) {
   return failures ? 1 : 0;
 }
 
+/// A 3-vector of the checker (its own arithmetic, not capillary::dem's v3).
+struct vec {
+  double c[3] = {0, 0, 0};
+  double operator[](int k) const { return c[k]; }
+  friend vec operator+(vec a, const vec& b) { for (int k = 0; k < 3; ++k) a.c[k] += b.c[k]; return a; }
+  friend vec operator-(vec a, const vec& b) { for (int k = 0; k < 3; ++k) a.c[k] -= b.c[k]; return a; }
+  friend vec operator*(double s, vec a) { for (double& x : a.c) x *= s; return a; }
+  friend double dot(const vec& a, const vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  friend vec cross(const vec& a, const vec& b) {
+    return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+  }
+  double norm() const { return std::sqrt(dot(*this, *this)); }
+};
+
+vec column(const frame& f, long id, const char* x, const char* y, const char* z) {
+  return {{f.at(id, x), f.at(id, y), f.at(id, z)}};
+}
+
+/// Component-wise comparison of two vectors to `rel` of the expected vector's magnitude.
+void expect_vec(const std::string& what, const vec& got, const vec& want, double rel) {
+  const double scale = std::max(want.norm(), got.norm());
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(got[k] - want[k]) <= rel * scale) continue;
+    ++failures;
+    if (failures <= 20)
+      std::printf("FAIL %s[%d]: got %.17g, expected %.17g (difference %.3g of |F|, tolerance %.0e)\n", what.c_str(),
+                  k, got[k], want[k], std::abs(got[k] - want[k]) / std::max(scale, 1e-300), rel);
+  }
+}
+
+/// moving_pair / moving_wall: see the comment at the top.
+int moving(char** a, bool wall) {
+  const auto frames = read_dump(a[0]);
+  const kernel k = kernel_named(a[1]);
+  const double deg = capillary::constants<double>::deg;
+  const double gamma = std::atof(a[2]), theta = std::atof(a[3]), receding = std::atof(a[7]);
+  const fluid advancing{gamma, theta * deg};
+  fluid stretched{gamma, receding * deg};
+  stretched.viscosity = std::atof(a[8]);
+  const bool hysteresis = receding != theta;
+  capillary::viscous_bridge visc;
+  visc.min_gap_ratio = std::atof(a[9]);
+  const double w = std::atof(a[4]), rho_s = std::atof(a[5]), rho_w = std::atof(a[6]);
+  const bool cylinder = wall && std::string(a[10]) == "cylinder";
+  const double R = wall ? std::atof(a[11]) : 0.0;
+  const std::string require = a[wall ? 12 : 10];
+  capillary::bridge<policy> b;
+  int stretched_steps = 0, approach = 0, after_rupture = 0, distinct = 0, viscous = 0, tangential = 0;
+  double least_difference = std::numeric_limits<double>::infinity();  // of the two angles' forces
+  for (const frame& f : frames) {
+    const vec x1 = column(f, 1, "x", "y", "z"), v1 = column(f, 1, "vx", "vy", "vz");
+    const vec w1 = column(f, 1, "omegax", "omegay", "omegaz");
+    const double r1 = f.at(1, "radius");
+    vec x2, v2, w2, n;  // body 2: atom 2, or the wall (at rest); n from body 1 to body 2
+    double r2 = 0, gap = 0;
+    if (!wall) {
+      x2 = column(f, 2, "x", "y", "z");
+      v2 = column(f, 2, "vx", "vy", "vz");
+      w2 = column(f, 2, "omegax", "omegay", "omegaz");
+      r2 = f.at(2, "radius");
+      const double dist = (x2 - x1).norm();
+      n = (1.0 / dist) * (x2 - x1);
+      gap = dist - r1 - r2;
+    } else if (cylinder) {
+      const double rho = std::sqrt(x1[0] * x1[0] + x1[1] * x1[1]);
+      n = {{x1[0] / rho, x1[1] / rho, 0.0}};
+      gap = R - rho - r1;
+    } else {
+      n = {{0.0, 0.0, -1.0}};
+      gap = x1[2] - r1;
+    }
+    const geometry g = wall ? geometry::sphere_wall(r1, gap) : geometry::spheres(r1, r2, gap);
+    // Eq. 6 and Eq. 5 with N = 1 (a wall carries no liquid)
+    const double V = capillary::liquid_per_particle<policy>(r1, w, rho_s, rho_w) +
+                     (wall ? 0.0 : capillary::liquid_per_particle<policy>(r2, w, rho_s, rho_w));
+    b.set_volume(V);
+    b.update(gap, gap > 0 ? k.rupture(g, stretched, V) : 0.0);
+    // the relative velocity of 2 w.r.t. 1 at the mid-gap point x_c
+    const vec xc = x1 + (r1 + 0.5 * gap) * n;
+    const vec vc = wall ? vec{} - (v1 + cross(w1, xc - x1)) : (v2 + cross(w2, xc - x2)) - (v1 + cross(w1, xc - x1));
+    const double rate = dot(vc, n);
+    const vec vt = vc - rate * n;
+    vec f2, t1, t2;  // force on body 2, torques on 1 and 2
+    if (b.exists()) {
+      const double Fa = k.force(g, advancing, V), Fr = k.force(g, stretched, V);
+      const double F = hysteresis && rate > 0 ? Fr : Fa;
+      f2 = vec{} - F * n;  // attractive
+      const double fn = visc.normal_force(g, stretched, V, rate);
+      const vec ft = visc.tangential_force(g, stretched, V, 1.0) * vt;
+      f2 = f2 + fn * n + ft;
+      t1 = vec{} - (r1 + 0.5 * gap) * cross(n, ft);
+      t2 = vec{} - (r2 + 0.5 * gap) * cross(n, ft);
+      if (gap > 0 && rate > 0) ++stretched_steps;
+      if (rate < 0) ++approach;
+      if (std::abs(Fa - Fr) > 0.01 * std::max(Fa, Fr)) ++distinct;
+      least_difference = std::min(least_difference, std::abs(Fa - Fr) / std::max(Fa, Fr));
+      if (std::abs(fn) > 0.01 * F) ++viscous;
+      if (ft.norm() > 0.01 * F) ++tangential;
+    } else {
+      ++after_rupture;
+    }
+    const std::string at = "step " + std::to_string(f.step) + " (gap " + std::to_string(gap) + " m)";
+    if (!b.exists()) {
+      for (const char* c : {"fx", "fy", "fz", "tqx", "tqy", "tqz"}) {
+        expect(f.at(1, c) == 0.0, at + ": atom 1 " + c + " not zero without a bridge");
+        if (!wall) expect(f.at(2, c) == 0.0, at + ": atom 2 " + c + " not zero without a bridge");
+      }
+      continue;
+    }
+    expect_vec(at + ": atom 1 force", column(f, 1, "fx", "fy", "fz"), vec{} - f2, 1e-12);
+    expect_vec(at + ": atom 1 torque", column(f, 1, "tqx", "tqy", "tqz"), t1, 1e-12);
+    if (!wall) {
+      expect_vec(at + ": atom 2 force", column(f, 2, "fx", "fy", "fz"), f2, 1e-12);
+      expect_vec(at + ": atom 2 torque", column(f, 2, "tqx", "tqy", "tqz"), t2, 1e-12);
+    }
+  }
+  const auto needs = [&](const char* what) { return require.find(what) != std::string::npos; };
+  expect(stretched_steps >= 10, "fewer than 10 steps with a stretched bridge: " + std::to_string(stretched_steps));
+  if (needs("rupture")) expect(after_rupture >= 10, "fewer than 10 steps after the rupture: " + std::to_string(after_rupture));
+  if (needs("approach")) expect(approach >= 10, "fewer than 10 bridged steps approaching: " + std::to_string(approach));
+  if (needs("tangential"))
+    expect(tangential >= 10, "fewer than 10 steps with a tangential force: " + std::to_string(tangential));
+  if (hysteresis)
+    expect(distinct >= 10, "fewer than 10 steps where the two angles' forces differ: " + std::to_string(distinct));
+  if (stretched.viscosity > 0)
+    expect(viscous >= 10, "fewer than 10 steps with a viscous normal force: " + std::to_string(viscous));
+  std::printf("%zu steps, %d stretched, %d approaching, %d after the rupture, %d with distinct angles' forces, %d "
+              "with a viscous normal force, %d with a tangential one (the angles' forces differ by >= %.3g), %d "
+              "failures\n",
+              frames.size(), stretched_steps, approach, after_rupture, distinct, viscous, tangential, least_difference,
+              failures);
+  return failures ? 1 : 0;
+}
+
 int same(char** a) {
   const auto fa = read_dump(a[0]), fb = read_dump(a[1]);
   expect(fa.size() == fb.size(), "different numbers of frames");
@@ -195,14 +352,15 @@ int same(char** a) {
   for (std::size_t t = 0; t < std::min(fa.size(), fb.size()); ++t) {
     expect(fa[t].step == fb[t].step, "different steps");
     for (const auto& [id, row] : fa[t].atoms)
-      for (const char* c : {"fx", "fy", "fz"}) {
+      for (const char* c : {"fx", "fy", "fz", "tqx", "tqy", "tqz"}) {
+        if (!row.count(c)) continue;  // a dump without torques
         const double x = row.at(c), y = fb[t].at(id, c);
         if (x == y) { ++compared; continue; }
         expect_close("step " + std::to_string(fa[t].step) + " atom " + std::to_string(id) + " " + c, x, y, 1e-12);
         ++compared;
       }
   }
-  std::printf("%zu force components compared, %d failures\n", compared, failures);
+  std::printf("%zu force and torque components compared, %d failures\n", compared, failures);
   return failures ? 1 : 0;
 }
 
@@ -278,6 +436,8 @@ int main(int argc, char** argv) {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "two_spheres" && argc == 9) return two_spheres(argv + 2);
     if (mode == "sphere_wall" && argc == 11) return sphere_wall(argv + 2);
+    if (mode == "moving_pair" && argc == 13) return moving(argv + 2, false);
+    if (mode == "moving_wall" && argc == 15) return moving(argv + 2, true);
     if (mode == "same" && argc == 4) return same(argv + 2);
     if (mode == "liquid" && argc == 7) return liquid(argv + 2);
     if (mode == "same_bridges" && argc == 4) return same_bridges(argv + 2);

@@ -18,6 +18,19 @@ MIGRATE = {"vleft": "3.0", "vright": "3.6", "steps": "1300", "xhi": "0.008"}
 # the wet packing slower (components up to 0.3 m/s) and longer: bridges hold for hundreds of steps
 SLOW = {"vmax": "0.3", "steps": "2000"}
 
+# viscous bridges and hysteresis (two_spheres: examples/liggghts/in.two_spheres). Sphere 2
+# wiggles along x: the gap A sin(2 pi t / T) from contact (A = 0.2 mm, T = 1.7 ms: 800 steps are
+# 0.47 T, so the gap grows for 425 steps, then shrinks for 375 and stays > 0; peak speed 0.74
+# m/s), sphere 1 spins about z in place (period 10 ms: 0.63 m/s at the mid-gap point) or slides
+# along y at 0.3 m/s. eta = 0.05 Pa s is the largest viscosity the DEM's explicit bound lets
+# these beads run at dt = 1e-6 s (dt c_max / m* = 0.09 of the 0.1 allowed); the viscous
+# normal force is then of the capillary force's size (0.3-2 mN). theta 40 / receding 10 deg:
+# the toroidal force differs by at least 22 % between the two angles at every bridged step (the
+# checker prints the least difference).
+WIGGLE = {"wiggle": "0.0002", "period": "0.0017"}
+VISCOUS = {"viscosity": "0.05", **WIGGLE}
+HYSTERESIS = {"theta": "40", "receding": "10"}
+
 CASES = {
     # name: list of (ranks, input, variables) runs, then the checks
     "two_spheres_toroidal": ([(1, "in.two_spheres", {})], [("two_spheres", 0, "toroidal")]),
@@ -42,12 +55,48 @@ CASES = {
                             [("sphere_wall", 0, "soulie", "plane", "0")]),
     "sphere_cylinder": ([(1, "in.sphere_wall", {"cylinder": "1"})],
                         [("sphere_wall", 0, "toroidal", "cylinder", "0.005")]),
+    # moving_* checks: law, theta, receding, viscosity, min gap, what the run must cover
+    # the viscous force alone: sphere 2 away and back, sphere 1 spinning
+    "two_spheres_viscous": ([(1, "in.two_spheres", dict(VISCOUS, spin="0.01"))],
+                            [("moving_pair", 0, "toroidal", "20", "20", "0.05", "0.001", "approach,tangential")]),
+    # both, sphere 1 sliding, on 1 and 2 ranks (the pair straddles the ranks' boundary: the
+    # ghost's velocity enters the gap rate and the mid-gap velocity on each rank)
+    "two_spheres_viscous_2_ranks": ([(1, "in.two_spheres", dict(VISCOUS, **HYSTERESIS, vyleft="0.3")),
+                                     (2, "in.two_spheres", dict(VISCOUS, **HYSTERESIS, vyleft="0.3"))],
+                                    [("moving_pair", 1, "toroidal", "40", "10", "0.05", "0.001",
+                                      "approach,tangential"), ("same", 0, 1)]),
+    # hysteresis alone: the receding angle while the gap grows, the advancing one while it shrinks
+    "two_spheres_hysteresis": ([(1, "in.two_spheres", dict(HYSTERESIS, **WIGGLE))],
+                               [("moving_pair", 0, "toroidal", "40", "10", "0", "0.001", "approach")]),
+    # a bridge formed at contact and pulled apart (1 m/s): receding angle's force throughout, and
+    # the rupture at the receding angle's distance (Lian: (1 + theta_r/2) V^(1/3), 0.65 mm
+    # against 0.80 mm with theta_a: 645 stretched steps)
+    "two_spheres_hysteresis_pull": ([(1, "in.two_spheres", dict(HYSTERESIS, steps="900"))],
+                                    [("moving_pair", 0, "toroidal", "40", "10", "0", "0.001", "rupture")]),
+    # a sphere pulled off the plane (1 m/s) sliding along it (0.3 m/s), viscous and hysteretic
+    "sphere_plane_viscous": ([(1, "in.sphere_wall", dict(HYSTERESIS, viscosity="0.05", vy="0.3"))],
+                             [("moving_wall", 0, "toroidal", "40", "10", "0.05", "0.001", "plane", "0",
+                               "rupture,tangential")]),
+    "sphere_cylinder_viscous": ([(1, "in.sphere_wall", dict(HYSTERESIS, cylinder="1", viscosity="0.05", vy="0.3"))],
+                                [("moving_wall", 0, "toroidal", "40", "10", "0.05", "0.001", "cylinder", "0.005",
+                                  "rupture,tangential")]),
 }
 # bad input: the run must stop with a LIGGGHTS error naming the keyword
 ERRORS = {
     "error_law": ({"law": "no_such_law"}, "fix capillary: law: invalid law = 'no_such_law': valid values are toroidal"),
     "error_theta": ({"theta": "95"}, "fix capillary: theta = 95.000000 deg: valid range is [0, 90)"),
     "error_wall_bridges": ({"wall_bridges": "yes"}, "fix capillary: wall_bridges yes needs the walls' geometry"),
+    "error_viscosity": ({"viscosity": "-0.001"}, "fix capillary: viscosity = -0.001000 Pa s: must be >= 0"),
+    "error_viscous_min_gap": ({"viscous_min_gap": "1.5"},
+                              "fix capillary: viscous_min_gap = 1.500000: valid range is (0, 1)"),
+    "error_receding_theta": ({"receding": "30"},
+                             "fix capillary: receding_theta = 30.000000 deg: valid range is [0, theta = 20.000000]"),
+    # eta = 0.1 Pa s at dt = 1e-6 s: dt c_max / m* = 0.18 > 0.1 (the largest dt is 5.56e-7 s)
+    "error_viscous_dt": ({"viscosity": "0.1"}, "fix capillary: invalid dt (for the viscous bridge force with viscosity"),
+    # without pair gran, which would refuse the missing ghost velocities itself
+    "error_ghost_velocity": ({"viscosity": "0.05", "ghostvel": "no", "contacts": "0"},
+                             "fix capillary: viscosity > 0 or receding_theta < theta needs the ghost particles' "
+                             "velocities"),
     # the same bad law with LIGGGHTS's random "Tip of the day" forced (liggghts.asan.supp): the
     # error must still reach the output, and the tip's line (the text of a freed string, then
     # "(fix_capillary.cpp:LINE)" as on the ERROR line) must follow to show the path was taken
@@ -71,7 +120,7 @@ def run(engine, mpiexec, ranks, input_path, variables, dump, printfile, log):
         print("FAIL run:", " ".join(cmd))
         print(r.stdout[-3000:], r.stderr[-3000:])
         if os.path.exists(log):
-            print(open(log).read()[-3000:])
+            print(open(log, errors="replace").read()[-3000:])
         sys.exit(1)
 
 
@@ -122,6 +171,13 @@ def main():
             args = ["two_spheres", dumps[check[1]], check[2]] + TWO
         elif check[0] == "sphere_wall":
             args = ["sphere_wall", dumps[check[1]], check[2]] + TWO + [check[3], check[4]]
+        elif check[0] == "moving_pair":  # law, theta, receding, eta, ratio, require
+            law, theta, receding, eta, ratio, require = check[2:]
+            args = ["moving_pair", dumps[check[1]], law, TWO[0], theta, *TWO[2:], receding, eta, ratio, require]
+        elif check[0] == "moving_wall":  # as moving_pair, then the wall and R, then require
+            law, theta, receding, eta, ratio, wall, radius, require = check[2:]
+            args = ["moving_wall", dumps[check[1]], law, TWO[0], theta, *TWO[2:], receding, eta, ratio, wall, radius,
+                    require]
         elif check[0] in ("same", "same_bridges"):
             args = [check[0], dumps[check[1]], dumps[check[2]]]
         else:  # liquid: the packing's w, rho_s, rho_w (examples/liggghts/in.wet_packing)
