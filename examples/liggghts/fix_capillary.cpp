@@ -555,18 +555,19 @@ void FixCapillary::wall_bridge(int i, int k, bool had, double share_i) {
   liquid_ += V;
 }
 
-void FixCapillary::moving_bridge_force(const geometry& g, double V, const double n[3], int lo, int hi, double f2[3],
-                                       double t1[3], double t2[3]) const {
+void FixCapillary::moving_bridge_force(const geometry& g, double V, const double n[3], int body1, int body2,
+                                       double f2[3], double t1[3], double t2[3]) const {
   using capillary::dem::v3;
   const auto vec = [](const double* a) { return v3<double>{a[0], a[1], a[2]}; };
   const v3<double> nrm{n[0], n[1], n[2]};
   const double gap = g.separation;
   // the relative motion at the mid-gap point (capillary/dem/viscous_pair.hpp)
+  const v3<double> v1 = vec(atom->v[body1]), w1 = vec(atom->omega[body1]);
+  const double r1 = atom->radius[body1];
   const capillary::dem::bridge_motion<double> m =
-      hi >= 0 ? capillary::dem::pair_motion(vec(atom->v[lo]), vec(atom->omega[lo]), atom->radius[lo], vec(atom->v[hi]),
-                                            vec(atom->omega[hi]), atom->radius[hi], nrm, gap)
-              : capillary::dem::wall_motion(vec(atom->v[lo]), vec(atom->omega[lo]), atom->radius[lo],
-                                            v3<double>{0.0, 0.0, 0.0}, nrm, gap);
+      body2 >= 0 ? capillary::dem::pair_motion(v1, w1, r1, vec(atom->v[body2]), vec(atom->omega[body2]),
+                                               atom->radius[body2], nrm, gap)
+                 : capillary::dem::wall_motion(v1, w1, r1, v3<double>{0.0, 0.0, 0.0}, nrm, gap);
   // capillary::dem's add_bridge_force(): theta_r while dh/dt > 0, theta otherwise
   const fluid& angle = hysteresis_ && m.gap_rate > 0.0 ? fluid_receding_ : fluid_;
   v3<double> force = v3<double>{0.0, 0.0, 0.0} - force_(g, angle, V) * nrm;  // attractive: 2 towards 1

@@ -144,11 +144,12 @@ class FixCapillary : public LAMMPS_NS::Fix {
   };
 
   void parse(int narg, char** arg);
-  /// The force of an existing bridge on body 2 (`hi`, or the wall: nullptr) and the torques on
-  /// 1 and 2 of a pair with unit normal n from 1 to 2, when hysteresis or viscosity is on: the
-  /// law's force with the angle of the gap rate (theta_r while dh/dt > 0, else theta) and the
-  /// viscous force (capillary/dem/viscous_pair.hpp), as capillary::dem's add_bridge_force().
-  void moving_bridge_force(const geometry& g, double V, const double n[3], int lo, int hi, double f2[3],
+  /// The force f2 of an existing bridge on body 2 and the torques t1, t2 on bodies 1 and 2
+  /// (particles `body1`, `body2`; body2 = -1: a wall at rest), unit normal n from 1 to 2, when
+  /// hysteresis or viscosity is on: the law's force with the angle of the gap rate (theta_r while
+  /// dh/dt > 0, else theta) and the viscous force (capillary/dem/viscous_pair.hpp), as
+  /// capillary::dem's add_bridge_force(). Body 1 gets -f2.
+  void moving_bridge_force(const geometry& g, double V, const double n[3], int body1, int body2, double f2[3],
                            double t1[3], double t2[3]) const;
   /// Stops with an error when the viscous force needs what the run lacks: ghost velocities, or
   /// a time step within the explicit bound.

@@ -329,7 +329,8 @@ int moving(char** a, bool wall) {
   }
   const auto needs = [&](const char* what) { return require.find(what) != std::string::npos; };
   expect(stretched_steps >= 10, "fewer than 10 steps with a stretched bridge: " + std::to_string(stretched_steps));
-  if (needs("rupture")) expect(after_rupture >= 10, "fewer than 10 steps after the rupture: " + std::to_string(after_rupture));
+  if (needs("rupture"))
+    expect(after_rupture >= 10, "fewer than 10 steps after the rupture: " + std::to_string(after_rupture));
   if (needs("approach")) expect(approach >= 10, "fewer than 10 bridged steps approaching: " + std::to_string(approach));
   if (needs("tangential"))
     expect(tangential >= 10, "fewer than 10 steps with a tangential force: " + std::to_string(tangential));
