@@ -41,8 +41,8 @@
 /// torques (capillary/dem/viscous_pair.hpp); it needs ghost velocities (`communicate single vel
 /// yes`) and dt within the DEM's explicit bound dt c_max / m* <= 0.1 (checked at init).
 /// `receding_theta` TR [deg] in [0, theta]: a bridge whose gap grows (dh/dt > 0 at the mid-gap
-/// point) has the law's force with TR, otherwise (forming, resting, approaching) with theta,
-/// and the rupture distance is always the one with TR (the bridge ruptures while stretched).
+/// point, that step's alone) has the law's force with TR, otherwise (at rest, approaching) with
+/// theta, and the rupture distance is always the one with TR (it ruptures while stretched).
 /// Defaults: viscosity 0 (no viscous force), viscous_min_gap 1e-3, receding_theta = theta (no
 /// hysteresis): the plain bridge, evaluated by the same expressions as without the keywords.
 ///
