@@ -36,7 +36,11 @@
 ///       dh/dt < 0), `tangential` (>= 10 steps with a tangential force above 1 % of the
 ///       capillary one); always >= 10 stretched steps, and with hysteresis >= 10 steps where the
 ///       two angles' forces differ by more than 1 %, with a viscosity >= 10 steps where the
-///       viscous normal force exceeds 1 % of the capillary one.
+///       viscous normal force exceeds 1 % of the capillary one. Then the same once more through
+///       capillary::dem itself: its add_bridge_force() (dem/interactions.hpp) with the law
+///       bound to the two fluids and its bridge_model, fed the motion from dem/viscous_pair.hpp
+///       (pair_motion, wall_motion) and its rupture criterion with the model's fluid, so the fix
+///       is shown to follow the DEM's rule, not only this checker's reading of it (same 1e-12).
 ///   check same DUMP_A DUMP_B
 ///       Same steps, atoms, forces and torques (1e-12 relative): a 1-rank run against a 2-rank
 ///       run.
@@ -60,7 +64,10 @@
 #include <capillary/constants.hpp>
 #include <capillary/laws.hpp>
 #include <capillary/liquid.hpp>
+#include <capillary/bound_law.hpp>
 #include <capillary/viscous.hpp>
+
+#include <capillary/dem/interactions.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -123,6 +130,46 @@ kernel kernel_named(const std::string& name) {
     std::exit(1);
   }
   return k;
+}
+
+namespace dem = capillary::dem;
+
+/// capillary::dem's bridge force (add_bridge_force) and rupture distance for law `name`, bound
+/// as the DEM binds it (dem::advancing_fluid, dem::receding_fluid of the same liquid_params).
+struct dem_bridge {
+  std::function<void(const geometry&, double, const dem::v3<double>&, const dem::bridge_motion<double>&,
+                     dem::v3<double>&, dem::v3<double>&, dem::v3<double>&)>
+      force;
+  std::function<double(const geometry&, double)> rupture;
+};
+
+dem_bridge dem_named(const std::string& name, const dem::liquid_params& l) {
+  dem_bridge d;
+  capillary::for_each_type(capillary::all_laws{}, [&](auto law) {
+    using L = decltype(law);
+    if (name != L::name) return;
+    using kernel_t = capillary::bound_law<L, policy>;
+    using crit_t = typename L::default_rupture;
+    const kernel_t advancing = capillary::bind(law, dem::advancing_fluid<double>(l));
+    const kernel_t receding = capillary::bind(law, dem::receding_fluid<double>(l));
+    const fluid fl = dem::receding_fluid<double>(l);
+    capillary::viscous_bridge visc;
+    visc.min_gap_ratio = l.viscous_min_gap_ratio;
+    const bool hysteresis = dem::has_hysteresis(l), viscous = l.viscosity > 0;
+    d.force = [=](const geometry& g, double V, const dem::v3<double>& n, const dem::bridge_motion<double>& m,
+                  dem::v3<double>& f2, dem::v3<double>& t1, dem::v3<double>& t2) {
+      const crit_t crit{};
+      const dem::bridge_model<double, kernel_t, crit_t> liq{advancing, crit, fl, true, false, 0.0, 0.0,
+                                                            receding, hysteresis, viscous, visc};
+      dem::add_bridge_force(liq, g, V, n, [&] { return m; }, f2, t1, t2);
+    };
+    d.rupture = [fl](const geometry& g, double V) { return double(crit_t{}.template distance<policy>(g, fl, V)); };
+  });
+  if (!d.force) {
+    std::printf("FAIL unknown law %s\n", name.c_str());
+    std::exit(1);
+  }
+  return d;
 }
 
 int two_spheres(char** a) {
@@ -225,6 +272,9 @@ struct vec {
   double norm() const { return std::sqrt(dot(*this, *this)); }
 };
 
+dem::v3<double> to_v3(const vec& a) { return {a[0], a[1], a[2]}; }
+vec from_v3(const dem::v3<double>& a) { return {{a.x, a.y, a.z}}; }
+
 vec column(const frame& f, long id, const char* x, const char* y, const char* z) {
   return {{f.at(id, x), f.at(id, y), f.at(id, z)}};
 }
@@ -257,7 +307,14 @@ int moving(char** a, bool wall) {
   const bool cylinder = wall && std::string(a[10]) == "cylinder";
   const double R = wall ? std::atof(a[11]) : 0.0;
   const std::string require = a[wall ? 12 : 10];
-  capillary::bridge<policy> b;
+  dem::liquid_params liquid;  // the same liquid as capillary::dem takes it
+  liquid.surface_tension = gamma;
+  liquid.contact_angle = theta * deg;
+  liquid.receding_contact_angle = hysteresis ? receding * deg : dem::liquid_params::same_angle;
+  liquid.viscosity = stretched.viscosity;
+  liquid.viscous_min_gap_ratio = visc.min_gap_ratio;
+  const dem_bridge dem_model = dem_named(a[1], liquid);
+  capillary::bridge<policy> b, b_dem;
   int stretched_steps = 0, approach = 0, after_rupture = 0, distinct = 0, viscous = 0, tangential = 0;
   double least_difference = std::numeric_limits<double>::infinity();  // of the two angles' forces
   for (const frame& f : frames) {
@@ -288,6 +345,8 @@ int moving(char** a, bool wall) {
                      (wall ? 0.0 : capillary::liquid_per_particle<policy>(r2, w, rho_s, rho_w));
     b.set_volume(V);
     b.update(gap, gap > 0 ? k.rupture(g, stretched, V) : 0.0);
+    b_dem.set_volume(V);
+    b_dem.update(gap, gap > 0 ? dem_model.rupture(g, V) : 0.0);
     // the relative velocity of 2 w.r.t. 1 at the mid-gap point x_c
     const vec xc = x1 + (r1 + 0.5 * gap) * n;
     const vec vc = wall ? vec{} - (v1 + cross(w1, xc - x1)) : (v2 + cross(w2, xc - x2)) - (v1 + cross(w1, xc - x1));
@@ -314,6 +373,7 @@ int moving(char** a, bool wall) {
     }
     const std::string at = "step " + std::to_string(f.step) + " (gap " + std::to_string(gap) + " m)";
     if (!b.exists()) {
+      expect(!b_dem.exists(), at + ": capillary::dem's rupture criterion keeps a bridge here");
       for (const char* c : {"fx", "fy", "fz", "tqx", "tqy", "tqz"}) {
         expect(f.at(1, c) == 0.0, at + ": atom 1 " + c + " not zero without a bridge");
         if (!wall) expect(f.at(2, c) == 0.0, at + ": atom 2 " + c + " not zero without a bridge");
@@ -325,6 +385,20 @@ int moving(char** a, bool wall) {
     if (!wall) {
       expect_vec(at + ": atom 2 force", column(f, 2, "fx", "fy", "fz"), f2, 1e-12);
       expect_vec(at + ": atom 2 torque", column(f, 2, "tqx", "tqy", "tqz"), t2, 1e-12);
+    }
+    // capillary::dem's own kernel on the same state
+    expect(b_dem.exists(), at + ": capillary::dem's rupture criterion has no bridge here");
+    const dem::v3<double> n3 = to_v3(n);
+    const dem::bridge_motion<double> m =
+        wall ? dem::wall_motion(to_v3(v1), to_v3(w1), r1, dem::v3<double>{0, 0, 0}, n3, gap)
+             : dem::pair_motion(to_v3(v1), to_v3(w1), r1, to_v3(v2), to_v3(w2), r2, n3, gap);
+    dem::v3<double> d2{0, 0, 0}, d1t{0, 0, 0}, d2t{0, 0, 0};
+    dem_model.force(g, V, n3, m, d2, d1t, d2t);
+    expect_vec(at + ": atom 1 force (capillary::dem)", column(f, 1, "fx", "fy", "fz"), vec{} - from_v3(d2), 1e-12);
+    expect_vec(at + ": atom 1 torque (capillary::dem)", column(f, 1, "tqx", "tqy", "tqz"), from_v3(d1t), 1e-12);
+    if (!wall) {
+      expect_vec(at + ": atom 2 force (capillary::dem)", column(f, 2, "fx", "fy", "fz"), from_v3(d2), 1e-12);
+      expect_vec(at + ": atom 2 torque (capillary::dem)", column(f, 2, "tqx", "tqy", "tqz"), from_v3(d2t), 1e-12);
     }
   }
   const auto needs = [&](const char* what) { return require.find(what) != std::string::npos; };
