@@ -153,6 +153,11 @@ void FixCapillary::parse(int narg, char** arg) {
       } else {
         stop("wall = '" + style + "': valid wall styles are xplane, yplane, zplane, zcylinder");
       }
+      if (a + 2 < narg && std::string(arg[a + 2]) == "shear") {  // wall ... shear DIM V
+        if (a + 4 >= narg) stop("wall " + style + " shear needs DIM and V");
+        set_shear(wl, arg[a + 3], arg[a + 4], "wall " + style + " shear");
+        a += 3;
+      }
       if (int(walls_.size()) == max_walls) stop("more than " + std::to_string(max_walls) + " walls");
       walls_.push_back(wl);
     } else {
@@ -208,6 +213,34 @@ void FixCapillary::parse(int narg, char** arg) {
   } catch (const std::exception& e) {
     stop(std::string("rupture: ") + e.what());
   }
+}
+
+void FixCapillary::set_shear(liquid_wall& wl, const char* dim, const char* value, const std::string& what) const {
+  const std::string d = dim;
+  const int k = d == "x" ? 0 : d == "y" ? 1 : d == "z" ? 2 : -1;
+  const auto stop = [&](const std::string& m) { error->all(FLERR, ("fix capillary: " + what + " " + m).c_str()); };
+  if (k < 0) stop("DIM = '" + d + "': valid values are x, y, z");
+  // in the wall's own surface: the fix keeps the wall where it is
+  if (wl.kind == liquid_wall::plane && k == wl.dim)
+    stop("DIM = " + d + ": along the plane's normal (the plane would move); valid: the other two");
+  if (wl.kind == liquid_wall::zcylinder && k != 2) stop("DIM = " + d + ": the cylinder moves along its axis only: z");
+  double v = 0;
+  if (!parse_number(value, v)) stop("V = '" + std::string(value) + "' is not a number");
+  wl.velocity[0] = wl.velocity[1] = wl.velocity[2] = 0.0;
+  wl.velocity[k] = v;
+}
+
+int FixCapillary::modify_param(int narg, char** arg) {
+  if (narg < 1 || std::string(arg[0]) != "wall_shear") return 0;
+  if (narg < 4) error->all(FLERR, "fix capillary: fix_modify wall_shear needs K DIM V");
+  char* end = nullptr;
+  const long k = std::strtol(arg[1], &end, 10);
+  if (end == arg[1] || *end != '\0' || k < 1 || k > long(walls_.size()))
+    error->all(FLERR, ("fix capillary: fix_modify wall_shear K = '" + std::string(arg[1]) +
+                       "': valid range is 1.." + std::to_string(walls_.size()) + " (the walls in the order given)")
+                          .c_str());
+  set_shear(walls_[std::size_t(k - 1)], arg[2], arg[3], "fix_modify wall_shear " + std::string(arg[1]));
+  return 4;
 }
 
 int FixCapillary::setmask() { return PRE_EXCHANGE | POST_FORCE; }
@@ -421,7 +454,7 @@ void FixCapillary::post_force(int /*vflag*/) {
         const double inv = 1.0 / dist;
         const double n[3] = {inv * (x[hi][0] - x[lo][0]), inv * (x[hi][1] - x[lo][1]), inv * (x[hi][2] - x[lo][2])};
         double f2[3], t1[3], t2[3];
-        moving_bridge_force(g, V, n, lo, hi, f2, t1, t2);
+        moving_bridge_force(g, V, n, lo, hi, nullptr, f2, t1, t2);
         for (int c = 0; c < 3; ++c) {
           if (i == hi || j_local) {
             f[hi][c] += f2[c];
@@ -538,9 +571,10 @@ void FixCapillary::wall_bridge(int i, int k, bool had, double share_i) {
   count_bridge(i);
   double** f = atom->f;
   if (moving_) {
-    // the particle is body 1, the wall (at rest) body 2: the particle gets -f2 and t1
+    // the particle is body 1, the wall (moving at its `shear` velocity) body 2: the particle
+    // gets -f2 and t1
     double f2[3], t1[3], t2[3];
-    moving_bridge_force(g, V, n, i, -1, f2, t1, t2);
+    moving_bridge_force(g, V, n, i, -1, wl.velocity, f2, t1, t2);
     for (int c = 0; c < 3; ++c) {
       f[i][c] -= f2[c];
       atom->torque[i][c] += t1[c];
@@ -556,7 +590,7 @@ void FixCapillary::wall_bridge(int i, int k, bool had, double share_i) {
 }
 
 void FixCapillary::moving_bridge_force(const geometry& g, double V, const double n[3], int body1, int body2,
-                                       double f2[3], double t1[3], double t2[3]) const {
+                                       const double* wall_velocity, double f2[3], double t1[3], double t2[3]) const {
   using capillary::dem::v3;
   const auto vec = [](const double* a) { return v3<double>{a[0], a[1], a[2]}; };
   const v3<double> nrm{n[0], n[1], n[2]};
@@ -567,7 +601,7 @@ void FixCapillary::moving_bridge_force(const geometry& g, double V, const double
   const capillary::dem::bridge_motion<double> m =
       body2 >= 0 ? capillary::dem::pair_motion(v1, w1, r1, vec(atom->v[body2]), vec(atom->omega[body2]),
                                                atom->radius[body2], nrm, gap)
-                 : capillary::dem::wall_motion(v1, w1, r1, v3<double>{0.0, 0.0, 0.0}, nrm, gap);
+                 : capillary::dem::wall_motion(v1, w1, r1, vec(wall_velocity), nrm, gap);
   // capillary::dem's add_bridge_force(): theta_r while dh/dt > 0, theta otherwise
   const fluid& angle = hysteresis_ && m.gap_rate > 0.0 ? fluid_receding_ : fluid_;
   v3<double> force = v3<double>{0.0, 0.0, 0.0} - force_(g, angle, V) * nrm;  // attractive: 2 towards 1

@@ -10,6 +10,12 @@
 ///     wall zcylinder R CX CY GROUP       inner surface of the cylinder of radius R around the
 ///                                        z-parallel axis through (CX, CY), for the particles
 ///                                        of GROUP (the cylinder's extent along z)
+///     ... [shear DIM V]                  after a wall: its velocity V [m/s] along DIM, in its
+///                                        own surface (a plane: not its normal; the cylinder:
+///                                        z), as fix wall/gran's `shear`; only the viscous force
+///                                        reads it (default 0)
+///     fix_modify ID wall_shear K DIM V   the same for wall K (1, 2, ... in the order given),
+///                                        between runs (e.g. when the cylinder starts its lift)
 ///
 /// SI units; theta in degrees. NAME is any law of `capillary laws` (capillary::all_laws),
 /// rupture any criterion of capillary::all_rupture_criteria (default: the law's own).
@@ -48,8 +54,8 @@
 ///
 /// Particle-wall bridges (wall_bridges yes): the wall carries no liquid, so a particle-wall
 /// bridge holds V_i / N_i; the law's sphere-plate geometry (pair_geometry::sphere_wall) at the
-/// gap to the wall's surface, the same hysteresis and viscous force (the wall at rest), counted
-/// in N_i; as capillary::dem. LIGGGHTS's
+/// gap to the wall's surface, the same hysteresis and viscous force (with the wall's `shear`
+/// velocity), counted in N_i; as capillary::dem. LIGGGHTS's
 /// `fix wall/gran` keeps its wall geometry private, so the fix is given it with `wall` keywords.
 ///
 /// Global vector (thermo_style custom f_ID[1] f_ID[2] f_ID[3]): [1] number of particle-particle
@@ -141,16 +147,24 @@ class FixCapillary : public LAMMPS_NS::Fix {
     int dim = 2;
     double c = 0, radius = 0, cx = 0, cy = 0;
     int groupbit = 0;
+    double velocity[3] = {0.0, 0.0, 0.0};  // `shear`: in the wall's surface
   };
 
   void parse(int narg, char** arg);
+  /// `fix_modify ID wall_shear K DIM V`: sets wall K's velocity (LIGGGHTS calls it with the
+  /// arguments after ID; returns how many it used, 0 for another keyword).
+  int modify_param(int narg, char** arg) override;
+  /// Sets wall wl's `shear` velocity: DIM x|y|z within its surface, V a number (errors name
+  /// the keyword `what`).
+  void set_shear(liquid_wall& wl, const char* dim, const char* value, const std::string& what) const;
   /// The force f2 of an existing bridge on body 2 and the torques t1, t2 on bodies 1 and 2
-  /// (particles `body1`, `body2`; body2 = -1: a wall at rest), unit normal n from 1 to 2, when
+  /// (particles `body1`, `body2`; body2 = -1: a wall moving at wall_velocity, its `shear`),
+  /// unit normal n from 1 to 2, when
   /// hysteresis or viscosity is on: the law's force with the angle of the gap rate (theta_r while
   /// dh/dt > 0, else theta) and the viscous force (capillary/dem/viscous_pair.hpp), as
   /// capillary::dem's add_bridge_force(). Body 1 gets -f2.
-  void moving_bridge_force(const geometry& g, double V, const double n[3], int body1, int body2, double f2[3],
-                           double t1[3], double t2[3]) const;
+  void moving_bridge_force(const geometry& g, double V, const double n[3], int body1, int body2,
+                           const double* wall_velocity, double f2[3], double t1[3], double t2[3]) const;
   /// Stops with an error when the viscous force needs what the run lacks: ghost velocities, or
   /// a time step within the explicit bound.
   void check_viscous() const;

@@ -18,13 +18,14 @@
 ///       carries no liquid, N = 1), towards the wall, from contact until the first step beyond
 ///       the law's rupture distance for that geometry, and 0 from then on (1e-12 relative).
 ///   check moving_pair DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO REQUIRE
-///   check moving_wall DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO plane|cylinder R REQUIRE
+///   check moving_wall DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO plane|cylinder R VW REQUIRE
 ///       The same two spheres (or the sphere at the wall, as sphere_wall) in any motion given by
 ///       fix move, with hysteresis (RECEDING_DEG < THETA_DEG) and the viscous force (viscosity ETA,
 ///       minimum gap RATIO R*). Expected, from the dumped positions, velocities and angular
 ///       velocities: the relative velocity at the mid-gap point, written out here from its
 ///       definition, vc = (v_2 + w_2 x (x_c - x_2)) - (v_1 + w_1 x (x_c - x_1)), x_c = x_1 +
-///       (r_1 + h/2) n (a wall: v_2 = 0), its normal part dh/dt = n.vc and tangential part v_t;
+///       (r_1 + h/2) n (a wall: v_2 = VW, "vx,vy,vz", w_2 = 0), its normal part dh/dt = n.vc and
+///       tangential part v_t;
 ///       the law type's force with the receding angle when dh/dt > 0, else with THETA_DEG; the
 ///       rupture criterion with the receding angle; plus viscous_bridge's normal force at dh/dt
 ///       and its tangential force along v_t (capillary/viscous.hpp, called directly), whose
@@ -306,7 +307,12 @@ int moving(char** a, bool wall) {
   const double w = std::atof(a[4]), rho_s = std::atof(a[5]), rho_w = std::atof(a[6]);
   const bool cylinder = wall && std::string(a[10]) == "cylinder";
   const double R = wall ? std::atof(a[11]) : 0.0;
-  const std::string require = a[wall ? 12 : 10];
+  const std::string require = a[wall ? 13 : 10];
+  vec wall_velocity;
+  if (wall && std::sscanf(a[12], "%lf,%lf,%lf", &wall_velocity.c[0], &wall_velocity.c[1], &wall_velocity.c[2]) != 3) {
+    std::printf("FAIL VW = '%s': expected vx,vy,vz\n", a[12]);
+    return 1;
+  }
   dem::liquid_params liquid;  // the same liquid as capillary::dem takes it
   liquid.surface_tension = gamma;
   liquid.contact_angle = theta * deg;
@@ -349,7 +355,8 @@ int moving(char** a, bool wall) {
     b_dem.update(gap, gap > 0 ? dem_model.rupture(g, V) : 0.0);
     // the relative velocity of 2 w.r.t. 1 at the mid-gap point x_c
     const vec xc = x1 + (r1 + 0.5 * gap) * n;
-    const vec vc = wall ? vec{} - (v1 + cross(w1, xc - x1)) : (v2 + cross(w2, xc - x2)) - (v1 + cross(w1, xc - x1));
+    const vec vc =
+        wall ? wall_velocity - (v1 + cross(w1, xc - x1)) : (v2 + cross(w2, xc - x2)) - (v1 + cross(w1, xc - x1));
     const double rate = dot(vc, n);
     const vec vt = vc - rate * n;
     vec f2, t1, t2;  // force on body 2, torques on 1 and 2
@@ -390,7 +397,7 @@ int moving(char** a, bool wall) {
     expect(b_dem.exists(), at + ": capillary::dem's rupture criterion has no bridge here");
     const dem::v3<double> n3 = to_v3(n);
     const dem::bridge_motion<double> m =
-        wall ? dem::wall_motion(to_v3(v1), to_v3(w1), r1, dem::v3<double>{0, 0, 0}, n3, gap)
+        wall ? dem::wall_motion(to_v3(v1), to_v3(w1), r1, to_v3(wall_velocity), n3, gap)
              : dem::pair_motion(to_v3(v1), to_v3(w1), r1, to_v3(v2), to_v3(w2), r2, n3, gap);
     dem::v3<double> d2{0, 0, 0}, d1t{0, 0, 0}, d2t{0, 0, 0};
     dem_model.force(g, V, n3, m, d2, d1t, d2t);
@@ -512,7 +519,7 @@ int main(int argc, char** argv) {
     if (mode == "two_spheres" && argc == 9) return two_spheres(argv + 2);
     if (mode == "sphere_wall" && argc == 11) return sphere_wall(argv + 2);
     if (mode == "moving_pair" && argc == 13) return moving(argv + 2, false);
-    if (mode == "moving_wall" && argc == 15) return moving(argv + 2, true);
+    if (mode == "moving_wall" && argc == 16) return moving(argv + 2, true);
     if (mode == "same" && argc == 4) return same(argv + 2);
     if (mode == "liquid" && argc == 7) return liquid(argv + 2);
     if (mode == "same_bridges" && argc == 4) return same_bridges(argv + 2);

@@ -75,13 +75,23 @@ CASES = {
                                     [("moving_pair", 0, "toroidal", "40", "10", "0", "0.001", "rupture")]),
     # a sphere pulled off the plane (1 m/s) sliding along it (0.3 m/s), viscous and hysteretic
     "sphere_plane_viscous": ([(1, "in.sphere_wall", dict(HYSTERESIS, viscosity="0.05", vy="0.3"))],
-                             [("moving_wall", 0, "toroidal", "40", "10", "0.05", "0.001", "plane", "0",
+                             [("moving_wall", 0, "toroidal", "40", "10", "0.05", "0.001", "plane", "0", "0,0,0",
                                "rupture,tangential")]),
     "sphere_cylinder_viscous": ([(1, "in.sphere_wall", dict(HYSTERESIS, cylinder="1", viscosity="0.05", vy="0.3"))],
                                 [("moving_wall", 0, "toroidal", "40", "10", "0.05", "0.001", "cylinder", "0.005",
-                                  "rupture,tangential")]),
+                                  "0,0,0", "rupture,tangential")]),
+    # the same with the wall moving in its surface at 0.2 m/s: the plane along x (its `shear`
+    # keyword), the cylinder along z (set by fix_modify wall_shear after the fix's definition)
+    "sphere_plane_viscous_shear": ([(1, "in.sphere_wall", dict(HYSTERESIS, viscosity="0.05", vy="0.3", shear="0.2"))],
+                                   [("moving_wall", 0, "toroidal", "40", "10", "0.05", "0.001", "plane", "0",
+                                     "0.2,0,0", "rupture,tangential")]),
+    "sphere_cylinder_viscous_shear": ([(1, "in.sphere_wall", dict(HYSTERESIS, cylinder="1", viscosity="0.05",
+                                                                   vy="0.3", shear="0.2", shear_by_modify="1"))],
+                                      [("moving_wall", 0, "toroidal", "40", "10", "0.05", "0.001", "cylinder",
+                                        "0.005", "0,0,0.2", "rupture,tangential")]),
 }
-# bad input: the run must stop with a LIGGGHTS error naming the keyword
+# bad input: the run must stop with a LIGGGHTS error naming the keyword (in.two_spheres unless
+# the entry names another input)
 ERRORS = {
     "error_law": ({"law": "no_such_law"}, "fix capillary: law: invalid law = 'no_such_law': valid values are toroidal"),
     "error_theta": ({"theta": "95"}, "fix capillary: theta = 95.000000 deg: valid range is [0, 90)"),
@@ -93,6 +103,10 @@ ERRORS = {
                              "fix capillary: receding_theta = 30.000000 deg: valid range is [0, theta = 20.000000]"),
     # eta = 0.1 Pa s at dt = 1e-6 s: dt c_max / m* = 0.18 > 0.1 (the largest dt is 5.56e-7 s)
     "error_viscous_dt": ({"viscosity": "0.1"}, "fix capillary: invalid dt (for the viscous bridge force with viscosity"),
+    "error_wall_shear_normal": ({"shear": "0.1", "shear_normal": "1"},
+                                "fix capillary: wall zplane shear DIM = z: along the plane's normal", "in.sphere_wall"),
+    "error_wall_shear_index": ({"shear": "0.1", "shear_by_modify": "1", "shear_wall": "2"},
+                               "fix capillary: fix_modify wall_shear K = '2': valid range is 1..1", "in.sphere_wall"),
     # without pair gran, which would refuse the missing ghost velocities itself
     "error_ghost_velocity": ({"viscosity": "0.05", "ghostvel": "no", "contacts": "0"},
                              "fix capillary: viscosity > 0 or receding_theta < theta needs the ghost particles' "
@@ -130,8 +144,8 @@ def main():
         return 0
     case, engine, checker, mpiexec, input_dir, work = sys.argv[1:7]
     if case in ERRORS:
-        variables, message = ERRORS[case]
-        cmd = [engine, "-in", os.path.join(input_dir, "in.two_spheres"), "-log", "none"]
+        variables, message, *other = ERRORS[case]
+        cmd = [engine, "-in", os.path.join(input_dir, other[0] if other else "in.two_spheres"), "-log", "none"]
         for k, v in variables.items():
             cmd += ["-var", k, v]
         os.makedirs(work, exist_ok=True)
@@ -174,10 +188,10 @@ def main():
         elif check[0] == "moving_pair":  # law, theta, receding, eta, ratio, require
             law, theta, receding, eta, ratio, require = check[2:]
             args = ["moving_pair", dumps[check[1]], law, TWO[0], theta, *TWO[2:], receding, eta, ratio, require]
-        elif check[0] == "moving_wall":  # as moving_pair, then the wall and R, then require
-            law, theta, receding, eta, ratio, wall, radius, require = check[2:]
+        elif check[0] == "moving_wall":  # as moving_pair, then the wall, R and its velocity, then require
+            law, theta, receding, eta, ratio, wall, radius, velocity, require = check[2:]
             args = ["moving_wall", dumps[check[1]], law, TWO[0], theta, *TWO[2:], receding, eta, ratio, wall, radius,
-                    require]
+                    velocity, require]
         elif check[0] in ("same", "same_bridges"):
             args = [check[0], dumps[check[1]], dumps[check[2]]]
         else:  # liquid: the packing's w, rho_s, rho_w (examples/liggghts/in.wet_packing)
