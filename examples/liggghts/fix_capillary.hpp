@@ -4,11 +4,18 @@
 ///        between the particles of a group.
 ///
 ///     fix ID GROUP capillary law NAME gamma G theta T w W [rho_w R] [lambda L]
-///         [rupture NAME] [wall_bridges no | wall_bridges yes wall STYLE ARGS [wall ...]]
+///         [rupture NAME] [viscosity ETA] [viscous_min_gap RATIO] [receding_theta TR]
+///         [wall_bridges no | wall_bridges yes wall STYLE ARGS [wall ...]]
 ///     wall xplane|yplane|zplane C        the plane x|y|z = C (both sides)
 ///     wall zcylinder R CX CY GROUP       inner surface of the cylinder of radius R around the
 ///                                        z-parallel axis through (CX, CY), for the particles
 ///                                        of GROUP (the cylinder's extent along z)
+///     ... [shear DIM V]                  after a wall: its velocity V [m/s] along DIM, in its
+///                                        own surface (a plane: not its normal; the cylinder:
+///                                        z), as fix wall/gran's `shear`; only the viscous force
+///                                        reads it (default 0)
+///     fix_modify ID wall_shear K DIM V   the same for wall K (1, 2, ... in the order given),
+///                                        between runs (e.g. when the cylinder starts its lift)
 ///
 /// SI units; theta in degrees. NAME is any law of `capillary laws` (capillary::all_laws),
 /// rupture any criterion of capillary::all_rupture_criteria (default: the law's own).
@@ -33,9 +40,22 @@
 /// is ordered by tag) and stay equal bit for bit. The previous step's counts of ghosts come by
 /// forward communication.
 ///
+/// Viscous force and hysteresis (as capillary::dem, include/capillary/dem/interactions.hpp):
+/// `viscosity` ETA [Pa s] > 0 adds to every bridge the viscous force of capillary/viscous.hpp
+/// (normal lubrication with Pitois et al.'s finite-bridge factor, Goldman et al.'s tangential
+/// term, both at max(h, RATIO R*)) from the relative velocity at the mid-gap point and its
+/// torques (capillary/dem/viscous_pair.hpp); it needs ghost velocities (`communicate single vel
+/// yes`) and dt within the DEM's explicit bound dt c_max / m* <= 0.1 (checked at init).
+/// `receding_theta` TR [deg] in [0, theta]: a bridge whose gap grows (dh/dt > 0 at the mid-gap
+/// point, that step's alone) has the law's force with TR, otherwise (at rest, approaching) with
+/// theta, and the rupture distance is always the one with TR (it ruptures while stretched).
+/// Defaults: viscosity 0 (no viscous force), viscous_min_gap 1e-3, receding_theta = theta (no
+/// hysteresis): the plain bridge, evaluated by the same expressions as without the keywords.
+///
 /// Particle-wall bridges (wall_bridges yes): the wall carries no liquid, so a particle-wall
 /// bridge holds V_i / N_i; the law's sphere-plate geometry (pair_geometry::sphere_wall) at the
-/// gap to the wall's surface, the same hysteresis, counted in N_i; as capillary::dem. LIGGGHTS's
+/// gap to the wall's surface, the same hysteresis and viscous force (with the wall's `shear`
+/// velocity), counted in N_i; as capillary::dem. LIGGGHTS's
 /// `fix wall/gran` keeps its wall geometry private, so the fix is given it with `wall` keywords.
 ///
 /// Global vector (thermo_style custom f_ID[1] f_ID[2] f_ID[3]): [1] number of particle-particle
@@ -51,6 +71,7 @@
 #include <capillary/bridge.hpp>
 #include <capillary/fluid.hpp>
 #include <capillary/units.hpp>
+#include <capillary/viscous.hpp>
 
 #include <functional>
 #include <string>
@@ -126,9 +147,27 @@ class FixCapillary : public LAMMPS_NS::Fix {
     int dim = 2;
     double c = 0, radius = 0, cx = 0, cy = 0;
     int groupbit = 0;
+    double velocity[3] = {0.0, 0.0, 0.0};  // `shear`: in the wall's surface
   };
 
   void parse(int narg, char** arg);
+  /// `fix_modify ID wall_shear K DIM V`: sets wall K's velocity (LIGGGHTS calls it with the
+  /// arguments after ID; returns how many it used, 0 for another keyword).
+  int modify_param(int narg, char** arg) override;
+  /// Sets wall wl's `shear` velocity: DIM x|y|z within its surface, V a number (errors name
+  /// the keyword `what`).
+  void set_shear(liquid_wall& wl, const char* dim, const char* value, const std::string& what) const;
+  /// The force f2 of an existing bridge on body 2 and the torques t1, t2 on bodies 1 and 2
+  /// (particles `body1`, `body2`; body2 = -1: a wall moving at wall_velocity, its `shear`),
+  /// unit normal n from 1 to 2, when
+  /// hysteresis or viscosity is on: the law's force with the angle of the gap rate (theta_r while
+  /// dh/dt > 0, else theta) and the viscous force (capillary/dem/viscous_pair.hpp), as
+  /// capillary::dem's add_bridge_force(). Body 1 gets -f2.
+  void moving_bridge_force(const geometry& g, double V, const double n[3], int body1, int body2,
+                           const double* wall_velocity, double f2[3], double t1[3], double t2[3]) const;
+  /// Stops with an error when the viscous force needs what the run lacks: ghost velocities, or
+  /// a time step within the explicit bound.
+  void check_viscous() const;
   /// Enters bridge b with partner `key` (a tag, or a wall's key) in i's partner list by tag.
   void append(int i, int key, const capillary::bridge<policy>& b);
   /// Counts one more bridge of local particle i this step (N_i), within max_partners.
@@ -154,7 +193,12 @@ class FixCapillary : public LAMMPS_NS::Fix {
 
   std::string law_name_, rupture_name_;
   law_fn force_, rupture_;
-  fluid fluid_{0.0, 0.0};
+  fluid fluid_{0.0, 0.0};           // theta (the advancing angle): the force of a bridge at rest
+  fluid fluid_receding_{0.0, 0.0};  // theta_r and the viscosity: the rupture, a stretched bridge's
+                                    // force and the viscous force (capillary::dem's bridge_model::fl)
+  bool hysteresis_ = false;         // theta_r != theta
+  capillary::viscous_bridge viscous_;  // its min_gap_ratio
+  bool moving_ = false;             // hysteresis_ or viscosity > 0: the bridges read the velocities
   double w_ = 0, rho_w_ = 1000.0;
 
   LAMMPS_NS::NeighList* list_ = nullptr;
