@@ -152,29 +152,37 @@ TEST_CASE("checkpoint and resume reproduce the uninterrupted run bitwise", "[dem
   ref.generate();
   REQUIRE(ref.run());
   const std::uint64_t total = ref.steps();
-  // Interrupt once early (settle or wet phase) and once late (lift or rest).
+  // One run interrupted twice, early (settle or wet phase) and late (lift or rest): the second
+  // piece starts from the first checkpoint, the last from the second, and the end must be the
+  // uninterrupted run's (so a resumed run also writes a checkpoint that resumes exactly).
+  cyl a(tiny(w, 11));
+  a.generate();
+  cyl* current = &a;
+  cyl pieces[2];
+  int n = 0;
   for (const double frac : {w > 0 ? 0.2 : 0.1, w > 0 ? 0.9 : 0.6}) {
     CAPTURE(w, frac);
     const std::uint64_t stop_at = std::uint64_t(frac * double(total));
-    cyl a(tiny(w, 11));
-    a.generate();
-    REQUIRE_FALSE(a.run([&] { return a.steps() >= stop_at; }));
-    REQUIRE(a.steps() == stop_at);
+    cyl& h = *current;
+    REQUIRE_FALSE(h.run([&] { return h.steps() >= stop_at; }));
+    REQUIRE(h.steps() == stop_at);
     std::stringstream blob;
-    a.save(blob);
+    h.save(blob);
     const sc::checkpoint_header hdr = sc::read_checkpoint_header(blob);
     CHECK(hdr.law == "toroidal");
     CHECK(hdr.rupture == "lian");
-    cyl b;  // default card: everything comes from the checkpoint
+    cyl& b = pieces[n++];  // default card: everything comes from the checkpoint
     b.load(blob);
     CHECK(b.card().seed == 11);
-    CHECK(b.current_phase() == a.current_phase());
-    REQUIRE(b.run());
-    require_same(ref, b);
-    const sc::cylinder_result ra = ref.result(), rb = b.result();
-    CHECK(ra.angle.alpha_deg == rb.angle.alpha_deg);
-    CHECK(ra.angle.alpha_silhouette_deg == rb.angle.alpha_silhouette_deg);
+    CHECK(b.current_phase() == h.current_phase());
+    CHECK(b.steps() == stop_at);
+    current = &b;
   }
+  REQUIRE(current->run());
+  require_same(ref, *current);
+  const sc::cylinder_result ra = ref.result(), rb = current->result();
+  CHECK(ra.angle.alpha_deg == rb.angle.alpha_deg);
+  CHECK(ra.angle.alpha_silhouette_deg == rb.angle.alpha_silhouette_deg);
 }
 
 TEST_CASE("checkpoint reader refuses foreign or truncated data", "[dem][scenario][checkpoint]") {

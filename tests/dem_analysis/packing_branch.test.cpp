@@ -71,31 +71,22 @@ TEST_CASE("a packing continued with another card equals that card's run from scr
     REQUIRE(branched.run());
     require_same(branched, base);
   }
-  // Another water content with another fluid (w, gamma and theta act only after the settle),
-  // and other friction and lift speed.
-  sc::cylinder_test wet = tiny(0.02);
-  wet.liquid.surface_tension = 0.04;
-  wet.liquid.contact_angle = 0.5;
-  sc::cylinder_test other_friction = tiny(0.0);
-  other_friction.contact.fric = 0.4;
-  other_friction.contact.rr_fric = 0.1;
-  other_friction.lift_speed = 0.07;
-  for (const sc::cylinder_test& card : {wet, other_friction}) {
-    CAPTURE(card.liquid.w, card.contact.fric);
-    const cyl scratch = from_scratch(card);
-    cyl branched(card);
-    std::istringstream is(packing);
-    branched.start_from_packing(is, card);
-    REQUIRE(branched.run());
-    require_same(branched, scratch);
-  }
-  // A law parameter that acts only when wet: the branched run takes this object's law.
+  // Every field that acts only after the settle changed at once: another water content with
+  // another fluid (w, gamma, theta), other friction and lift speed, and a law parameter (the
+  // branched run takes this object's law). A field start_from_packing() did not take from the
+  // card would leave the branched run on the packing's value and make it differ.
+  sc::cylinder_test card = tiny(0.02);
+  card.liquid.surface_tension = 0.04;
+  card.liquid.contact_angle = 0.5;
+  card.contact.fric = 0.4;
+  card.contact.rr_fric = 0.1;
+  card.lift_speed = 0.07;
   capillary::laws::toroidal law;
   law.lambda = 0.3;
-  const cyl scratch = from_scratch(tiny(0.01), nullptr, law);
-  cyl branched(tiny(0.01), law);
+  const cyl scratch = from_scratch(card, nullptr, law);
+  cyl branched(card, law);
   std::istringstream is(packing);
-  branched.start_from_packing(is, tiny(0.01));
+  branched.start_from_packing(is, card);
   REQUIRE(branched.run());
   require_same(branched, scratch);
   CHECK(branched.engine().law().lambda == 0.3);
