@@ -16,9 +16,7 @@ easo and ours@easo. Needs Debian's numpy and matplotlib. docs/coupling.md explai
 
 import argparse
 import math
-import os
 import pathlib
-import subprocess
 import sys
 
 import matplotlib
@@ -27,42 +25,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-INPUT = ROOT / "examples" / "liggghts" / "in.compare_easo"
+from liggghts_pair_run import ROOT, run_pair  # noqa: E402
 W, THETA_DEG, RHO_S, RHO_W = 0.01, 20.0, 2500.0, 1000.0
 
 
-def read_dump(path):
-    """(gap, fx of atom 1) per step from a dump custom file."""
-    gaps, forces = [], []
-    lines = pathlib.Path(path).read_text().splitlines()
-    k = 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: ATOMS"):
-            cols = lines[k].split()[2:]
-            rows = {}
-            for line in lines[k + 1:k + 3]:
-                v = dict(zip(cols, map(float, line.split())))
-                rows[int(v["id"])] = v
-            a, b = rows[1], rows[2]
-            d = math.dist((a["x"], a["y"], a["z"]), (b["x"], b["y"], b["z"]))
-            gaps.append(d - a["radius"] - b["radius"])
-            forces.append(a["fx"])
-            k += 3
-        else:
-            k += 1
-    return np.array(gaps), np.array(forces)
-
-
 def run(engine, work, name, variables):
-    dump = work / f"{name}.dump"
-    cmd = [engine, "-in", str(INPUT), "-log", "none", "-screen", "none", "-var", "dumpfile", str(dump)]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    subprocess.run(cmd, check=True, env=env)
-    print(" ".join(cmd))
-    return read_dump(dump)
+    """(gap, fx of atom 1) per step of one run."""
+    gaps, forces = [], []
+    for a, b in run_pair(engine, work, name, variables):
+        d = math.dist((a["x"], a["y"], a["z"]), (b["x"], b["y"], b["z"]))
+        gaps.append(d - a["radius"] - b["radius"])
+        forces.append(a["fx"])
+    return np.array(gaps), np.array(forces)
 
 
 def main():

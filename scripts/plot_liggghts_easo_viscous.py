@@ -24,9 +24,7 @@ against the gap. Needs Debian's numpy and matplotlib.
 
 import argparse
 import math
-import os
 import pathlib
-import subprocess
 import sys
 
 import matplotlib
@@ -35,43 +33,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-INPUT = ROOT / "examples" / "liggghts" / "in.compare_easo"
+from liggghts_pair_run import ROOT, run_pair  # noqa: E402
 W, THETA_DEG, RHO_S, RHO_W = 0.01, 20.0, 2500.0, 1000.0
 ETA, RATIO, VX, VY = 0.05, 1e-3, 1.0, 0.5
 R = 1e-3  # both spheres' radius [m]
 
 
-def read_dump(path):
-    """Per step: (centre vector x_2 - x_1, force on sphere 1) as arrays of shape (steps, 3)."""
-    d, f = [], []
-    lines = pathlib.Path(path).read_text().splitlines()
-    k = 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: ATOMS"):
-            cols = lines[k].split()[2:]
-            rows = {}
-            for line in lines[k + 1:k + 3]:
-                v = dict(zip(cols, map(float, line.split())))
-                rows[int(v["id"])] = v
-            a, b = rows[1], rows[2]
-            d.append([b["x"] - a["x"], b["y"] - a["y"], b["z"] - a["z"]])
-            f.append([a["fx"], a["fy"], a["fz"]])
-            k += 3
-        else:
-            k += 1
-    return np.array(d), np.array(f)
-
-
 def run(engine, work, name, variables):
-    dump = work / f"{name}.dump"
-    cmd = [engine, "-in", str(INPUT), "-log", "none", "-screen", "none", "-var", "dumpfile", str(dump)]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    subprocess.run(cmd, check=True, env=env)
-    print(" ".join(cmd))
-    return read_dump(dump)
+    """Per step of one run: (centre vector x_2 - x_1, force on sphere 1) as arrays of shape (steps, 3)."""
+    d, f = [], []
+    for a, b in run_pair(engine, work, name, variables):
+        d.append([b["x"] - a["x"], b["y"] - a["y"], b["z"] - a["z"]])
+        f.append([a["fx"], a["fy"], a["fz"]])
+    return np.array(d), np.array(f)
 
 
 def viscous_term(engine, work, easo):
