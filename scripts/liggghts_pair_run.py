@@ -38,3 +38,18 @@ def run_pair(engine, work, name, variables):
     subprocess.run(cmd, check=True, env=env)
     print(" ".join(cmd))
     return read_pair_dump(dump)
+
+
+def parse_arguments(doc, figure, work):
+    """--engine (required), --out (default docs/figures/FIGURE), --work (default WORK, created):
+    returns (the parsed arguments, the work directory as a Path)."""
+    import argparse
+
+    p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--engine", required=True)
+    p.add_argument("--out", default=str(ROOT / "docs" / "figures" / figure))
+    p.add_argument("--work", default=work)
+    a = p.parse_args()
+    path = pathlib.Path(a.work)
+    path.mkdir(parents=True, exist_ok=True)
+    return a, path

@@ -14,9 +14,7 @@ and plots the force on sphere 1 against the gap; prints the largest relative dif
 easo and ours@easo. Needs Debian's numpy and matplotlib. docs/coupling.md explains the terms.
 """
 
-import argparse
 import math
-import pathlib
 import sys
 
 import matplotlib
@@ -25,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from liggghts_pair_run import ROOT, run_pair  # noqa: E402
+from liggghts_pair_run import parse_arguments, run_pair  # noqa: E402
 W, THETA_DEG, RHO_S, RHO_W = 0.01, 20.0, 2500.0, 1000.0
 
 
@@ -40,13 +38,7 @@ def run(engine, work, name, variables):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--engine", required=True)
-    p.add_argument("--out", default=str(ROOT / "docs" / "figures" / "liggghts-easo-force-gap.png"))
-    p.add_argument("--work", default="/tmp/capillary-liggghts-easo")
-    a = p.parse_args()
-    work = pathlib.Path(a.work)
-    work.mkdir(parents=True, exist_ok=True)
+    a, work = parse_arguments(__doc__, "liggghts-easo-force-gap.png", "/tmp/capillary-liggghts-easo")
 
     content = W * RHO_S / RHO_W  # easo's liquid per particle: content x particle volume
     # what LIGGGHTS 3.8.0's easo uses for two equal spheres (cohesion_model_easo_capillary_viscous.h):

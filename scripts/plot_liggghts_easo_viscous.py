@@ -22,9 +22,7 @@ both at a few gaps and the largest deviation of each code from its closed form; 
 against the gap. Needs Debian's numpy and matplotlib.
 """
 
-import argparse
 import math
-import pathlib
 import sys
 
 import matplotlib
@@ -33,7 +31,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from liggghts_pair_run import ROOT, run_pair  # noqa: E402
+from liggghts_pair_run import parse_arguments, run_pair  # noqa: E402
 W, THETA_DEG, RHO_S, RHO_W = 0.01, 20.0, 2500.0, 1000.0
 ETA, RATIO, VX, VY = 0.05, 1e-3, 1.0, 0.5
 R = 1e-3  # both spheres' radius [m]
@@ -83,13 +81,7 @@ def closed_forms(gap, rate, vt, volume):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--engine", required=True)
-    p.add_argument("--out", default=str(ROOT / "docs" / "figures" / "liggghts-easo-viscous.png"))
-    p.add_argument("--work", default="/tmp/capillary-liggghts-easo-viscous")
-    a = p.parse_args()
-    work = pathlib.Path(a.work)
-    work.mkdir(parents=True, exist_ok=True)
+    a, work = parse_arguments(__doc__, "liggghts-easo-viscous.png", "/tmp/capillary-liggghts-easo-viscous")
 
     ge, re_, vte, fne, fte, f0e = viscous_term(a.engine, work, True)
     go, ro, vto, fno, fto, f0o = viscous_term(a.engine, work, False)
