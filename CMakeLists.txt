@@ -82,8 +82,8 @@ endif()
 # ---- the default engine's force pass, compiled once ------------------------------------
 # The project's own targets that step a capillary::dem::system<double> link this and see the
 # pass declared extern (src/dem_default_force_pass.cpp says why). Not installed: for users the
-# library stays header-only.
-if(TARGET capillary::dem)
+# library stays header-only (and a project that adds this one as a subdirectory builds nothing).
+if(TARGET capillary::dem AND (CAPILLARY_BUILD_TESTS OR CAPILLARY_BUILD_EXAMPLES))
   add_library(capillary_dem_default STATIC src/dem_default_force_pass.cpp)
   set_target_properties(capillary_dem_default PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_features(capillary_dem_default PUBLIC cxx_std_17)
