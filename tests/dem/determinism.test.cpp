@@ -51,8 +51,10 @@ bool same_state(const capillary::dem::system<S>& a, const capillary::dem::system
     if (!eq(a.position(d), b.position(d)) || !eq(a.velocity(d), b.velocity(d)) ||
         !eq(a.angular_velocity(d), b.angular_velocity(d)) || !eq(a.force(d), b.force(d)))
       return false;
+  const double ea = a.rupture_energy(), eb = b.rupture_energy();
   return a.liquid_in_bridges() == b.liquid_in_bridges() && a.contacts() == b.contacts() &&
-         a.bridges() == b.bridges() && a.steps() == b.steps();
+         a.bridges() == b.bridges() && a.steps() == b.steps() && a.ruptures() == b.ruptures() &&
+         std::memcmp(&ea, &eb, sizeof ea) == 0;
 }
 }  // namespace
 
@@ -177,17 +179,18 @@ TEST_CASE("a resumed run equals the uninterrupted one, bitwise", "[dem][determin
 TEST_CASE("a blob of format 1 or of another kind is refused by name", "[dem][checkpoint]") {
   // Format 1 ("1CAPDEM1", a 72-byte pair record) was written only before 0.1.0, format 2
   // ("2CAPDEM1") before the conserved liquid model, format 3 ("3CAPDEM1") before the viscous
-  // force and hysteresis (a shorter liquid record), and every checkpoint this version reads
-  // (format 6) holds a format-4 engine blob: all three are refused by name.
+  // force and hysteresis (a shorter liquid record), format 4 ("4CAPDEM1") before the rupture
+  // energy log, and every checkpoint this version reads (format 7) holds a format-5 engine
+  // blob: all four are refused by name.
   auto a = heap<double>(0.01, 40);
   a.run(10);
   std::stringstream blob;
   a.serialize(blob);
   std::string bytes = blob.str();
-  // the tag is a little-endian u64 whose bytes read "4CAPDEM1"; the older ones "1CAPDEM1" to "3CAPDEM1"
-  REQUIRE(bytes.compare(0, 8, "4CAPDEM1") == 0);
+  // the tag is a little-endian u64 whose bytes read "5CAPDEM1"; the older ones "1CAPDEM1" to "4CAPDEM1"
+  REQUIRE(bytes.compare(0, 8, "5CAPDEM1") == 0);
   capillary::dem::system<double> c;
-  for (const char format : {'1', '2', '3'}) {
+  for (const char format : {'1', '2', '3', '4'}) {
     bytes[0] = format;
     std::stringstream old(bytes);
     CHECK_THROWS_WITH(c.deserialize(old), Catch::Contains(std::string("format ") + format));

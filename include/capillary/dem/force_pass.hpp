@@ -33,6 +33,19 @@
 
 namespace capillary::dem {
 
+/// A bridge rupture seen by a force pass (the rupture criterion's, at gap > L_r), kept by the
+/// thread that evaluated it; system::end_force_pass() sums their energies serially in the
+/// order of `key` (pair index; walls after all pairs, by wall then particle), which does not
+/// depend on the threads. Only the geometry and the volume at rupture are kept here; the
+/// energy is computed serially after the pass (ruptures are rare, and the quadrature may throw).
+template <class S>
+struct rupture_event {
+  std::uint64_t key;  ///< pair p; wall k, particle i: pairs + k n + i
+  S r1, r2;           ///< radii (r2: the second sphere; 0 for a wall)
+  S volume;           ///< the bridge volume at rupture [m^3]
+  bool wall;          ///< a sphere-wall bridge
+};
+
 /// Result of a pair whose particles lie in different thread chunks, for i's owner (j's
 /// owner evaluates it and uses f2, t2 at once).
 template <class S>
@@ -49,11 +62,18 @@ struct force_pass_workspace {
   sync_slots<S> sync;
   std::vector<std::vector<std::uint32_t>> cand;  ///< per thread: the pairs kept by the prefilter
   std::vector<std::vector<separation<S>>> cand_d;  ///< per thread: their centre separations
+  std::vector<std::vector<rupture_event<S>>> ruptures;  ///< per thread: this pass's ruptures
   std::uint64_t pass = 0;  ///< force passes so far (the threads' signal value)
 
   /// Room for `threads` threads and `most_pairs` pairs of one particle; counts the pass.
+  /// The rupture lists are emptied (their capacity is kept, so a pass rarely allocates).
   void begin(std::size_t threads, std::size_t most_pairs) {
     sync.ensure(threads);
+    if (ruptures.size() < threads) ruptures.resize(threads);
+    for (auto& r : ruptures) {
+      r.clear();
+      if (r.capacity() < 64) r.reserve(64);
+    }
     cand.resize(threads);
     for (auto& c : cand)
       if (c.size() < most_pairs) c.resize(most_pairs);
@@ -97,6 +117,9 @@ struct force_pass_data {
   unsigned char* const* wall_live;         ///< per wall: touching | bridged of each record
   std::vector<index>* cand;                ///< per thread: scratch for the prefilter's pairs
   std::vector<separation<S>>* cand_d;      ///< per thread: their centre separations
+  std::vector<rupture_event<S>>* ruptures;  ///< per thread: the ruptures of this pass (appended)
+  std::uint64_t pairs;                     ///< pairs in the list (the first wall rupture key)
+  std::uint64_t n;                         ///< particles (wall rupture keys)
   sync_slots<S>* sync;
   std::uint64_t pass;                      ///< this pass's signal value
 };
@@ -113,6 +136,19 @@ void fill_pair_coeffs(const std::vector<std::uint32_t>& start, const std::vector
   for (std::ptrdiff_t i = 0; i < n; ++i)
     for (std::uint32_t p = start[std::size_t(i)]; p < start[std::size_t(i) + 1]; ++p)
       pc[p] = pair_base(pv, cc, std::uint32_t(i), partner[p]);
+}
+
+/// Appends a pair's rupture to the thread's list (rare: outside the hot path's common case).
+/// push_back() in a noexcept pass: the list's capacity is kept from pass to pass, so it grows
+/// only when one thread sees more ruptures in a pass than ever before.
+template <class S>
+void note_rupture(std::vector<rupture_event<S>>& out, std::uint64_t p, S r1, S r2, S volume) noexcept {
+  out.push_back(rupture_event<S>{p, r1, r2, volume, false});
+}
+/// The same for a sphere-wall bridge.
+template <class S>
+void note_wall_rupture(std::vector<rupture_event<S>>& out, std::uint64_t key, S r1, S volume) noexcept {
+  out.push_back(rupture_event<S>{key, r1, S(0), volume, true});
 }
 
 /// -1, 0 or 1.
@@ -152,6 +188,8 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
   unsigned char* const* wls = fp.wall_live;
   const S* xs = pv.x[0]; const S* ys = pv.x[1]; const S* zs = pv.x[2];
   const S* rs = pv.r;
+  std::vector<rupture_event<S>>& ruptures = fp.ruptures[std::size_t(t)];
+  const std::uint64_t pv_n = fp.n;
   index* cand = fp.cand[std::size_t(t)].data();
   separation<S>* cand_d = fp.cand_d[std::size_t(t)].data();
   const index lo = index(lo_), hi = index(hi_);
@@ -163,8 +201,10 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
     std::uint32_t nb = 0;
     for (index q = ib[j]; q < ib[j + 1] && ip[q] < p_lo; ++q) {
       const index p = ip[q];
+      const unsigned char was = hs[p].bridged;
       const pair_result<S> r = pair_force(pv, cc, liq, ii[q], j, hs[p], pcs[p]);
       out[p] = pair_out<S>{r.f2, r.t1, r.bridged};
+      if (was & (hs[p].bridged ^ 1u) & unsigned(liq.on)) note_rupture(ruptures, p, rs[ii[q]], rs[j], hs[p].volume);
       if (!(r.bridged | hs[p].touching)) continue;
       F += r.f2;
       T += r.t2;
@@ -211,7 +251,9 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
       const index p = cand[c];
       const index j = js[p];
       if (j < hi) {
+        const unsigned char was = hs[p].bridged;
         const pair_result<S> r = pair_force(pv, cc, liq, i, j, hs[p], pcs[p], cand_d[c].d, cand_d[c].d2);
+        if (was & (hs[p].bridged ^ 1u) & unsigned(liq.on)) note_rupture(ruptures, p, rs[i], rs[j], hs[p].volume);
         if (r.bridged | hs[p].touching) {
           F -= r.f2;
           T += r.t1;
@@ -229,7 +271,12 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
         }
       }
     }
-    for (std::size_t k = 0; k < nw; ++k) nb += wall_force(pv, cc, wall_liq, ws[k], whs[k][i], wls[k][i], i, F, T);
+    for (std::size_t k = 0; k < nw; ++k) {
+      const std::uint32_t wr = wall_force(pv, cc, wall_liq, ws[k], whs[k][i], wls[k][i], i, F, T);
+      nb += wr & 1u;
+      if (wr & wall_ruptured)
+        note_wall_rupture(ruptures, fp.pairs + std::uint64_t(k) * std::uint64_t(pv_n) + i, rs[i], whs[k][i].volume);
+    }
     const S mi = ms[i];
     F.x += mi * g[0]; F.y += mi * g[1]; F.z += mi * g[2];
     if (alpha > S(0)) {  // PFC local damping: F -= alpha |F| sign(v), per component

@@ -242,8 +242,14 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
   return pair_force(pv, cc, liq, i, j, h, pc, d, norm2(d));
 }
 
+/// Bit of wall_force()'s result: the bridge ruptured in this evaluation (the rupture criterion,
+/// gap > L_r; not a bridge dropped because the particle left the wall's extent or the liquid
+/// was switched off). Its volume at rupture stays in the record.
+inline constexpr std::uint32_t wall_ruptured = 2;
+
 /// Particle i against wall w: adds force and torque on i to F, T, returns 1 if bridged
-/// (bridge volume V_i/N_i: the wall carries no liquid). `live` is h.touching | h.bridged,
+/// (bridge volume V_i/N_i: the wall carries no liquid), with wall_ruptured set if the bridge
+/// has just ruptured. `live` is h.touching | h.bridged,
 /// kept up to date here (so that h is read only near the wall).
 template <class S, class Kernel, class Rupture, class I>
 CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const contact_coeffs<S>& cc,
@@ -337,18 +343,20 @@ CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const 
     const bridge_draw<S> draw = h.event == liquid_event::candidate
                                     ? wall_draw(pv.share[i], bridge_volume_bound(liq.f_max, pv.eq6[i], S(0)))
                                     : bridge_draw<S>{S(0), S(0), S(0)};
+    const unsigned char was = h.bridged;
     const bool on = conserved_bridge(liq, g, h, gap, draw, pv.eq6[i]);
     live = (unsigned char)(h.touching | h.bridged);
-    if (!on) return 0;
+    if (!on) return was ? wall_ruptured : 0;
     add_wall_bridge_force(h.volume);
     return 1;
   }
   bridge<policy> b = h.b();
   b.set_volume(pv.share[i]);
-  b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));
+  const bridge_event e =
+      b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));
   h.set_bridge(b);
   live = (unsigned char)(h.touching | h.bridged);
-  if (!b.exists()) return 0;
+  if (!b.exists()) return e == bridge_event::ruptured ? wall_ruptured : 0;
   add_wall_bridge_force(b.volume());
   return 1;
 }

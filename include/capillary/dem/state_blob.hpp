@@ -88,15 +88,18 @@ template <class T>
 
 // ---- the engine's state blob ---------------------------------------------------------
 
-/// Format tag of the engine's state blob, "4CAPDEM1" (format 4: the liquid's viscosity, minimum
-/// gap and receding contact angle in liquid_params; format 3 had the liquid model and the
-/// conserved liquid without them, format 2 the 64-byte pair record without those).
-inline constexpr std::uint64_t engine_magic = 0x314d454450414334ull;
+/// Format tag of the engine's state blob, "5CAPDEM1" (format 5: the energy dissipated by
+/// ruptures and their count; format 4 had the liquid's viscosity, minimum gap and receding
+/// contact angle in liquid_params without them, format 3 the liquid model and the conserved
+/// liquid without those, format 2 the 64-byte pair record without those).
+inline constexpr std::uint64_t engine_magic = 0x314d454450414335ull;
 /// The tags of formats 1 ("1CAPDEM1", before 0.1.0), 2 ("2CAPDEM1", before the conserved
-/// liquid model) and 3 ("3CAPDEM1", before the viscous force and hysteresis), refused by name.
+/// liquid model), 3 ("3CAPDEM1", before the viscous force and hysteresis) and 4 ("4CAPDEM1",
+/// before the rupture energy), refused by name.
 inline constexpr std::uint64_t engine_magic_v1 = 0x314d454450414331ull;
 inline constexpr std::uint64_t engine_magic_v2 = 0x314d454450414332ull;
 inline constexpr std::uint64_t engine_magic_v3 = 0x314d454450414333ull;
+inline constexpr std::uint64_t engine_magic_v4 = 0x314d454450414334ull;
 
 /// Writes the fields that state_fields() lists (a bool as one byte).
 class writer {
@@ -170,6 +173,8 @@ void state_fields(Archive& a, System& s) {
   a(s.list_.start); a(s.list_.partner); a(s.list_.hist);
   // format 3: the conserved liquid (liquid_conserved.hpp)
   a(s.free_); a(s.liquid_loaded_); a(s.initial_liquid_); a(s.removed_liquid_); a(s.events_);
+  // format 5: the rupture log (system::rupture_energy(), ruptures())
+  a(s.rupture_energy_); a(s.ruptures_);
 }
 
 /// True if the byte of a bool read verbatim (inside a record) is 0 or 1: any other byte is no
@@ -201,6 +206,7 @@ void check_state(const System& s) {
   if (s.nb_prev_.size() != n || s.free_.size() != n) corrupt("particle arrays of different lengths");
   for (std::size_t i = 0; i < n; ++i)
     if (!(std::isfinite(double(s.free_[i])))) corrupt("particle " + std::to_string(i) + " has a non-finite free liquid");
+  if (!std::isfinite(s.rupture_energy_)) corrupt("the rupture energy is not finite");
   const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   for (std::size_t i = 0; i < n; ++i) {
     if (!(std::isfinite(double(s.x_[0][i])) && std::isfinite(double(s.x_[1][i])) && std::isfinite(double(s.x_[2][i]))))
@@ -263,13 +269,16 @@ void read_state(std::istream& is, System& s) {
   r(tag);
   if (tag == engine_magic_v1)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 1 (written before 0.1.0); this build reads "
-                             "format 4");
+                             "format 5");
   if (tag == engine_magic_v2)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 2 (written before the conserved liquid "
-                             "model); this build reads format 4");
+                             "model); this build reads format 5");
   if (tag == engine_magic_v3)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 3 (written before the viscous bridge force "
-                             "and contact-angle hysteresis); this build reads format 4");
+                             "and contact-angle hysteresis); this build reads format 5");
+  if (tag == engine_magic_v4)
+    throw std::runtime_error("capillary::dem: a DEM state blob of format 4 (written before the rupture energy log); "
+                             "this build reads format 5");
   if (tag != engine_magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
   std::uint32_t scalar_size = 0;
   r(scalar_size);

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <capillary/bound_law.hpp>
+#include <capillary/bridge_energy.hpp>
 #include <capillary/constants.hpp>
 #include <capillary/errors.hpp>
 #include <capillary/fluid.hpp>
@@ -348,6 +349,15 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
   /// Whether particle i touches / is bridged to wall k.
   bool wall_contact(std::size_t k, index i) const { return wall_rec_.hist[k][i].touching != 0; }
   bool wall_bridge(std::size_t k, index i) const { return wall_rec_.hist[k][i].bridged != 0; }
+  /// Energy dissipated by bridge ruptures since the start of the run [J]: per rupture (at the
+  /// criterion's distance L_r; particle pairs and walls) the work of the capillary force from
+  /// contact to L_r at the bridge's volume at rupture, W(0) = integral_0^{L_r} F(s, V) ds
+  /// (bridge_energy.hpp; docs/dem-model.md, "Energy dissipated by ruptures"). Bookkeeping only:
+  /// it changes no force. Bitwise the same for any thread count; kept by serialize().
+  double rupture_energy() const noexcept { return rupture_energy_; }
+  /// Bridge ruptures since the start of the run (particle pairs and walls; the ones that
+  /// rupture_energy() counts).
+  std::uint64_t ruptures() const noexcept { return ruptures_; }
   // liquid_in_bridges(), total_liquid(), free_liquid() and the conserved model's accessors:
   // the base liquid_accounts (liquid_conserved.hpp)
   /// Neighbour-search cutoff beyond r_i + r_j: the largest rupture distance plus the skin (a
@@ -466,12 +476,37 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
                       visc, vb},
                      {S(run_.gx), S(run_.gy), S(run_.gz)}, S(contact_.local_damping), S(0.5) * S(run_.dt), kick,
                      walls_.data(), walls_.size(), wall_rec_.records(), wall_rec_.live(),
-                     work_.cand.data(), work_.cand_d.data(), &work_.sync, work_.pass};
+                     work_.cand.data(), work_.cand_d.data(), work_.ruptures.data(), std::uint64_t(list_.pairs()),
+                     std::uint64_t(size()), &work_.sync, work_.pass};
   }
   void end_force_pass() {
+    log_ruptures();
     if (conserved_sweeps()) conserved_settle(conserved_view(), liquid_.bridge_max_fraction, events_);
     nb_prev_.swap(nb_next_);
     forces_valid_ = true;
+  }
+
+  /// The energy of this pass's ruptures (docs/dem-model.md, "Energy dissipated by ruptures"),
+  /// summed serially in the order of the events' keys (pairs in list order, then walls), so
+  /// that the total does not depend on the threads: per rupture the bridge energy from contact
+  /// to the rupture distance, W(0) = integral_0^{L_r} F(s, V) ds (bridge_energy.hpp), with the
+  /// bridge's volume V at rupture and the law bound to the fluid the rupture criterion reads
+  /// (the receding angle with hysteresis).
+  void log_ruptures() {
+    std::size_t count = 0;
+    for (const auto& r : work_.ruptures) count += r.size();
+    if (count == 0) return;
+    auto& all = rupture_scratch_;
+    all.clear();
+    for (const auto& r : work_.ruptures) all.insert(all.end(), r.begin(), r.end());
+    std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+    for (const rupture_event<S>& e : all) {
+      ++ruptures_;
+      if (!(e.volume > S(0))) continue;
+      const pair_geometry<policy> g =
+          e.wall ? pair_geometry<policy>::sphere_wall(e.r1, S(0)) : pair_geometry<policy>::spheres(e.r1, e.r2, S(0));
+      rupture_energy_ += double(bridge_energy(kernel_r_.law(), g, fluid_r_, e.volume, rupture_));
+    }
   }
 
   // ---- storage ---------------------------------------------------------------------------
@@ -505,6 +540,9 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
 
   std::uint64_t steps_ = 0, rebuilds_ = 0;
   double time_ = 0;
+  double rupture_energy_ = 0;      ///< energy dissipated by ruptures since the start [J]
+  std::uint64_t ruptures_ = 0;     ///< ruptures since the start (pairs and walls)
+  std::vector<rupture_event<S>> rupture_scratch_;  ///< log_ruptures()' merged list
   bool list_dirty_ = true, forces_valid_ = false, prepared_ = false, pc_valid_ = false;
 };
 
