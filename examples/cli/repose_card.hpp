@@ -235,7 +235,9 @@ inline json repose_liquid_json(const capillary::dem::scenario::cylinder_result& 
               {"initial_m3", r.initial_liquid},
               {"removed_m3", opt(r.removed_liquid)},
               {"formations", conserved ? json(r.formations) : json(nullptr)},
-              {"ruptures", conserved ? json(r.ruptures) : json(nullptr)}};
+              {"ruptures", conserved ? json(r.ruptures) : json(nullptr)},
+              {"rupture_energy_J", r.rupture_energy},
+              {"criterion_ruptures", r.criterion_ruptures}};
 }
 
 /// Where and how a finished run was computed, besides its result.

@@ -336,6 +336,11 @@ def repose_liquid_models():
     for l in (le, lc):
         check(abs(l["initial_m3"] - put_in) <= 1e-12 * put_in, (l["initial_m3"], put_in))
     check(lc["formations"] > 100 and lc["ruptures"] > 10, lc)
+    # the rupture log, both models: ruptures at L_r, each dissipating a positive energy; under
+    # conserved they are among the rupture events (which also count bridges dropped at the rim)
+    for l in (le, lc):
+        check(l["criterion_ruptures"] > 10 and l["rupture_energy_J"] > 0, l)
+    check(lc["criterion_ruptures"] <= lc["ruptures"], lc)
     check(lc["total_liquid_m3"] == lc["free_m3"] + lc["in_bridges_m3"], lc)
     check(abs(lc["total_liquid_m3"] + lc["removed_m3"] - lc["initial_m3"]) <= 1e-12 * lc["initial_m3"], lc)
     for k in ("alpha_deg", "steps", "particles", "liquid"):

@@ -77,6 +77,10 @@ struct cylinder_result {
   double initial_liquid = 0;  ///< the liquid the water content gave the packed beads, w m_s / rho_w [m^3]
   double removed_liquid = 0;  ///< conserved: left with removed beads [m^3] (Eq. 5: 0)
   std::uint64_t formations = 0, ruptures = 0;  ///< conserved: bridge formations and ruptures (Eq. 5: 0)
+  /// Both models: the energy dissipated by ruptures at the rupture distance since the start
+  /// [J] and their count (system::rupture_energy(), system::ruptures()).
+  double rupture_energy = 0;
+  std::uint64_t criterion_ruptures = 0;
 };
 
 }  // namespace capillary::dem::scenario

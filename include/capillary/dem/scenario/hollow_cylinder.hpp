@@ -224,6 +224,8 @@ class hollow_cylinder {
     r.removed_liquid = sys_.liquid_removed();
     r.formations = sys_.bridge_formations();
     r.ruptures = sys_.bridge_ruptures();
+    r.rupture_energy = sys_.rupture_energy();
+    r.criterion_ruptures = sys_.ruptures();
     return r;
   }
 
