@@ -1,6 +1,7 @@
 """Shared by scripts/plot_liggghts_easo*.py: runs examples/liggghts/in.compare_easo (two spheres,
 one rank) in a LIGGGHTS engine and reads its dump back as the two atoms' rows per step."""
 
+import argparse
 import os
 import pathlib
 import subprocess
@@ -43,8 +44,6 @@ def run_pair(engine, work, name, variables):
 def parse_arguments(doc, figure, work):
     """--engine (required), --out (default docs/figures/FIGURE), --work (default WORK, created):
     returns (the parsed arguments, the work directory as a Path)."""
-    import argparse
-
     p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--engine", required=True)
     p.add_argument("--out", default=str(ROOT / "docs" / "figures" / figure))
