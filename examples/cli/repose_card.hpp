@@ -59,6 +59,11 @@ inline const std::vector<repose_card_option>& repose_card_options() {
       {"rho-s", k::mass_density, "Bead density", "2500kg/m3", [](T& c, double v) { c.rho_s = v; }},
       {"lift-speed", k::speed, "Lift speed", "0.02m/s", [](T& c, double v) { c.lift_speed = v; }},
       {"dt", k::time, "Time step", "1e-5s", [](T& c, double v) { c.run.dt = v; }},
+      {"dt-after-settle", k::time, "Time step from the end of the dry settle on (wet settle, lift, rest)",
+       "--dt", [](T& c, double v) {
+         if (!(v > 0)) throw capillary::invalid_argument("dt-after-settle", v, "(0, inf)", "s");
+         c.dt_after_settle = v;
+       }},
       {"g", k::acceleration, "Gravitational acceleration (downwards)", "9.81m/s2",
        [](T& c, double v) { c.run.gz = -v; }},
       {"skin", k::length, "Verlet skin", "0.45mm", [](T& c, double v) { c.run.skin = v; }},
@@ -203,7 +208,7 @@ inline json repose_card_json(const capillary::dem::scenario::cylinder_test& c, c
         {"bridge_max_fraction", conserved ? json(l.bridge_max_fraction) : json(nullptr)},
         {"bridge_min_fraction", conserved ? json(l.bridge_min_fraction) : json(nullptr)},
         {"bridges_at_start", "touching pairs only (h <= 0)"}}},
-      {"run", {{"dt_s", c.run.dt}, {"g_m_per_s2", {c.run.gx, c.run.gy, c.run.gz}}, {"skin_m", c.run.skin}}},
+      {"run", {{"dt_s", c.run.dt}, {"dt_after_settle_s", c.post_settle_dt()}, {"g_m_per_s2", {c.run.gx, c.run.gy, c.run.gz}}, {"skin_m", c.run.skin}}},
       {"measurement",
        {{"sectors", 12},
         {"bin_width", "mean bead diameter"},

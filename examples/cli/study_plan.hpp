@@ -44,7 +44,7 @@ inline const std::set<std::string>& post_settle_options() {
                                        "convention",  "liquid-convention", "no-wall-bridges", "wall-reading", "lambda",
                                        "mu",          "mu-r",         "local-damping", "lift-speed",
                                        "wet-settle",  "rest-max",     "base-radius",   "lift-to-fill-top",
-                                       "viscosity",   "viscous-min-gap", "receding-angle", "liquid"};
+                                       "viscosity",   "viscous-min-gap", "receding-angle", "liquid", "dt-after-settle"};
   return s;
 }
 /// Options the study sets itself.

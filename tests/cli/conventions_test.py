@@ -395,6 +395,19 @@ def repose_viscosity_and_receding_angle():
     expect_bad_input(["repose", "--w", "1%", "--viscosity", "100mPa.s"], "invalid dt", None, "viscosity = 0.1 Pa s")
 
 
+@case
+def repose_dt_after_settle():
+    # --dt-after-settle (a time; default: --dt) is in the card's run object; zero, negative or
+    # beyond the beads' stability bound is refused in one line naming the parameter, before the
+    # run starts. Its physics (the later phases step with it, branching, resume) is tested in
+    # tests/dem_analysis/packing_branch.test.cpp.
+    run = _packed_card()["run"]
+    check(run["dt_after_settle_s"] == run["dt_s"] == 2e-5, run)
+    check(_packed_card("--dt-after-settle", "10us")["run"]["dt_after_settle_s"] == 1e-5, "10us")
+    expect_bad_input(["repose", "--w", "1%", *TINY, "--dt-after-settle", "0"], "dt-after-settle", "0", "(0, inf)")
+    expect_bad_input(["repose", "--w", "1%", *TINY, "--no-render", "--dt-after-settle", "1ms"], "dt_after_settle", "0.001", "critical step")
+
+
 # ---- force: validity warning; CSV carries the JSON's fields -----------------------------------
 
 def _validity(text):

@@ -180,7 +180,7 @@ TEST_CASE("a blob of format 1 or of another kind is refused by name", "[dem][che
   // Format 1 ("1CAPDEM1", a 72-byte pair record) was written only before 0.1.0, format 2
   // ("2CAPDEM1") before the conserved liquid model, format 3 ("3CAPDEM1") before the viscous
   // force and hysteresis (a shorter liquid record), format 4 ("4CAPDEM1") before the rupture
-  // energy log, and every checkpoint this version reads (format 7) holds a format-5 engine
+  // energy log, and every checkpoint this version reads (format 8) holds a format-5 engine
   // blob: all four are refused by name.
   auto a = heap<double>(0.01, 40);
   a.run(10);

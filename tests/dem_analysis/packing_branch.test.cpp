@@ -92,6 +92,67 @@ TEST_CASE("a packing continued with another card equals that card's run from scr
   CHECK(branched.engine().law().lambda == 0.3);
 }
 
+TEST_CASE("a post-settle time step: the settle keeps dt, the later phases step with it, a packing branches to it",
+          "[dem][scenario][packing]") {
+  // The tiny card steps at dt = 2e-5 s (0.39 of the critical step); after the settle at 1e-5 s.
+  std::string packing;
+  const cyl dry = from_scratch(tiny(0.0), &packing);
+  sc::cylinder_test card = tiny(0.02);
+  card.dt_after_settle = 1e-5;
+  const cyl scratch = from_scratch(card);
+  // Steps: the settle's from the packing (taken at the settle's end), the rest at the new step.
+  std::uint64_t settle_steps = 0;
+  {
+    cyl p(tiny(0.0));
+    std::istringstream is(packing);
+    p.load(is);
+    settle_steps = p.steps();
+    REQUIRE(p.engine().run_parameters().dt == 2e-5);
+  }
+  REQUIRE(settle_steps > 0);
+  CHECK(scratch.engine().run_parameters().dt == 1e-5);
+  CHECK(scratch.state().t_settled == Approx(double(settle_steps) * 2e-5).epsilon(1e-9));
+  // simulated time = settle steps x 2e-5 + later steps x 1e-5 (the engine sums dt per step)
+  CHECK(scratch.engine().time() ==
+        Approx(double(settle_steps) * 2e-5 + double(scratch.steps() - settle_steps) * 1e-5).epsilon(1e-9));
+  // The wet settle lasts wet_settle_time at the new step: its steps are 0.02 s / 1e-5 s.
+  CHECK(scratch.state().t_lift - scratch.state().t_settled == Approx(card.wet_settle_time).margin(1e-9));
+
+  // Branched from the dry card's packing: bitwise the run from scratch; and a checkpoint of it
+  // in the lift (the engine's step is in the engine blob), resumed, the same again.
+  {
+    cyl branched(card);
+    std::istringstream is(packing);
+    branched.start_from_packing(is, card);
+    while (branched.current_phase() != sc::phase::lift) branched.advance();
+    for (int k = 0; k < 200; ++k) branched.advance();
+    std::ostringstream os;
+    branched.save(os);
+    REQUIRE(branched.run());
+    require_same(branched, scratch);
+    cyl resumed(card);
+    std::istringstream cs(os.str());
+    resumed.load(cs);
+    REQUIRE(resumed.engine().run_parameters().dt == 1e-5);
+    REQUIRE(resumed.run());
+    require_same(resumed, scratch);
+  }
+  // dt_after_settle equal to dt is the card without it, bit for bit.
+  {
+    sc::cylinder_test same = tiny(0.02);
+    same.dt_after_settle = same.run.dt;
+    require_same(from_scratch(same), from_scratch(tiny(0.02)));
+  }
+  // Beyond the stability bound: refused by name before the run starts, also for a packing.
+  sc::cylinder_test fast = tiny(0.02);
+  fast.dt_after_settle = 1e-4;
+  CHECK_THROWS_WITH(cyl(fast).generate(), Catch::Contains("dt_after_settle"));
+  cyl h(fast);
+  std::istringstream is(packing);
+  CHECK_THROWS_WITH(h.start_from_packing(is, fast), Catch::Contains("dt_after_settle"));
+  (void)dry;
+}
+
 TEST_CASE("a packing is refused for a card that settles differently", "[dem][scenario][packing]") {
   std::string packing;
   (void)from_scratch(tiny(0.0), &packing);

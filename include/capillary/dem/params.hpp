@@ -141,15 +141,16 @@ inline void validate(const run_params& r) {
   check::finite("gz", r.gz, "m/s^2");
 }
 /// Checks dt against the stability limit: 0 < dt <= dt_max_fraction x critical_dt (the
-/// system's critical_dt() = sqrt(m_min / kn_max), known once the particles are added).
-inline void validate_dt(double dt, double critical_dt) {
+/// system's critical_dt() = sqrt(m_min / kn_max), known once the particles are added); `name`
+/// is the parameter the error names.
+inline void validate_dt(double dt, double critical_dt, const char* name = "dt") {
   const double hi = dt_max_fraction * critical_dt;
   if (!(std::isfinite(dt) && dt > 0 && dt <= hi)) {
     std::ostringstream r;
     r.precision(6);
     r << "(0, " << hi << "] (" << dt_max_fraction << " x the critical step sqrt(m_min/kn_max) = " << critical_dt
       << " s; recommended " << dt_recommended_fraction * critical_dt << ")";
-    throw invalid_argument("dt", dt, r.str(), "s");
+    throw invalid_argument(name, dt, r.str(), "s");
   }
 }
 /// The three checks in this order: what capillary::dem::system's constructor throws for

@@ -56,6 +56,12 @@ struct cylinder_test {
   contact_params contact{};       ///< rrlinear (docs/dem-model.md; local_damping is set per phase)
   liquid_params liquid{};         ///< w = 0: dry run
   run_params run{};               ///< dt, gravity, skin
+  /// Time step from the end of the dry settle on (wet settle, lift, rest) [s]; 0: run.dt
+  /// throughout. The settle keeps run.dt, so cards differing only here share a packing.
+  double dt_after_settle = 0;
+
+  /// The time step of the phases after the dry settle.
+  double post_settle_dt() const { return dt_after_settle > 0 ? dt_after_settle : run.dt; }
 
   /// D = 30 mm, H = 45 mm: about 3,200 beads (docs/test-procedure.md section 6, the scaled case).
   static cylinder_test small() { return cylinder_test{}; }
@@ -103,11 +109,14 @@ inline void validate(const cylinder_test& c) {
   check::in_range("generate_fraction", c.generate_fraction, 0.01, 0.35, true);
   check::positive("dt", c.run.dt, "s");
   if (c.check_interval < c.run.dt) throw invalid_argument("check_interval", c.check_interval, "[dt, inf)", "s");
+  check::non_negative("dt_after_settle", c.dt_after_settle, "s");
+  if (c.check_interval < c.post_settle_dt())
+    throw invalid_argument("check_interval", c.check_interval, "[dt_after_settle, inf)", "s");
   validate_params(c.contact, c.liquid, c.run);  // the engine's own checks
   // the viscous force's time-step bound (the engine checks it when the liquid is switched on,
   // after the settle: refused here before the run starts); the lightest bead per radius is
   // the smallest, m/r = (4/3) pi rho_s r_min^2
-  validate_viscous_dt(c.run.dt, c.liquid, 4.0 / 3.0 * constants<double>::pi * c.rho_s * c.r_min * c.r_min);
+  validate_viscous_dt(c.post_settle_dt(), c.liquid, 4.0 / 3.0 * constants<double>::pi * c.rho_s * c.r_min * c.r_min);
 }
 
 /// The first card field that the generation and settle read and that differs between a and b

@@ -104,6 +104,7 @@ class hollow_cylinder {
     st_.cylinder = sys_.add_wall(wall<double>::cylinder(0.0, 0.0, 0.5 * card_.diameter, 0.0, top + 4 * r1));
     st_.particles_initial = sys_.size();
     st_.packed_mass = c.mass;
+    check_post_settle_dt();
     begin_phase(phase::settle);
   }
 
@@ -154,6 +155,7 @@ class hollow_cylinder {
     const auto differ = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) != 0; };
     if (differ(sys_.law(), law_)) sys_.set_law(law_);
     if (differ(sys_.rupture(), rupture_)) sys_.set_rupture(rupture_);
+    check_post_settle_dt();
     apply_post_settle();
     return record;
   }
@@ -261,8 +263,18 @@ class hollow_cylinder {
     p.rr_fric = c.settle_rr_fric;
     return p;
   }
+  /// A post-settle time step beyond the stability bound of these beads is refused before the
+  /// run starts (the engine would refuse it only when the settle ends).
+  void check_post_settle_dt() const {
+    if (card_.dt_after_settle > 0) validate_dt(card_.dt_after_settle, double(sys_.critical_dt()), "dt_after_settle");
+  }
+  /// The time step of the current phase: the card's dt while the fill is generated and
+  /// settles, its post-settle dt after (cylinder_test::dt_after_settle).
+  double phase_dt() const {
+    return st_.ph == phase::generate || st_.ph == phase::settle ? card_.run.dt : card_.post_settle_dt();
+  }
   std::uint64_t steps_for(double t) const {
-    return std::uint64_t(std::llround(std::max(t, 0.0) / card_.run.dt));
+    return std::uint64_t(std::llround(std::max(t, 0.0) / phase_dt()));
   }
   void begin_phase(phase p) {
     st_.ph = p;
@@ -273,7 +285,7 @@ class hollow_cylinder {
     st_.clear_checks = 0;
     if (on_phase_) on_phase_(p);
   }
-  double phase_time() const { return double(sys_.steps() - st_.phase_start_step) * card_.run.dt; }
+  double phase_time() const { return double(sys_.steps() - st_.phase_start_step) * phase_dt(); }
 
   bool at_rest_now() const {
     const std::size_t n = sys_.size();
@@ -433,6 +445,11 @@ class hollow_cylinder {
     contact_params c = card_.contact;
     c.local_damping = card_.settle_damping;
     sys_.set_contact(c);
+    if (card_.post_settle_dt() != card_.run.dt) {  // (dt_after_settle: the engine steps with it from here)
+      run_params r = card_.run;
+      r.dt = card_.post_settle_dt();
+      sys_.set_run(r);
+    }
     if (card_.liquid.w > 0) {
       sys_.set_liquid(card_.liquid);
       begin_phase(phase::wet);
