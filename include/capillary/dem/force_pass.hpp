@@ -201,10 +201,9 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
     std::uint32_t nb = 0;
     for (index q = ib[j]; q < ib[j + 1] && ip[q] < p_lo; ++q) {
       const index p = ip[q];
-      const unsigned char was = hs[p].bridged;
       const pair_result<S> r = pair_force(pv, cc, liq, ii[q], j, hs[p], pcs[p]);
       out[p] = pair_out<S>{r.f2, r.t1, r.bridged};
-      if (was & (hs[p].bridged ^ 1u) & unsigned(liq.on)) note_rupture(ruptures, p, rs[ii[q]], rs[j], hs[p].volume);
+      if (r.ruptured) note_rupture(ruptures, p, rs[ii[q]], rs[j], hs[p].volume);
       if (!(r.bridged | hs[p].touching)) continue;
       F += r.f2;
       T += r.t2;
@@ -251,9 +250,8 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
       const index p = cand[c];
       const index j = js[p];
       if (j < hi) {
-        const unsigned char was = hs[p].bridged;
         const pair_result<S> r = pair_force(pv, cc, liq, i, j, hs[p], pcs[p], cand_d[c].d, cand_d[c].d2);
-        if (was & (hs[p].bridged ^ 1u) & unsigned(liq.on)) note_rupture(ruptures, p, rs[i], rs[j], hs[p].volume);
+        if (r.ruptured) note_rupture(ruptures, p, rs[i], rs[j], hs[p].volume);
         if (r.bridged | hs[p].touching) {
           F -= r.f2;
           T += r.t1;

@@ -137,11 +137,13 @@ struct separation {
   S d2;
 };
 
-/// Result of one pair: force on j (f2), torques on i and j, bridge flag.
+/// Result of one pair: force on j (f2), torques on i and j, bridge flag, and whether the bridge
+/// ruptured in this evaluation (the rupture criterion, gap > L_r: what the rupture log records).
 template <class S>
 struct pair_result {
   v3<S> f2, t1, t2;
   std::uint32_t bridged;
+  std::uint32_t ruptured = 0;
 };
 
 /// The body-pair contact constants of pair (i, j) (deformability kn = pi E* min(r)^2
@@ -169,12 +171,12 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
   const v3<S> zero{S(0), S(0), S(0)};
   if (d2 > rsum * rsum && !h.bridged) {  // apart, no bridge: the common case
     if (h.touching) { h.c = contact_history<S>{}; h.touching = 0; h.slip = 0; }
-    return {zero, zero, zero, 0};
+    return {zero, zero, zero, 0, 0};
   }
   const S dist = std::sqrt(d2);
   const v3<S> nrm = (S(1) / dist) * d;
   const S gap = dist - rsum;
-  pair_result<S> res{zero, zero, zero, 0};
+  pair_result<S> res{zero, zero, zero, 0, 0};
   if (gap < S(0)) {
     const S delta = -gap;
     const S a1 = ri - S(0.5) * delta, a2 = rj - S(0.5) * delta;
@@ -206,9 +208,12 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
         h.event == liquid_event::candidate
             ? pair_draw(pv.share[i], pv.share[j], bridge_volume_bound(liq.f_max, pv.eq6[i], pv.eq6[j]))
             : bridge_draw<S>{S(0), S(0), S(0)};
+    const unsigned was = h.bridged;
     if (conserved_bridge(liq, g, h, gap, draw, pv.eq6[i] + pv.eq6[j])) {
       add_bridge_force(liq, g, h.volume, nrm, motion, res.f2, res.t1, res.t2);
       res.bridged = 1;
+    } else {
+      res.ruptured = was;  // a bridge that existed and is gone: conserved_bridge()'s rupture
     }
   } else if (liq.on) {
     const pair_geometry<policy> g = pair_geometry<policy>::spheres(ri, rj, gap);
@@ -216,11 +221,14 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
     b.set_volume(pv.share[i] + pv.share[j]);  // Eq. 5: V = V_i/N_i + V_j/N_j
     // touching (h <= 0): the bridge forms or holds whatever L_r >= 0 is, so the rupture
     // criterion (a cube root for Lian) is evaluated only for separated surfaces
-    b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));
+    const bridge_event e =
+        b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));
     h.set_bridge(b);
     if (b.exists()) {
       add_bridge_force(liq, g, b.volume(), nrm, motion, res.f2, res.t1, res.t2);
       res.bridged = 1;
+    } else {
+      res.ruptured = e == bridge_event::ruptured ? 1u : 0u;
     }
   } else if (h.bridged) {
     if (liq.conserved) {  // liquid switched off: a rupture (rule R)
