@@ -242,7 +242,9 @@ inline json repose_liquid_json(const capillary::dem::scenario::cylinder_result& 
               {"formations", conserved ? json(r.formations) : json(nullptr)},
               {"ruptures", conserved ? json(r.ruptures) : json(nullptr)},
               {"rupture_energy_J", r.rupture_energy},
-              {"criterion_ruptures", r.criterion_ruptures}};
+              {"criterion_ruptures", r.criterion_ruptures},
+              {"dropped_energy_J", r.dropped_energy},
+              {"dropped_bridges", r.dropped_bridges}};
 }
 
 /// Where and how a finished run was computed, besides its result.

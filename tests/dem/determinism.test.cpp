@@ -180,17 +180,17 @@ TEST_CASE("a blob of format 1 or of another kind is refused by name", "[dem][che
   // Format 1 ("1CAPDEM1", a 72-byte pair record) was written only before 0.1.0, format 2
   // ("2CAPDEM1") before the conserved liquid model, format 3 ("3CAPDEM1") before the viscous
   // force and hysteresis (a shorter liquid record), format 4 ("4CAPDEM1") before the rupture
-  // energy log, and every checkpoint this version reads (format 8) holds a format-5 engine
-  // blob: all four are refused by name.
+  // energy log, format 5 ("5CAPDEM1") before the dropped bridges' energy, and every checkpoint
+  // this version reads (format 9) holds a format-6 engine blob: all five are refused by name.
   auto a = heap<double>(0.01, 40);
   a.run(10);
   std::stringstream blob;
   a.serialize(blob);
   std::string bytes = blob.str();
-  // the tag is a little-endian u64 whose bytes read "5CAPDEM1"; the older ones "1CAPDEM1" to "4CAPDEM1"
-  REQUIRE(bytes.compare(0, 8, "5CAPDEM1") == 0);
+  // the tag is a little-endian u64 whose bytes read "6CAPDEM1"; the older ones "1CAPDEM1" to "5CAPDEM1"
+  REQUIRE(bytes.compare(0, 8, "6CAPDEM1") == 0);
   capillary::dem::system<double> c;
-  for (const char format : {'1', '2', '3', '4'}) {
+  for (const char format : {'1', '2', '3', '4', '5'}) {
     bytes[0] = format;
     std::stringstream old(bytes);
     CHECK_THROWS_WITH(c.deserialize(old), Catch::Contains(std::string("format ") + format));

@@ -159,6 +159,57 @@ TEST_CASE("a wall bridge's rupture is logged with the sphere-wall geometry", "[d
   check_one_rupture(s, G::sphere_wall(r, 0.0));
 }
 
+TEST_CASE("a wall bridge dropped before its rupture distance logs the work it had left", "[dem][energy][rupture]") {
+  // A bead bridged to the inside of a cylinder (radius 8 mm) at gap h0 = 20 um < L_r, at rest,
+  // no gravity; the cylinder's bottom edge is then moved above it, so that the bead leaves the
+  // wall's extent and the bridge is dropped at the next force pass (as under the lifted
+  // cylinder's rim). Expected: the trapezoid of the force from the gap at that pass to L_r.
+  const double Rc = 8e-3, h0 = 20e-6;
+  sys_t s(contact_params{}, water(20 * deg), no_gravity());
+  s.add_wall(wall<double>::cylinder(0.0, 0.0, Rc, 0.0, 0.1));
+  s.add_particle(vec(Rc - r, 0, 0.05), r, rho);  // touching: the bridge forms
+  s.prepare();
+  REQUIRE(s.wall_bridges() == 1);
+  s.set_position(0, vec(Rc - r - h0, 0, 0.05));
+  s.step();
+  REQUIRE(s.wall_bridges() == 1);  // still bridged at h0 < L_r
+  const double V = capillary::dem::bridge_list(s).front().volume;
+  s.walls()[0].z_bottom = 0.06;
+  s.step();
+  CHECK(s.wall_bridges() == 0);
+  CHECK(s.drops() == 1);
+  CHECK(s.ruptures() == 0);
+  CHECK(s.rupture_energy() == 0.0);
+  // the gap at the pass that dropped it: the bead's position after the step (velocity Verlet
+  // evaluates the forces after the drift); it moved by (F/m) dt^2 ~ 1e-12 m from h0
+  const double h = Rc - s.position(0)[0] - r;
+  REQUIRE(std::abs(h - h0) < 1e-9);
+  const G g0 = G::sphere_wall(r, 0.0);
+  const capillary::fluid<capillary::raw<double>> f{0.072, 20 * deg};
+  const double L = capillary::laws::lian_rupture{}.distance(g0, f, V);
+  REQUIRE(h < 0.5 * L);
+  const double E = trapezoid(g0, 0.072, 20 * deg, V, L) - trapezoid(g0, 0.072, 20 * deg, V, h, 20000);
+  CAPTURE(V, h, L, E, s.dropped_energy());
+  CHECK(std::abs(s.dropped_energy() - E) <= 1e-9 * E);
+  // nothing more is logged
+  s.run(100);
+  CHECK(s.drops() == 1);
+
+  // A wall switched off (the cylinder removed) drops its bridges too, at gap <= 0 the whole W(0).
+  sys_t t(contact_params{}, water(20 * deg), no_gravity());
+  t.add_wall(wall<double>::floor(0.0));
+  t.add_particle(vec(0, 0, r), r, rho);
+  t.prepare();
+  REQUIRE(t.wall_bridges() == 1);
+  const double V0 = capillary::dem::bridge_list(t).front().volume;
+  t.walls()[0].active = false;
+  t.step();
+  CHECK(t.wall_bridges() == 0);
+  CHECK(t.drops() == 1);
+  const double E0 = expected(G::sphere_wall(r, 0.0), t.liquid(), V0);
+  CHECK(std::abs(t.dropped_energy() - E0) <= 1e-9 * E0);
+}
+
 namespace {
 /// A wet packing poured onto a floor inside a lifted cylinder: contacts, bridges forming and
 /// rupturing from the first steps.
@@ -188,6 +239,8 @@ TEST_CASE("the rupture energy is bitwise the same for 1 and 2 threads", "[dem][e
   REQUIRE(a.ruptures() > 10);  // the test sees many ruptures, some in each chunk
   CHECK(a.ruptures() == b.ruptures());
   CHECK(bits_equal(a.rupture_energy(), b.rupture_energy()));
+  CHECK(a.drops() == b.drops());
+  CHECK(bits_equal(a.dropped_energy(), b.dropped_energy()));
 #else
   SUCCEED("built without OpenMP: one thread only");
 #endif
@@ -210,6 +263,8 @@ TEST_CASE("the rupture energy survives serialize() and deserialize() bitwise", "
   REQUIRE(a.ruptures() > b.ruptures());  // ruptures after the resume too
   CHECK(a.ruptures() == c.ruptures());
   CHECK(bits_equal(a.rupture_energy(), c.rupture_energy()));
+  CHECK(a.drops() == c.drops());
+  CHECK(bits_equal(a.dropped_energy(), c.dropped_energy()));
 }
 
 }  // namespace rupture_energy_test

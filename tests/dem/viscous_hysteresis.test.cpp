@@ -232,6 +232,13 @@ TEST_CASE("viscous: the tangential force and its torques are Goldman et al.'s at
   // torques: T = (x_c - x_centre) x F: bead 0 gets -Ft e_y at +a e_x, bead 1 Ft e_y at -a e_x
   CHECK(torque_of(s, 0)[2] == Approx(-a * Ft).epsilon(1e-12));
   CHECK(torque_of(s, 1)[2] == Approx(-a * Ft).epsilon(1e-12));
+  // bridge_list() reports the same viscous force on bead 1 (from the velocities after the step,
+  // changed by dt F/m ~ 1e-13 of v_t), and no capillary force (gamma = 0)
+  const auto bl = capillary::dem::bridge_list(s);
+  REQUIRE(bl.size() == 1);
+  CHECK(bl[0].viscous[1] == Approx(Ft).epsilon(1e-9));
+  CHECK(bl[0].viscous[0] == Approx(0).margin(1e-15));
+  CHECK(bl[0].force == 0);
 }
 
 TEST_CASE("viscous: the tangential force acts on a bead bridged to a wall", "[dem][viscous]") {
@@ -251,6 +258,11 @@ TEST_CASE("viscous: the tangential force acts on a bead bridged to a wall", "[de
   CHECK(force_of(s, 0)[0] == Approx(-Ft_wall).epsilon(1e-12));
   // the bead's torque: (x_c - x) x F = (-a e_z) x (-Ft_wall e_x) = a Ft_wall e_y, a = r + h/2
   CHECK(torque_of(s, 0)[1] == Approx((r + h / 2) * Ft_wall).epsilon(1e-12));
+  // bridge_list(): the viscous force on the bead
+  const auto bl = capillary::dem::bridge_list(s);
+  REQUIRE(bl.size() == 1);
+  REQUIRE(bl[0].wall);
+  CHECK(bl[0].viscous[0] == Approx(-Ft_wall).epsilon(1e-9));
 }
 
 TEST_CASE("viscous: a dt beyond the explicit bound is refused, naming dt and the viscosity", "[dem][viscous]") {
@@ -357,6 +369,14 @@ TEST_CASE("hysteresis: the bridge pulls with theta_r while stretched, theta_a wh
     // the force on bead 1 is the attraction -F along +x (no viscosity, no contact); the gap
     // moved by u dt = 1e-14 m in the step: 1e-9 relative covers it
     CHECK(-force_of(s, 1)[0] == Approx(u > 0 ? F_r : F_a).epsilon(1e-9));
+    // bridge_list() picks the same angle (from the velocities after the step: the same sign
+    // of dh/dt for u != 0) and reports the same force
+    if (u != 0) {
+      const auto bl = capillary::dem::bridge_list(s);
+      REQUIRE(bl.size() == 1);
+      CHECK(bl[0].receding == (u > 0));
+      CHECK(bl[0].force == Approx(u > 0 ? F_r : F_a).epsilon(1e-9));
+    }
   }
 }
 

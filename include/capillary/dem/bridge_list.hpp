@@ -8,6 +8,9 @@
 #include <capillary/units.hpp>
 
 #include <capillary/dem/pair_state.hpp>
+#include <capillary/dem/params.hpp>
+#include <capillary/dem/vec3.hpp>
+#include <capillary/dem/viscous_pair.hpp>
 #include <capillary/dem/walls.hpp>
 
 #include <cmath>
@@ -24,32 +27,68 @@ struct bridge_info {
   bool wall = false;    ///< a particle-wall bridge
   double volume = 0;    ///< bridge volume [m^3]
   double gap = 0;       ///< surface separation at the current positions [m] (<= 0: touching)
-  double force = 0;     ///< attractive force of the law at that gap and volume [N]
+  double force = 0;     ///< attractive capillary force of the law at that gap and volume [N]
+  /// The force is the receding angle's (contact-angle hysteresis and a growing gap), as the
+  /// force pass chooses it; otherwise the advancing angle's.
+  bool receding = false;
+  /// The viscous force of the bridge (0 without viscosity) [N]: on j for a pair, on the
+  /// particle for a wall bridge.
+  double viscous[3] = {0, 0, 0};
   double contact[3] = {0, 0, 0};  ///< wall bridges: the wall point nearest the centre [m]
 };
 
+namespace detail {
+/// The capillary force (with the angle the force pass picks) and the viscous force of a bridge
+/// of volume V with geometry g, normal n from body 1 to body 2 and relative motion m, into b;
+/// the viscous force is the one on body 2 (interactions.hpp's add_bridge_force()).
+template <class System, class S>
+void bridge_forces(const System& sys, const pair_geometry<raw<S>>& g, S V, const v3<S>& n, const bridge_motion<S>& m,
+                   bridge_info& b) {
+  b.receding = has_hysteresis(sys.liquid_) && m.gap_rate > S(0);
+  b.force = double((b.receding ? sys.kernel_r_ : sys.kernel_).force(g, V));
+  if (sys.liquid_.viscosity > 0) {
+    const viscous_result<S> v = viscous_force(viscous_bridge{sys.liquid_.viscous_min_gap_ratio}, g, sys.fluid_r_, V, n, m);
+    b.viscous[0] = double(v.f2.x);
+    b.viscous[1] = double(v.f2.y);
+    b.viscous[2] = double(v.f2.z);
+  }
+}
+}  // namespace detail
+
 /// The liquid bridges of `sys` (pairs first, in list order, then particle-wall couples by
-/// wall), with the force the law gives at the current positions: the bridge force of the last
-/// force pass (docs/dem-model.md section 7) evaluated after that step's drift.
+/// wall), with the forces the force pass gives them at the current positions and velocities:
+/// the capillary force with the angle it picks (receding while the gap grows, under
+/// hysteresis) and the viscous force (docs/dem-model.md section 7; docs/viscous-bridge.md),
+/// evaluated after the last step (the pass itself used that step's half-step velocities).
 template <class System>
 std::vector<bridge_info> bridge_list(const System& sys) {
   std::vector<bridge_info> out;
   using S = typename System::scalar;
   using index = typename System::index;
   using policy = raw<S>;
+  const auto motion_of = [&sys](index i, v3<S>& v, v3<S>& w) {
+    v = v3<S>{sys.v_[0][i], sys.v_[1][i], sys.v_[2][i]};
+    w = v3<S>{sys.w_[0][i], sys.w_[1][i], sys.w_[2][i]};
+  };
   for (index i = 0; i + 1 < sys.list_.start.size(); ++i)
     for (index p = sys.list_.start[i]; p < sys.list_.start[i + 1]; ++p) {
       const pair_state<S>& h = sys.list_.hist[p];
       if (!h.bridged) continue;
       const index j = sys.list_.partner[p];
       const S dx = sys.x_[0][j] - sys.x_[0][i], dy = sys.x_[1][j] - sys.x_[1][i], dz = sys.x_[2][j] - sys.x_[2][i];
-      const S gap = std::sqrt(dx * dx + dy * dy + dz * dz) - sys.r_[i] - sys.r_[j];
+      const S dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const S gap = dist - sys.r_[i] - sys.r_[j];
       bridge_info b;
       b.i = i;
       b.j = j;
       b.volume = double(h.volume);
       b.gap = double(gap);
-      b.force = double(sys.kernel_.force(pair_geometry<policy>::spheres(sys.r_[i], sys.r_[j], gap), h.volume));
+      const v3<S> n = (S(1) / dist) * v3<S>{dx, dy, dz};
+      v3<S> vi, wi, vj, wj;
+      motion_of(i, vi, wi);
+      motion_of(j, vj, wj);
+      detail::bridge_forces(sys, pair_geometry<policy>::spheres(sys.r_[i], sys.r_[j], gap), h.volume, n,
+                            pair_motion(vi, wi, sys.r_[i], vj, wj, sys.r_[j], n, gap), b);
       out.push_back(b);
     }
   for (std::size_t k = 0; k < sys.walls_.size(); ++k) {
@@ -63,11 +102,13 @@ std::vector<bridge_info> bridge_list(const System& sys) {
       b.wall = true;
       b.volume = double(h.volume);
       S dist;  // centre to wall surface, as wall_force() measures it
+      v3<S> n;  // from the particle towards the wall, as wall_force()
       if (w.kind == wall_kind::plane) {
         dist = (sys.x_[0][i] - w.px) * w.nx + (sys.x_[1][i] - w.py) * w.ny + (sys.x_[2][i] - w.pz) * w.nz;
         b.contact[0] = double(sys.x_[0][i] - dist * w.nx);
         b.contact[1] = double(sys.x_[1][i] - dist * w.ny);
         b.contact[2] = double(sys.x_[2][i] - dist * w.nz);
+        n = v3<S>{-w.nx, -w.ny, -w.nz};
       } else {
         const S ex = sys.x_[0][i] - w.px, ey = sys.x_[1][i] - w.py, rho = std::sqrt(ex * ex + ey * ey);
         dist = w.radius - rho;
@@ -75,10 +116,15 @@ std::vector<bridge_info> bridge_list(const System& sys) {
         b.contact[0] = double(w.px + w.radius * cx);
         b.contact[1] = double(w.py + w.radius * cy);
         b.contact[2] = double(sys.x_[2][i]);
+        n = v3<S>{cx, cy, S(0)};
       }
       const S gap = dist - sys.r_[i];
       b.gap = double(gap);
-      b.force = double(sys.kernel_.force(pair_geometry<policy>::sphere_wall(sys.r_[i], gap), h.volume));
+      v3<S> vi, wi;
+      motion_of(i, vi, wi);
+      detail::bridge_forces(sys, pair_geometry<policy>::sphere_wall(sys.r_[i], gap), h.volume, n,
+                            wall_motion(vi, wi, sys.r_[i], v3<S>{w.vx, w.vy, w.vz}, n, gap), b);
+      for (double& c : b.viscous) c = -c;  // detail::bridge_forces() gives the wall's (body 2)
       out.push_back(b);
     }
   }

@@ -44,6 +44,8 @@ struct rupture_event {
   S r1, r2;           ///< radii (r2: the second sphere; 0 for a wall)
   S volume;           ///< the bridge volume at rupture [m^3]
   bool wall;          ///< a sphere-wall bridge
+  bool dropped = false;  ///< dropped before L_r (wall_dropped), at surface gap `gap`
+  S gap = S(0);
 };
 
 /// Result of a pair whose particles lie in different thread chunks, for i's owner (j's
@@ -143,12 +145,17 @@ void fill_pair_coeffs(const std::vector<std::uint32_t>& start, const std::vector
 /// only when one thread sees more ruptures in a pass than ever before.
 template <class S>
 void note_rupture(std::vector<rupture_event<S>>& out, std::uint64_t p, S r1, S r2, S volume) noexcept {
-  out.push_back(rupture_event<S>{p, r1, r2, volume, false});
+  out.push_back(rupture_event<S>{p, r1, r2, volume, false, false, S(0)});
 }
 /// The same for a sphere-wall bridge.
 template <class S>
 void note_wall_rupture(std::vector<rupture_event<S>>& out, std::uint64_t key, S r1, S volume) noexcept {
-  out.push_back(rupture_event<S>{key, r1, S(0), volume, true});
+  out.push_back(rupture_event<S>{key, r1, S(0), volume, true, false, S(0)});
+}
+/// A sphere-wall bridge dropped before its rupture distance (wall_dropped) at gap `gap`.
+template <class S>
+void note_wall_drop(std::vector<rupture_event<S>>& out, std::uint64_t key, S r1, const wall_drop<S>& d) noexcept {
+  out.push_back(rupture_event<S>{key, r1, S(0), d.volume, true, true, d.gap});
 }
 
 /// -1, 0 or 1.
@@ -270,10 +277,14 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
       }
     }
     for (std::size_t k = 0; k < nw; ++k) {
-      const std::uint32_t wr = wall_force(pv, cc, wall_liq, ws[k], whs[k][i], wls[k][i], i, F, T);
+      wall_drop<S> drop;
+      const std::uint32_t wr = wall_force(pv, cc, wall_liq, ws[k], whs[k][i], wls[k][i], i, F, T, drop);
       nb += wr & 1u;
-      if (wr & wall_ruptured)
-        note_wall_rupture(ruptures, fp.pairs + std::uint64_t(k) * std::uint64_t(pv_n) + i, rs[i], whs[k][i].volume);
+      if (wr & (wall_ruptured | wall_dropped)) {
+        const std::uint64_t key = fp.pairs + std::uint64_t(k) * std::uint64_t(pv_n) + i;
+        if (wr & wall_ruptured) note_wall_rupture(ruptures, key, rs[i], whs[k][i].volume);
+        else note_wall_drop(ruptures, key, rs[i], drop);
+      }
     }
     const S mi = ms[i];
     F.x += mi * g[0]; F.y += mi * g[1]; F.z += mi * g[2];

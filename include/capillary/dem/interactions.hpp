@@ -254,16 +254,27 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
 /// gap > L_r; not a bridge dropped because the particle left the wall's extent or the liquid
 /// was switched off). Its volume at rupture stays in the record.
 inline constexpr std::uint32_t wall_ruptured = 2;
+/// Bit of wall_force()'s result: a bridge dropped before its rupture distance because the
+/// particle left the wall's extent (a bead below the lifted cylinder's rim) or the wall was
+/// switched off (the cylinder removed); its volume and gap are in wall_force()'s `drop`.
+inline constexpr std::uint32_t wall_dropped = 4;
+
+/// The bridge wall_force() dropped (wall_dropped): its volume and surface gap at that moment.
+template <class S>
+struct wall_drop {
+  S volume = S(0);
+  S gap = S(0);
+};
 
 /// Particle i against wall w: adds force and torque on i to F, T, returns 1 if bridged
 /// (bridge volume V_i/N_i: the wall carries no liquid), with wall_ruptured set if the bridge
-/// has just ruptured. `live` is h.touching | h.bridged,
-/// kept up to date here (so that h is read only near the wall).
+/// has just ruptured and wall_dropped (and `drop`) if it was dropped out of the wall's extent.
+/// `live` is h.touching | h.bridged, kept up to date here (so that h is read only near the wall).
 template <class S, class Kernel, class Rupture, class I>
 CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const contact_coeffs<S>& cc,
                                               const bridge_model<S, Kernel, Rupture>& liq, const wall<S>& w,
                                               pair_state<S>& h, unsigned char& live, I i, v3<S>& F,
-                                              v3<S>& T) noexcept {
+                                              v3<S>& T, wall_drop<S>& drop) noexcept {
   using policy = raw<S>;
   const S xi = pv.x[0][i], yi = pv.x[1][i], zi = pv.x[2][i], ri = pv.r[i];
   S dist;          // centre to wall surface
@@ -287,11 +298,16 @@ CAPILLARY_DEM_INLINE std::uint32_t wall_force(const particle_view<S>& pv, const 
   const S gap = dist - ri;
   if (!in_range || (gap > S(0) && !(live && h.bridged))) {
     if (live) {
-      const bool give_back = liq.conserved && h.bridged;  // conserved: a rupture (rule W)
+      const bool bridged = h.bridged != 0;
+      const bool give_back = liq.conserved && bridged;  // conserved: a rupture (rule W)
       const S v = h.volume;
       h = pair_state<S>{};
       if (give_back) { h.volume = v; h.event = liquid_event::ruptured; }
       live = 0;
+      if (bridged && liq.on) {  // (gap > 0 and in range is not a drop: the bridge was not there)
+        drop = wall_drop<S>{v, gap};
+        return wall_dropped;
+      }
     }
     return 0;
   }

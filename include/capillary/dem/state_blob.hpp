@@ -88,18 +88,21 @@ template <class T>
 
 // ---- the engine's state blob ---------------------------------------------------------
 
-/// Format tag of the engine's state blob, "5CAPDEM1" (format 5: the energy dissipated by
-/// ruptures and their count; format 4 had the liquid's viscosity, minimum gap and receding
+/// Format tag of the engine's state blob, "6CAPDEM1" (format 6: the energy of wall bridges
+/// dropped before their rupture distance and their count; format 5 had the energy dissipated
+/// by ruptures and their count without those; format 4 had the liquid's viscosity, minimum gap and receding
 /// contact angle in liquid_params without them, format 3 the liquid model and the conserved
 /// liquid without those, format 2 the 64-byte pair record without those).
-inline constexpr std::uint64_t engine_magic = 0x314d454450414335ull;
+inline constexpr std::uint64_t engine_magic = 0x314d454450414336ull;
 /// The tags of formats 1 ("1CAPDEM1", before 0.1.0), 2 ("2CAPDEM1", before the conserved
-/// liquid model), 3 ("3CAPDEM1", before the viscous force and hysteresis) and 4 ("4CAPDEM1",
-/// before the rupture energy), refused by name.
+/// liquid model), 3 ("3CAPDEM1", before the viscous force and hysteresis), 4 ("4CAPDEM1",
+/// before the rupture energy) and 5 ("5CAPDEM1", before the dropped bridges' energy), refused
+/// by name.
 inline constexpr std::uint64_t engine_magic_v1 = 0x314d454450414331ull;
 inline constexpr std::uint64_t engine_magic_v2 = 0x314d454450414332ull;
 inline constexpr std::uint64_t engine_magic_v3 = 0x314d454450414333ull;
 inline constexpr std::uint64_t engine_magic_v4 = 0x314d454450414334ull;
+inline constexpr std::uint64_t engine_magic_v5 = 0x314d454450414335ull;
 
 /// Writes the fields that state_fields() lists (a bool as one byte).
 class writer {
@@ -175,6 +178,8 @@ void state_fields(Archive& a, System& s) {
   a(s.free_); a(s.liquid_loaded_); a(s.initial_liquid_); a(s.removed_liquid_); a(s.events_);
   // format 5: the rupture log (system::rupture_energy(), ruptures())
   a(s.rupture_energy_); a(s.ruptures_);
+  // format 6: wall bridges dropped before L_r (system::dropped_energy(), drops())
+  a(s.dropped_energy_); a(s.drops_);
 }
 
 /// True if the byte of a bool read verbatim (inside a record) is 0 or 1: any other byte is no
@@ -207,6 +212,7 @@ void check_state(const System& s) {
   for (std::size_t i = 0; i < n; ++i)
     if (!(std::isfinite(double(s.free_[i])))) corrupt("particle " + std::to_string(i) + " has a non-finite free liquid");
   if (!std::isfinite(s.rupture_energy_)) corrupt("the rupture energy is not finite");
+  if (!std::isfinite(s.dropped_energy_)) corrupt("the dropped bridges' energy is not finite");
   const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   for (std::size_t i = 0; i < n; ++i) {
     if (!(std::isfinite(double(s.x_[0][i])) && std::isfinite(double(s.x_[1][i])) && std::isfinite(double(s.x_[2][i]))))
@@ -269,16 +275,19 @@ void read_state(std::istream& is, System& s) {
   r(tag);
   if (tag == engine_magic_v1)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 1 (written before 0.1.0); this build reads "
-                             "format 5");
+                             "format 6");
   if (tag == engine_magic_v2)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 2 (written before the conserved liquid "
-                             "model); this build reads format 5");
+                             "model); this build reads format 6");
   if (tag == engine_magic_v3)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 3 (written before the viscous bridge force "
-                             "and contact-angle hysteresis); this build reads format 5");
+                             "and contact-angle hysteresis); this build reads format 6");
   if (tag == engine_magic_v4)
     throw std::runtime_error("capillary::dem: a DEM state blob of format 4 (written before the rupture energy log); "
-                             "this build reads format 5");
+                             "this build reads format 6");
+  if (tag == engine_magic_v5)
+    throw std::runtime_error("capillary::dem: a DEM state blob of format 5 (written before the dropped bridges' "
+                             "energy); this build reads format 6");
   if (tag != engine_magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
   std::uint32_t scalar_size = 0;
   r(scalar_size);

@@ -358,6 +358,15 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
   /// Bridge ruptures since the start of the run (particle pairs and walls; the ones that
   /// rupture_energy() counts).
   std::uint64_t ruptures() const noexcept { return ruptures_; }
+  /// Energy released by particle-wall bridges dropped before their rupture distance since the
+  /// start of the run [J]: a bead leaving the wall's extent (below the lifted cylinder's rim)
+  /// or the wall switched off (the cylinder removed) ends its bridge at gap h < L_r; per drop
+  /// the work the bridge would still have done, W(max(h, 0)) = integral_{max(h,0)}^{L_r} F ds
+  /// at its volume (the fluid as for rupture_energy()). Not counted in rupture_energy(); bridges
+  /// of removed particles are counted in neither. Bitwise the same for any thread count.
+  double dropped_energy() const noexcept { return dropped_energy_; }
+  /// Wall bridges dropped before their rupture distance since the start (dropped_energy()).
+  std::uint64_t drops() const noexcept { return drops_; }
   // liquid_in_bridges(), total_liquid(), free_liquid() and the conserved model's accessors:
   // the base liquid_accounts (liquid_conserved.hpp)
   /// Neighbour-search cutoff beyond r_i + r_j: the largest rupture distance plus the skin (a
@@ -392,6 +401,9 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
   friend void blob::check_state(const System&);
   template <class System>
   friend std::vector<bridge_info> bridge_list(const System&);
+  template <class System, class T>
+  friend void detail::bridge_forces(const System&, const pair_geometry<raw<T>>&, T, const v3<T>&,
+                                    const bridge_motion<T>&, bridge_info&);
   using pass_data = force_pass_data<S, bound_law<Law, policy>, Rupture>;
 
   bool wet() const noexcept { return liquid_.w > 0; }
@@ -501,6 +513,13 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
     for (const auto& r : work_.ruptures) all.insert(all.end(), r.begin(), r.end());
     std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
     for (const rupture_event<S>& e : all) {
+      if (e.dropped) {  // a wall bridge dropped at gap e.gap < L_r: the work it had left
+        ++drops_;
+        if (!(e.volume > S(0))) continue;
+        const pair_geometry<policy> g = pair_geometry<policy>::sphere_wall(e.r1, e.gap > S(0) ? e.gap : S(0));
+        dropped_energy_ += double(bridge_energy(kernel_r_.law(), g, fluid_r_, e.volume, rupture_));
+        continue;
+      }
       ++ruptures_;
       if (!(e.volume > S(0))) continue;
       const pair_geometry<policy> g =
@@ -542,6 +561,8 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
   double time_ = 0;
   double rupture_energy_ = 0;      ///< energy dissipated by ruptures since the start [J]
   std::uint64_t ruptures_ = 0;     ///< ruptures since the start (pairs and walls)
+  double dropped_energy_ = 0;      ///< energy of wall bridges dropped before L_r since the start [J]
+  std::uint64_t drops_ = 0;        ///< wall bridges dropped before L_r since the start
   std::vector<rupture_event<S>> rupture_scratch_;  ///< log_ruptures()' merged list
   bool list_dirty_ = true, forces_valid_ = false, prepared_ = false, pc_valid_ = false;
 };

@@ -57,8 +57,9 @@ inline constexpr std::uint64_t checkpoint_magic = 0x314c594348504143ull;  // "CA
 /// 4: no wall-clock time in the scenario state, the caller's record after the engine blob;
 /// 5: the liquid model in the card, engine blob format 3 (the conserved liquid);
 /// 6: the liquid's viscosity, minimum gap and receding angle in the card, engine blob format 4;
-/// 7: engine blob format 5 (the rupture energy log); 8: the post-settle time step in the card.
-inline constexpr std::uint32_t checkpoint_version = 8;
+/// 7: engine blob format 5 (the rupture energy log); 8: the post-settle time step in the card;
+/// 9: engine blob format 6 (the dropped wall bridges' energy).
+inline constexpr std::uint32_t checkpoint_version = 9;
 /// Trailer: the magic again, then the XXH64 of every byte before the checksum itself.
 inline constexpr std::size_t checkpoint_trailer_bytes = 2 * sizeof(std::uint64_t);
 /// Longest law or rupture name, longest caller's record [bytes].

@@ -81,6 +81,11 @@ struct cylinder_result {
   /// [J] and their count (system::rupture_energy(), system::ruptures()).
   double rupture_energy = 0;
   std::uint64_t criterion_ruptures = 0;
+  /// Both models: wall bridges dropped before their rupture distance (a bead below the lifted
+  /// cylinder's rim, the cylinder removed) and the work they had left [J]
+  /// (system::dropped_energy(), system::drops()).
+  double dropped_energy = 0;
+  std::uint64_t dropped_bridges = 0;
 };
 
 }  // namespace capillary::dem::scenario

@@ -228,6 +228,8 @@ class hollow_cylinder {
     r.ruptures = sys_.bridge_ruptures();
     r.rupture_energy = sys_.rupture_energy();
     r.criterion_ruptures = sys_.ruptures();
+    r.dropped_energy = sys_.dropped_energy();
+    r.dropped_bridges = sys_.drops();
     return r;
   }
 
