@@ -341,6 +341,12 @@ def repose_liquid_models():
     for l in (le, lc):
         check(l["criterion_ruptures"] > 10 and l["rupture_energy_J"] > 0, l)
     check(lc["criterion_ruptures"] <= lc["ruptures"], lc)
+    # every bridge ending of the conserved model is a rupture at L_r or a wall bridge dropped
+    # before it (no bead removed, the liquid never switched off), each drop with its energy
+    for l in (le, lc):
+        check(l["dropped_bridges"] > 0 and l["dropped_energy_J"] > 0, l)
+    if lc["removed_m3"] == 0:
+        check(lc["criterion_ruptures"] + lc["dropped_bridges"] == lc["ruptures"], lc)
     check(lc["total_liquid_m3"] == lc["free_m3"] + lc["in_bridges_m3"], lc)
     check(abs(lc["total_liquid_m3"] + lc["removed_m3"] - lc["initial_m3"]) <= 1e-12 * lc["initial_m3"], lc)
     for k in ("alpha_deg", "steps", "particles", "liquid"):
