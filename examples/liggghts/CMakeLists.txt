@@ -25,7 +25,7 @@ if(NOT (CLI11_FOUND AND nlohmann_json_FOUND AND fmt_FOUND))
   return()
 endif()
 
-add_executable(capillary_liggghts main.cpp fix_capillary.cpp fix_group_above.cpp)
+add_executable(capillary_liggghts main.cpp fix_capillary.cpp fix_capillary_conserved.cpp fix_group_above.cpp)
 set_target_properties(capillary_liggghts PROPERTIES OUTPUT_NAME capillary-liggghts)
 target_compile_features(capillary_liggghts PRIVATE cxx_std_17)
 # LIGGGHTS's headers as system headers (their warnings are not ours; -Werror stays on for our

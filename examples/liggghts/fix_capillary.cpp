@@ -65,13 +65,14 @@ FixCapillary::FixCapillary(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
                       "granular/sphere)");
 
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 5;
   global_freq = 1;
   extvector = 1;
   peratom_flag = 1;
-  size_peratom_cols = 0;
+  size_peratom_cols = conserved_ ? 2 : 0;  // conserved: the bridge count and F_i
   peratom_freq = 1;
-  comm_forward = 1;
+  comm_forward = 1;   // eq5: the previous step's bridge counts; conserved: the offers
+  create_attribute = 1;  // set_arrays() for particles created later (no liquid loaded yet)
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);
@@ -82,6 +83,7 @@ FixCapillary::FixCapillary(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
 FixCapillary::~FixCapillary() {
   atom->delete_callback(id, 0);
   memory->destroy(count_now_);
+  memory->destroy(out_);
 }
 
 void FixCapillary::parse(int narg, char** arg) {
@@ -96,6 +98,7 @@ void FixCapillary::parse(int narg, char** arg) {
   double gamma = 0, theta_deg = 0, lambda = 0, receding_deg = 0;
   double viscosity = 0, min_gap_ratio = capillary::viscous_bridge{}.min_gap_ratio;
   bool wall_bridges = false;
+  bool have_max_fraction = false, have_min_fraction = false;
   for (int a = 3; a < narg; a += 2) {
     const std::string key = arg[a];
     if (a + 1 >= narg) stop("keyword " + key + " needs a value");
@@ -129,6 +132,16 @@ void FixCapillary::parse(int narg, char** arg) {
       const std::string v = value;
       if (v != "yes" && v != "no") stop("wall_bridges = '" + v + "': valid values are yes, no");
       wall_bridges = v == "yes";
+    } else if (key == "liquid") {
+      const std::string v = value;
+      if (v != "eq5" && v != "conserved") stop("liquid = '" + v + "': valid values are eq5, conserved");
+      conserved_ = v == "conserved";
+    } else if (key == "bridge_max_fraction") {
+      f_max_ = number("bridge_max_fraction", value);
+      have_max_fraction = true;
+    } else if (key == "bridge_min_fraction") {
+      f_min_ = number("bridge_min_fraction", value);
+      have_min_fraction = true;
     } else if (key == "wall") {
       // wall xplane|yplane|zplane C  or  wall zcylinder R CX CY GROUP
       const std::string style = value;
@@ -163,7 +176,7 @@ void FixCapillary::parse(int narg, char** arg) {
     } else {
       stop("unknown keyword '" + key +
            "': valid keywords are law, gamma, theta, w, rho_w, lambda, rupture, viscosity, viscous_min_gap, "
-           "receding_theta, wall_bridges, wall");
+           "receding_theta, wall_bridges, wall, liquid, bridge_max_fraction, bridge_min_fraction");
     }
   }
   if (wall_bridges && walls_.empty())
@@ -183,6 +196,16 @@ void FixCapillary::parse(int narg, char** arg) {
   // capillary::dem's ranges (liquid_params: viscous_min_gap_ratio in (0, 1), receding angle in [0, theta])
   if (!(min_gap_ratio > 0 && min_gap_ratio < 1))
     stop("viscous_min_gap = " + std::to_string(min_gap_ratio) + ": valid range is (0, 1) (h_min / R*)");
+  // capillary::dem's ranges (liquid_params: bridge_max_fraction in (0, 1], bridge_min_fraction
+  // in [0, bridge_max_fraction]), meaningful under the conserved model only
+  if ((have_max_fraction || have_min_fraction) && !conserved_)
+    stop(std::string(have_max_fraction ? "bridge_max_fraction" : "bridge_min_fraction") +
+         " given with liquid eq5: the bounds belong to liquid conserved");
+  if (!(f_max_ > 0 && f_max_ <= 1))
+    stop("bridge_max_fraction = " + std::to_string(f_max_) + ": valid range is (0, 1]");
+  if (!(f_min_ >= 0 && f_min_ <= f_max_))
+    stop("bridge_min_fraction = " + std::to_string(f_min_) + ": valid range is [0, bridge_max_fraction = " +
+         std::to_string(f_max_) + "]");
   if (!have_receding) receding_deg = theta_deg;
   if (!(receding_deg >= 0 && receding_deg <= theta_deg))
     stop("receding_theta = " + std::to_string(receding_deg) + " deg: valid range is [0, theta = " +
@@ -361,7 +384,7 @@ void FixCapillary::pre_exchange() { store_by_tag(); }
 void FixCapillary::post_run() { store_by_tag(); }
 
 void FixCapillary::post_force(int /*vflag*/) {
-  comm->forward_comm_fix(this);  // count_prev_ of the ghosts
+  if (!conserved_) comm->forward_comm_fix(this);  // count_prev_ of the ghosts
 
   double** x = atom->x;
   double** f = atom->f;
@@ -375,8 +398,9 @@ void FixCapillary::post_force(int /*vflag*/) {
   // Eq. 5 with the previous step's count: what each bridge of particle i receives from it
   // (a new bridge counts itself, N >= 1), once per particle
   share_.resize(std::size_t(nall));
-  for (int i = 0; i < nall; ++i)
-    if (mask[i] & groupbit) share_[std::size_t(i)] = liquid_of(i) / std::max(count_prev_[std::size_t(i)], 1.0);
+  if (!conserved_)
+    for (int i = 0; i < nall; ++i)
+      if (mask[i] & groupbit) share_[std::size_t(i)] = liquid_of(i) / std::max(count_prev_[std::size_t(i)], 1.0);
 
   bridges_ = 0.0;
   wall_bridges_ = 0.0;
@@ -391,24 +415,16 @@ void FixCapillary::post_force(int /*vflag*/) {
   records_.record.clear();
   records_.first.assign(std::size_t(list_->inum) + 1, 0);
   records_.owner.assign(list_->ilist, list_->ilist + list_->inum);
-  auto find = [](const partner_list& p, int key) {
-    int k = 0;
-    while (k < p.n && p.tag[k] != key) ++k;
-    return k < p.n;
-  };
+  if (conserved_) {
+    load_free_liquid();
+    conserved_offers(in_list_order);  // before any draw: the offers of the step's start
+  }
 
   for (int ii = 0; ii < list_->inum; ++ii) {
     const int i = list_->ilist[ii];
     records_.first[std::size_t(ii)] = int(records_.record.size());
     if (!(mask[i] & groupbit)) continue;
-    // last step's records of this list entry: [c, c_end), walked with jj
-    std::size_t c = 0, c_end = 0;
-    if (in_list_order) {
-      c = std::size_t(records_old_.first[std::size_t(ii)]);
-      c_end = std::size_t(records_old_.first[std::size_t(ii) + 1]);
-    }
-    const std::size_t c_begin = c;
-    const partner_list& by_tag = partners_[std::size_t(i)];
+    previous_bridges prev = previous_of(ii, i, in_list_order);
     const double share_i = share_[std::size_t(i)];
     const int* jlist = list_->firstneigh[i];
     for (int jj = 0; jj < list_->numneigh[i]; ++jj) {
@@ -421,31 +437,37 @@ void FixCapillary::post_force(int /*vflag*/) {
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
       const double reach = radsum + reach_;
-      if (rsq > reach * reach) continue;  // beyond any bridge: the common case, no look-up
-      bool had = false;
-      if (in_list_order) {
-        while (c < c_end && records_old_.record[c].key >= 0 && records_old_.record[c].key < jj) ++c;
-        had = c < c_end && records_old_.record[c].key == jj;
-      } else {
-        had = find(by_tag, tag[j]);
-      }
+      // beyond any bridge: the common case, no look-up (conserved: a bridge gone this far
+      // ruptures below and returns its liquid; the look-up in list order is a cursor step)
+      if (!conserved_ && rsq > reach * reach) continue;
+      double had_volume = 0.0;
+      const bool had = prev.pair(jj, tag[j], had_volume);
       if (!had && rsq > radsum * radsum) continue;  // apart and no bridge
-      if (rsq <= 0.0) continue;
-      const double dist = std::sqrt(rsq);
-      const double gap = dist - radsum;
       // order the pair by tag, so that the two ranks (or the two particles) holding it
       // evaluate exactly the same expression
       const bool i_first = tag[i] < tag[j];
       const int lo = i_first ? i : j, hi = i_first ? j : i;
+      if (rsq <= 0.0) {
+        // coincident centres: no force; a conserved bridge keeps its liquid
+        if (conserved_ && had) records_.record.push_back({jj, j, had_volume});
+        continue;
+      }
+      const double dist = std::sqrt(rsq);
+      const double gap = dist - radsum;
       const geometry g = geometry::spheres(radius[lo], radius[hi], gap);
-      const double share_j = share_[std::size_t(j)];
-      const double V = (i_first ? share_i : share_j) + (i_first ? share_j : share_i);  // Eq. 5
-      capillary::bridge<policy> b(V, had);
-      // touching (h <= 0): the bridge forms or holds whatever L_r is, so the criterion is
-      // evaluated only for separated surfaces (as capillary::dem)
-      // the rupture distance with theta_r (theta without hysteresis), as capillary::dem
-      b.update(gap, gap > 0.0 ? rupture_(g, fluid_receding_, V) : 0.0);
-      if (!b.exists()) continue;
+      double V = 0.0;
+      if (conserved_) {
+        if (!conserved_pair(lo, hi, had, had_volume, g, gap, V)) continue;
+      } else {
+        const double share_j = share_[std::size_t(j)];
+        V = (i_first ? share_i : share_j) + (i_first ? share_j : share_i);  // Eq. 5
+        capillary::bridge<policy> b(V, had);
+        // touching (h <= 0): the bridge forms or holds whatever L_r is, so the criterion is
+        // evaluated only for separated surfaces (as capillary::dem)
+        // the rupture distance with theta_r (theta without hysteresis), as capillary::dem
+        b.update(gap, gap > 0.0 ? rupture_(g, fluid_receding_, V) : 0.0);
+        if (!b.exists()) continue;
+      }
       records_.record.push_back({jj, j, V});
       count_bridge(i);
       if (j_local) count_bridge(j);
@@ -485,20 +507,62 @@ void FixCapillary::post_force(int /*vflag*/) {
       }
     }
     for (int w = 0; w < int(walls_.size()); ++w) {
-      const int key = -(w + 1);
-      bool had = false;
-      if (in_list_order) {
-        for (std::size_t e = c_begin; e < c_end && !had; ++e) had = records_old_.record[e].key == key;
-      } else {
-        had = find(by_tag, key);
-      }
-      wall_bridge(i, w, had, share_i);
+      double had_volume = 0.0;
+      const bool had = prev.wall(-(w + 1), had_volume);
+      wall_bridge(i, w, had, had_volume, share_i);
     }
   }
   records_.first[std::size_t(list_->inum)] = int(records_.record.size());
   records_valid_ = true;
   records_build_ = neighbor->ncalls;
   for (int i = 0; i < nlocal; ++i) count_prev_[std::size_t(i)] = count_now_[i];
+  if (conserved_)
+    for (int i = 0; i < nlocal; ++i) {
+      out_[i][0] = count_now_[i];
+      out_[i][1] = std::isnan(free_[std::size_t(i)]) ? 0.0 : free_[std::size_t(i)];
+    }
+}
+
+FixCapillary::previous_bridges FixCapillary::previous_of(int ii, int i, bool in_list_order) const {
+  // last step's records of this list entry: [c, end), walked with jj
+  previous_bridges p{nullptr, nullptr, nullptr, &partners_[std::size_t(i)], in_list_order};
+  if (in_list_order) {
+    p.begin = p.c = records_old_.record.data() + records_old_.first[std::size_t(ii)];
+    p.end = records_old_.record.data() + records_old_.first[std::size_t(ii) + 1];
+  }
+  return p;
+}
+
+bool FixCapillary::previous_bridges::pair(int jj, int tag, double& volume) {
+  if (in_list_order) {
+    while (c < end && c->key >= 0 && c->key < jj) ++c;
+    if (!(c < end && c->key == jj)) return false;
+    volume = c->volume;
+    return true;
+  }
+  for (int k = 0; k < by_tag->n; ++k)
+    if (by_tag->tag[k] == tag) {
+      volume = by_tag->bridge[k].volume();
+      return true;
+    }
+  return false;
+}
+
+bool FixCapillary::previous_bridges::wall(int key, double& volume) const {
+  if (in_list_order) {
+    for (const bridge_record* e = begin; e < end; ++e)
+      if (e->key == key) {
+        volume = e->volume;
+        return true;
+      }
+    return false;
+  }
+  for (int k = 0; k < by_tag->n; ++k)
+    if (by_tag->tag[k] == key) {
+      volume = by_tag->bridge[k].volume();
+      return true;
+    }
+  return false;
 }
 
 void FixCapillary::count_bridge(int i) {
@@ -538,20 +602,20 @@ void FixCapillary::store_by_tag() {
   records_valid_ = false;
 }
 
-void FixCapillary::wall_bridge(int i, int k, bool had, double share_i) {
+bool FixCapillary::wall_gap(int i, int k, double& gap, double n[3]) const {
   const liquid_wall& wl = walls_[std::size_t(k)];
   const double* xi = atom->x[i];
-  const double ri = atom->radius[i];
-  double dist = 0, n[3] = {0.0, 0.0, 0.0};  // centre to surface; unit normal towards the wall
+  double dist = 0;  // centre to surface
+  n[0] = n[1] = n[2] = 0.0;
   if (wl.kind == liquid_wall::plane) {
     const double d = xi[wl.dim] - wl.c;  // LIGGGHTS's primitive planes act on both sides
     dist = std::abs(d);
     n[wl.dim] = d > 0 ? -1.0 : 1.0;
   } else {
-    if (!(atom->mask[i] & wl.groupbit)) return;  // outside the cylinder's extent: no bridge
+    if (!(atom->mask[i] & wl.groupbit)) return false;  // outside the cylinder's extent: no bridge
     const double dx = xi[0] - wl.cx, dy = xi[1] - wl.cy, rho = std::sqrt(dx * dx + dy * dy);
     dist = wl.radius - rho;
-    if (!(dist > 0)) return;  // centre outside the cylinder
+    if (!(dist > 0)) return false;  // centre outside the cylinder
     if (rho > 0) {
       n[0] = dx / rho;
       n[1] = dy / rho;
@@ -559,16 +623,34 @@ void FixCapillary::wall_bridge(int i, int k, bool had, double share_i) {
       n[0] = 1.0;
     }
   }
-  const double gap = dist - ri;
+  gap = dist - atom->radius[i];
+  return true;
+}
+
+void FixCapillary::wall_bridge(int i, int k, bool had, double had_volume, double share_i) {
+  double gap = 0, n[3];  // unit normal towards the wall
+  if (!wall_gap(i, k, gap, n)) {
+    // the wall no longer acts on the particle: under conserved a rupture (rule W), all its
+    // liquid back to the particle
+    if (conserved_ && had) free_[std::size_t(i)] += had_volume;
+    return;
+  }
+  const double ri = atom->radius[i];
   if (!had && gap > 0) return;  // apart and no bridge
   const geometry g = geometry::sphere_wall(ri, gap);
-  // the wall carries no liquid: the bridge holds particle i's share only (Eq. 5 with V_j = 0)
-  const double V = share_i;
-  capillary::bridge<policy> b(V, had);
-  b.update(gap, gap > 0.0 ? rupture_(g, fluid_receding_, V) : 0.0);
-  if (!b.exists()) return;
+  double V = 0.0;
+  if (conserved_) {
+    if (!conserved_wall(i, had, had_volume, g, gap, V)) return;
+  } else {
+    // the wall carries no liquid: the bridge holds particle i's share only (Eq. 5 with V_j = 0)
+    V = share_i;
+    capillary::bridge<policy> b(V, had);
+    b.update(gap, gap > 0.0 ? rupture_(g, fluid_receding_, V) : 0.0);
+    if (!b.exists()) return;
+  }
   records_.record.push_back({-(k + 1), -1, V});
   count_bridge(i);
+  const liquid_wall& wl = walls_[std::size_t(k)];
   double** f = atom->f;
   if (moving_) {
     // the particle is body 1, the wall (moving at its `shear` velocity) body 2: the particle
@@ -634,9 +716,20 @@ void FixCapillary::stale_records(const char* what) const {
 }
 
 double FixCapillary::compute_vector(int n) {
-  double local[3] = {bridges_, liquid_, wall_bridges_}, global[3] = {0.0, 0.0, 0.0};
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
-  return global[n < 0 || n > 2 ? 0 : n];
+  // [4] free liquid, [5] total: of this rank's particles of the group (summed on request)
+  double free = 0.0, carried = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    if (conserved_) {
+      if (!std::isnan(free_[std::size_t(i)])) free += free_[std::size_t(i)];
+    } else {
+      carried += liquid_of(i);  // Eq. 5: the particles carry V_i
+    }
+  }
+  double local[5] = {bridges_, liquid_, wall_bridges_, free, conserved_ ? free + liquid_ : carried};
+  double global[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);
+  return global[n < 0 || n > 4 ? 0 : n];
 }
 
 void FixCapillary::grow_arrays(int nmax) {
@@ -644,6 +737,12 @@ void FixCapillary::grow_arrays(int nmax) {
   count_prev_.resize(std::size_t(nmax), 0.0);
   memory->grow(count_now_, nmax, "capillary:count_now");
   vector_atom = count_now_;
+  free_.resize(std::size_t(nmax), std::numeric_limits<double>::quiet_NaN());
+  offer_.resize(std::size_t(nmax), 0.0);
+  if (conserved_) {
+    memory->grow(out_, nmax, 2, "capillary:out");
+    array_atom = out_;
+  }
   nmax_ = nmax;
 }
 
@@ -652,6 +751,19 @@ void FixCapillary::copy_arrays(int i, int j, int /*delflag*/) {
   partners_[std::size_t(j)] = partners_[std::size_t(i)];
   count_prev_[std::size_t(j)] = count_prev_[std::size_t(i)];
   count_now_[j] = count_now_[i];
+  free_[std::size_t(j)] = free_[std::size_t(i)];
+  if (conserved_) {
+    out_[j][0] = out_[i][0];
+    out_[j][1] = out_[i][1];
+  }
+}
+
+void FixCapillary::set_arrays(int i) {
+  // a particle created after the fix: no bridges; its liquid is loaded at its first step
+  partners_[std::size_t(i)].n = 0;
+  count_prev_[std::size_t(i)] = count_now_[i] = 0.0;
+  free_[std::size_t(i)] = std::numeric_limits<double>::quiet_NaN();
+  if (conserved_) out_[i][0] = out_[i][1] = 0.0;
 }
 
 int FixCapillary::pack_exchange(int i, double* buf) {
@@ -660,6 +772,7 @@ int FixCapillary::pack_exchange(int i, double* buf) {
   int m = 0;
   buf[m++] = count_prev_[std::size_t(i)];
   buf[m++] = count_now_[i];
+  buf[m++] = free_[std::size_t(i)];  // NaN (not loaded) travels as it is
   buf[m++] = double(p.n);
   for (int k = 0; k < p.n; ++k) {
     buf[m++] = double(p.tag[k]);  // tags are ints: exact in a double
@@ -673,6 +786,11 @@ int FixCapillary::unpack_exchange(int nlocal, double* buf) {
   int m = 0;
   count_prev_[std::size_t(nlocal)] = buf[m++];
   count_now_[nlocal] = buf[m++];
+  free_[std::size_t(nlocal)] = buf[m++];
+  if (conserved_) {
+    out_[nlocal][0] = count_now_[nlocal];
+    out_[nlocal][1] = std::isnan(free_[std::size_t(nlocal)]) ? 0.0 : free_[std::size_t(nlocal)];
+  }
   p.n = int(buf[m++]);
   for (int k = 0; k < p.n; ++k) {
     p.tag[k] = int(buf[m++]);
@@ -682,12 +800,15 @@ int FixCapillary::unpack_exchange(int nlocal, double* buf) {
 }
 
 int FixCapillary::pack_comm(int n, int* list, double* buf, int /*pbc_flag*/, int* /*pbc*/) {
-  for (int k = 0; k < n; ++k) buf[k] = count_prev_[std::size_t(list[k])];
+  // eq5: the previous step's counts; conserved: this step's offers (conserved_offers())
+  const std::vector<double>& v = conserved_ ? offer_ : count_prev_;
+  for (int k = 0; k < n; ++k) buf[k] = v[std::size_t(list[k])];
   return 1;  // values per particle (LIGGGHTS's Comm sends n times this)
 }
 
 void FixCapillary::unpack_comm(int n, int first, double* buf) {
-  for (int k = 0; k < n; ++k) count_prev_[std::size_t(first + k)] = buf[k];
+  std::vector<double>& v = conserved_ ? offer_ : count_prev_;
+  for (int k = 0; k < n; ++k) v[std::size_t(first + k)] = buf[k];
 }
 
 }  // namespace capillary_liggghts

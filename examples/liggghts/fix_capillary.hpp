@@ -6,6 +6,7 @@
 ///     fix ID GROUP capillary law NAME gamma G theta T w W [rho_w R] [lambda L]
 ///         [rupture NAME] [viscosity ETA] [viscous_min_gap RATIO] [receding_theta TR]
 ///         [wall_bridges no | wall_bridges yes wall STYLE ARGS [wall ...]]
+///         [liquid eq5 | liquid conserved [bridge_max_fraction FX] [bridge_min_fraction FN]]
 ///     wall xplane|yplane|zplane C        the plane x|y|z = C (both sides)
 ///     wall zcylinder R CX CY GROUP       inner surface of the cylinder of radius R around the
 ///                                        z-parallel axis through (CX, CY), for the particles
@@ -40,6 +41,17 @@
 /// is ordered by tag) and stay equal bit for bit. The previous step's counts of ghosts come by
 /// forward communication.
 ///
+/// `liquid conserved` (default `liquid eq5`, the paper's model above): the conserved liquid of
+/// capillary::dem (include/capillary/dem/liquid_conserved.hpp, docs/liquid-migration.md): each
+/// particle carries free liquid F_i (loaded with its Eq. 6 liquid at its first step), a bridge
+/// forming at contact takes rule F's draw from the two particles' offers F_i / k_i (k_i: the
+/// bridges forming at i in this step), bounded by FX (V_i + V_j) and formed only at >= FN
+/// (V_i + V_j) (defaults 0.25, 0.01: liquid_params' bridge_max_fraction, bridge_min_fraction),
+/// and at rupture gives it back by rule R (a wall bridge: rule W, from and to its particle).
+/// F_i migrates with the particle; ghosts get the offers by forward communication; a pair
+/// straddling two ranks is evaluated on both from the same inputs, ordered by tag, and each rank
+/// takes the draw from (gives the return to) its own particle only (docs/coupling.md).
+///
 /// Viscous force and hysteresis (as capillary::dem, include/capillary/dem/interactions.hpp):
 /// `viscosity` ETA [Pa s] > 0 adds to every bridge the viscous force of capillary/viscous.hpp
 /// (normal lubrication with Pitois et al.'s finite-bridge factor, Goldman et al.'s tangential
@@ -58,9 +70,12 @@
 /// velocity), counted in N_i; as capillary::dem. LIGGGHTS's
 /// `fix wall/gran` keeps its wall geometry private, so the fix is given it with `wall` keywords.
 ///
-/// Global vector (thermo_style custom f_ID[1] f_ID[2] f_ID[3]): [1] number of particle-particle
+/// Global vector (thermo_style custom f_ID[1] ... f_ID[5]): [1] number of particle-particle
 /// bridges, [2] liquid held in bridges (particle-wall ones included) [m^3], [3] number of
-/// particle-wall bridges. Per-atom vector f_ID: the particle's bridge count this step.
+/// particle-wall bridges, [4] free liquid, sum F_i [m^3] (0 under eq5), [5] total liquid [m^3]
+/// ([2] + [4] under conserved; eq5: sum V_i, the liquid the particles carry). Per-atom: under
+/// eq5 the vector f_ID, the particle's bridge count this step; under conserved the array
+/// f_ID[1] (that count), f_ID[2] (F_i [m^3]).
 ///
 /// Not supported: mesh walls (`fix mesh/surface`) in particle-wall bridges; restart files
 /// (bridges start from none after read_restart and form again on contact).
@@ -103,6 +118,7 @@ class FixCapillary : public LAMMPS_NS::Fix {
   void pre_exchange() override;
   void post_force(int vflag) override;
   void post_run() override;
+  void set_arrays(int i) override;
 
   double compute_vector(int n) override;
 
@@ -165,6 +181,36 @@ class FixCapillary : public LAMMPS_NS::Fix {
   /// capillary::dem's add_bridge_force(). Body 1 gets -f2.
   void moving_bridge_force(const geometry& g, double V, const double n[3], int body1, int body2,
                            const double* wall_velocity, double f2[3], double t1[3], double t2[3]) const;
+  /// The previous step's bridges of one list entry: in the records kept in list order (walked
+  /// with ascending jj) or in the particle's partner list by tag.
+  struct previous_bridges {
+    const bridge_record* c;      // cursor in the records of the entry, [c, end)
+    const bridge_record* begin;
+    const bridge_record* end;
+    const partner_list* by_tag;  // used when the records are stale (begin == end then)
+    bool in_list_order;
+    /// Whether the pair with list position jj and partner tag `tag` had a bridge, and its volume.
+    bool pair(int jj, int tag, double& volume);
+    /// The same for wall key -(k+1).
+    bool wall(int key, double& volume) const;
+  };
+  previous_bridges previous_of(int ii, int i, bool in_list_order) const;
+
+  // ---- liquid conserved (fix_capillary_conserved.cpp) ----
+  /// Loads the conserved liquid of particles that have none yet (their first step): F_i = V_i.
+  void load_free_liquid();
+  /// The serial sweep before the force pass (liquid_conserved.hpp's conserved_candidates()):
+  /// counts at each local particle k_i, the touching pairs and wall contacts without a bridge
+  /// last step, sets offer_i = max(F_i, 0) / k_i and sends the offers to the ghosts.
+  void conserved_offers(bool in_list_order);
+  /// The bridge of pair (lo, hi), ordered by tag, touching or bridged last step (`had`, with
+  /// volume had_volume): forms by rule F from the offers (taking the draw from the local one(s)
+  /// of the two), holds, or ruptures by rule R (returning the liquid to the local one(s)).
+  /// Returns whether the bridge exists, and its volume V.
+  bool conserved_pair(int lo, int hi, bool had, double had_volume, const geometry& g, double gap, double& V);
+  /// The same for particle i and a wall (rule W): `had`, had_volume as above.
+  bool conserved_wall(int i, bool had, double had_volume, const geometry& g, double gap, double& V);
+
   /// Stops with an error when the viscous force needs what the run lacks: ghost velocities, or
   /// a time step within the explicit bound.
   void check_viscous() const;
@@ -179,7 +225,10 @@ class FixCapillary : public LAMMPS_NS::Fix {
   void stale_records(const char* what) const;
   /// Particle i's bridge with wall k (formed on contact, broken beyond the rupture distance,
   /// volume V_i / N_i); adds its force to f and records it. `had`: it existed last step.
-  void wall_bridge(int i, int k, bool had, double share_i);
+  void wall_bridge(int i, int k, bool had, double had_volume, double share_i);
+  /// Particle i's surface gap to wall k and the unit normal towards the wall; false when the
+  /// wall does not act on it (outside a cylinder's group, or its centre outside the cylinder).
+  bool wall_gap(int i, int k, double& gap, double n[3]) const;
   /// V_i of local or ghost particle i (Eq. 6, corrected reading).
   double liquid_of(int i) const;
   /// The largest rupture distance any bridge can reach: the largest particle's liquid with
@@ -214,6 +263,14 @@ class FixCapillary : public LAMMPS_NS::Fix {
   std::vector<liquid_wall> walls_;
   double bridges_ = 0, wall_bridges_ = 0, liquid_ = 0;  // this rank's share of the global vector
   double reach_ = 0;  // max_rupture_distance() at the run's setup: no bridge spans more
+
+  // liquid conserved
+  bool conserved_ = false;
+  double f_max_ = 0.25, f_min_ = 0.01;  // bridge_max_fraction, bridge_min_fraction
+  std::vector<double> free_;            // F_i of local particles (NaN: not loaded yet); migrates
+  std::vector<double> offer_;           // F_i / k_i of local and ghost particles this step
+  std::vector<int> k_;                  // k_i of local particles this step
+  double** out_ = nullptr;              // the per-atom array under conserved: count, F_i
 };
 
 }  // namespace capillary_liggghts
