@@ -48,7 +48,7 @@
 ///   check same_bridges DUMP_A DUMP_B
 ///       The same packing run twice with different neighbour-list histories (e.g. rebuilt every
 ///       step against rebuilt only when needed, or on another number of ranks): at every step
-///       every particle holds the same number of bridges (column f_cap, exactly) and sits at
+///       every particle holds the same number of bridges (column f_cap, or f_cap[1] under liquid conserved, exactly) and sits at
 ///       the same place to 1e-15 m (1e-12 of the 1 mm radius: lists built at other steps sum the
 ///       contact forces in another order, which moves the last bits only). A bridge the fix
 ///       lost or kept wrongly across a rebuild changes a count.
@@ -58,6 +58,33 @@
 ///       sum_i N_i(t) V_i / max(N_i(t-1), 1) (each bridge holds V_i/N_i + V_j/N_j, Eq. 5, with the
 ///       previous step's counts), and bridges = sum_i N_i / 2. Tolerance 1e-12 relative (sums of
 ///       a few hundred terms in a different order; printed with 15 digits).
+///   check conserved_pair DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W FMAX FMIN
+///       The two-sphere pull with `liquid conserved` (bridge_max_fraction FMAX, bridge_min_fraction
+///       FMIN; the dump has f_cap[1], the bridge count, and f_cap[2], the free liquid F_i). Each
+///       sphere starts with its Eq. 6 liquid V_i (liquid_per_particle with RHO_S; checked
+///       against m_i W / RHO_W from the dumped mass, 1e-14) and, touching the other only, offers
+///       all of it (k_i = 1): the bridge formed at step 0 has rule F's draw, pair_draw(V_1, V_2,
+///       FMAX (V_1 + V_2)) (include/capillary/dem/liquid_conserved.hpp, called here: the
+///       library's rule, tag 1 as particle i, as the fix orders a pair), checked as well against
+///       its closed form: V = min(V_1 + V_2, FMAX (V_1 + V_2)), atom k giving V V_k / (V_1 + V_2)
+///       (1e-15 relative). While the bridge exists (until the first step with gap > L_r(V), the
+///       law's own criterion at that V): F_k = V_k - (its draw), both counts 1, the force the
+///       law's kernel at the dumped gap with that V; from the rupture on: no force, counts 0, and
+///       F_k = V_k - draw_k + rule R's return, rupture_share_i(V, r_1, r_2) to atom 1 and the rest
+///       to atom 2 (closed form V r_k / (r_1 + r_2)). Tolerances 1e-12 relative (of V_k for the
+///       liquid: a draw and a return are a few roundings; of the force: the same double kernel).
+///       The pull must have >= 10 stretched and >= 10 ruptured steps.
+///   check conserved_liquid DUMP PRINTFILE W RHO_W
+///       A packing with `liquid conserved` (dump: f_cap[1], f_cap[2] per atom; PRINTFILE: "step
+///       bridges liquid_in_bridges free total" per line, fix print of f_cap[1], [2], [4], [5]).
+///       At every printed step: total = sum_i m_i W / RHO_W of the dumped masses (the liquid the
+///       water content puts in, w m_s / rho_w), to 1e-12 relative (the error bound of
+///       docs/liquid-migration.md, (4 events + 2 n) eps V_total, is 1e-12 for a few thousand
+///       events; the print has 15 digits); free = sum_i F_i of the dump (1e-12); free + in
+///       bridges = total (1e-12); bridges = sum_i N_i / 2 (exact); no F_i below -1e-12 V_i.
+///       Migration: at some step some particle with no bridge holds free liquid differing from
+///       its V_i by more than 1 % of V_i (the liquid it started with: under eq5 nothing moves,
+///       and a bridgeless particle would hold exactly V_i); the largest such change is printed.
 /// Exit 0 when every check holds, 1 otherwise (with a FAIL line).
 #include "dump_reader.hpp"
 
@@ -69,6 +96,7 @@
 #include <capillary/viscous.hpp>
 
 #include <capillary/dem/interactions.hpp>
+#include <capillary/dem/liquid_conserved.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -427,6 +455,142 @@ int moving(char** a, bool wall) {
   return failures ? 1 : 0;
 }
 
+/// conserved_pair: see the comment at the top.
+int conserved_pair(char** a) {
+  namespace dem = capillary::dem;
+  const auto frames = read_dump(a[0]);
+  const kernel k = kernel_named(a[1]);
+  const fluid fl{std::atof(a[2]), std::atof(a[3]) * capillary::constants<double>::deg};
+  const double w = std::atof(a[4]), rho_s = std::atof(a[5]), rho_w = std::atof(a[6]);
+  const double f_max = std::atof(a[7]), f_min = std::atof(a[8]);
+  if (frames.empty()) {
+    std::printf("FAIL empty dump\n");
+    return 1;
+  }
+  const frame& f0 = frames.front();
+  const double r1 = f0.at(1, "radius"), r2 = f0.at(2, "radius");
+  // Eq. 6 (corrected reading) from the input's rho_s, and w m_i / rho_w from the dumped mass
+  const double V1 = capillary::liquid_per_particle<policy>(r1, w, rho_s, rho_w);
+  const double V2 = capillary::liquid_per_particle<policy>(r2, w, rho_s, rho_w);
+  expect_close("V_1 against m_1 w / rho_w", V1, f0.at(1, "mass") * w / rho_w, 1e-14);
+  expect_close("V_2 against m_2 w / rho_w", V2, f0.at(2, "mass") * w / rho_w, 1e-14);
+  // rule F with k = 1 on both sides: each offers all its liquid
+  const dem::bridge_draw<double> d = dem::pair_draw(V1, V2, dem::bridge_volume_bound(f_max, V1, V2));
+  const double V = d.volume;
+  // its closed form, written out here
+  const double V_closed = std::min(V1 + V2, f_max * (V1 + V2));
+  expect_close("rule F volume against min(V_1 + V_2, f_max (V_1 + V_2))", V, V_closed, 1e-15);
+  expect_close("rule F draw from atom 1 against V V_1 / (V_1 + V_2)", d.from_i, V_closed * V1 / (V1 + V2), 1e-15);
+  expect_close("rule F draw from atom 2 against V V_2 / (V_1 + V_2)", d.from_j, V_closed * V2 / (V1 + V2), 1e-15);
+  expect(V > 0 && V >= f_min * (V1 + V2), "the bridge would not form (V below f_min (V_1 + V_2))");
+  // rule R
+  const double back1 = dem::rupture_share_i(V, r1, r2), back2 = V - back1;
+  expect_close("rule R share of atom 1 against V r_1 / (r_1 + r_2)", back1, V * r1 / (r1 + r2), 1e-15);
+  capillary::bridge<policy> b(V, false);
+  int bridged_separated = 0, after_rupture = 0;
+  for (const frame& f : frames) {
+    const double dx = f.at(2, "x") - f.at(1, "x"), dy = f.at(2, "y") - f.at(1, "y"), dz = f.at(2, "z") - f.at(1, "z");
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double gap = dist - (r1 + r2);
+    const geometry g = geometry::spheres(r1, r2, gap);
+    b.update(gap, gap > 0 ? k.rupture(g, fl, V) : 0.0);
+    const std::string at = "step " + std::to_string(f.step) + " (gap " + std::to_string(gap) + " m)";
+    if (f.step == f0.step) expect(b.exists(), at + ": the spheres do not touch at the start");
+    const double F = b.exists() ? k.force(g, fl, V) : 0.0;
+    if (b.exists() && gap > 0) ++bridged_separated;
+    if (!b.exists()) ++after_rupture;
+    const double n_expected = b.exists() ? 1.0 : 0.0;
+    expect(f.at(1, "f_cap[1]") == n_expected && f.at(2, "f_cap[1]") == n_expected, at + ": bridge counts");
+    const double F1 = b.exists() ? V1 - d.from_i : V1 - d.from_i + back1;
+    const double F2 = b.exists() ? V2 - d.from_j : V2 - d.from_j + back2;
+    if (std::abs(f.at(1, "f_cap[2]") - F1) > 1e-12 * V1) expect_close(at + ": free liquid of atom 1", f.at(1, "f_cap[2]"), F1, 0);
+    if (std::abs(f.at(2, "f_cap[2]") - F2) > 1e-12 * V2) expect_close(at + ": free liquid of atom 2", f.at(2, "f_cap[2]"), F2, 0);
+    for (const char* c : {"x", "y", "z"}) {
+      const double e = (c[0] == 'x' ? dx : c[0] == 'y' ? dy : dz) / dist;
+      const std::string col = std::string("f") + c;
+      if (F == 0.0) {
+        expect(f.at(1, col) == 0.0 && f.at(2, col) == 0.0, at + ": " + col + " not zero without a bridge");
+      } else {
+        expect_close(at + ": atom 1 " + col, f.at(1, col), F * e, 1e-12);
+        expect_close(at + ": atom 2 " + col, f.at(2, col), -F * e, 1e-12);
+      }
+    }
+  }
+  expect(bridged_separated >= 10, "fewer than 10 steps with a stretched bridge: " + std::to_string(bridged_separated));
+  expect(after_rupture >= 10, "fewer than 10 steps after the rupture: " + std::to_string(after_rupture));
+  std::printf("V_1 = %.6g, V_2 = %.6g m^3; bridge V = %.6g m^3 (%.4g of V_1 + V_2), drawn %.6g + %.6g, returned %.6g + "
+              "%.6g; %zu steps, %d with a stretched bridge, %d after the rupture, %d failures\n",
+              V1, V2, V, V / (V1 + V2), d.from_i, d.from_j, back1, back2, frames.size(), bridged_separated,
+              after_rupture, failures);
+  return failures ? 1 : 0;
+}
+
+/// conserved_liquid: see the comment at the top.
+int conserved_liquid(char** a) {
+  const auto frames = read_dump(a[0]);
+  struct row {
+    double bridges, in_bridges, free, total;
+  };
+  std::map<long, row> printed;
+  {
+    std::ifstream in(a[1]);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;  // fix print's header line
+      std::istringstream r(line);
+      long step = 0;
+      row v{};
+      if (r >> step >> v.bridges >> v.in_bridges >> v.free >> v.total) printed[step] = v;
+    }
+  }
+  const double w = std::atof(a[2]), rho_w = std::atof(a[3]);
+  if (frames.empty()) {
+    std::printf("FAIL empty dump\n");
+    return 1;
+  }
+  std::map<long, double> start;  // V_i = m_i w / rho_w
+  double initial = 0;
+  for (const auto& [id, r] : frames.front().atoms) initial += start[id] = r.at("mass") * w / rho_w;
+  std::size_t checked = 0;
+  int changed = 0;
+  double moved = 0;  // the largest |F_i - V_i| / V_i of a particle without a bridge
+  long moved_id = 0, moved_step = 0;
+  for (std::size_t t = 0; t < frames.size(); ++t) {
+    const frame& f = frames[t];
+    const std::string at = "step " + std::to_string(f.step);
+    double free = 0, count = 0;
+    for (const auto& [id, r] : f.atoms) {
+      const double Fi = r.at("f_cap[2]"), Ni = r.at("f_cap[1]"), Vi = start.at(id);
+      free += Fi;
+      count += Ni;
+      expect(Fi >= -1e-12 * Vi, at + ": atom " + std::to_string(id) + " has negative free liquid");
+      if (t > 0 && Ni != frames[t - 1].at(id, "f_cap[1]")) ++changed;
+      if (Ni == 0 && std::abs(Fi - Vi) / Vi > moved) {
+        moved = std::abs(Fi - Vi) / Vi;
+        moved_id = id;
+        moved_step = f.step;
+      }
+    }
+    const auto p = printed.find(f.step);
+    if (p == printed.end()) continue;
+    expect_close(at + ": total liquid against sum m_i w / rho_w", p->second.total, initial, 1e-12);
+    expect_close(at + ": free liquid against the dump's sum F_i", p->second.free, free, 1e-12);
+    expect_close(at + ": free + in bridges against total", p->second.free + p->second.in_bridges, p->second.total,
+                 1e-12);
+    expect(p->second.bridges == count / 2, at + ": bridges " + std::to_string(p->second.bridges) +
+                                               " != sum N_i / 2 = " + std::to_string(count / 2));
+    ++checked;
+  }
+  expect(checked >= 10, "fewer than 10 steps checked");
+  expect(changed > 0, "no bridge count changed during the run (formation and rupture were not exercised)");
+  expect(moved > 0.01, "no particle without a bridge holds liquid 1 % away from its V_i (no migration seen): " +
+                           std::to_string(moved));
+  std::printf("%zu steps checked, total %.15g m^3, %d count changes, largest migration %.3g of V_i (atom %ld, step "
+              "%ld, no bridge), %d failures\n",
+              checked, initial, changed, moved, moved_id, moved_step, failures);
+  return failures ? 1 : 0;
+}
+
 int same(char** a) {
   const auto fa = read_dump(a[0]), fb = read_dump(a[1]);
   expect(fa.size() == fb.size(), "different numbers of frames");
@@ -456,9 +620,11 @@ int same_bridges(char** a) {
     expect(fa[t].atoms.size() == fb[t].atoms.size(), "different numbers of atoms");
     for (const auto& [id, row] : fa[t].atoms) {
       const std::string at = "step " + std::to_string(fa[t].step) + " atom " + std::to_string(id);
-      const double na = row.at("f_cap"), nb = fb[t].at(id, "f_cap");
+      // the bridge count: f_cap (eq5's per-atom vector) or f_cap[1] (conserved's array)
+      const std::string n = row.count("f_cap") ? "f_cap" : "f_cap[1]";
+      const double na = row.at(n), nb = fb[t].at(id, n);
       expect(na == nb, at + ": bridges " + std::to_string(na) + " != " + std::to_string(nb));
-      if (t > 0 && na != fa[t - 1].at(id, "f_cap")) ++changed;
+      if (t > 0 && na != fa[t - 1].at(id, n)) ++changed;
       for (const char* c : {"x", "y", "z"})
         expect(std::abs(row.at(c) - fb[t].at(id, c)) <= 1e-15, at + ": " + c + " differs by more than 1e-15 m");
       ++compared;
@@ -523,6 +689,8 @@ int main(int argc, char** argv) {
     if (mode == "same" && argc == 4) return same(argv + 2);
     if (mode == "liquid" && argc == 7) return liquid(argv + 2);
     if (mode == "same_bridges" && argc == 4) return same_bridges(argv + 2);
+    if (mode == "conserved_pair" && argc == 11) return conserved_pair(argv + 2);
+    if (mode == "conserved_liquid" && argc == 6) return conserved_liquid(argv + 2);
   } catch (const std::exception& e) {
     std::printf("FAIL %s\n", e.what());
     return 1;

@@ -31,6 +31,13 @@ WIGGLE = {"wiggle": "0.0002", "period": "0.0017"}
 VISCOUS = {"viscosity": "0.05", **WIGGLE}
 HYSTERESIS = {"theta": "40", "receding": "10"}
 
+# the conserved liquid (fix capillary's `liquid conserved`): the two-sphere pull with the default
+# bounds (f_max = 0.25 caps the bridge at a quarter of the two spheres' liquid), and sphere 2
+# smaller (r = 0.8 mm) with f_max = 1 (all the liquid of both, MercuryDPM's rule): unequal draws and
+# the radius-weighted return
+CONSERVED = {"conserved": "1"}
+CONSERVED_UNEQUAL = {"conserved": "1", "fmax": "1", "d2": "0.0016", "x2": "0.0008"}
+
 CASES = {
     # name: list of (ranks, input, variables) runs, then the checks
     "two_spheres_toroidal": ([(1, "in.two_spheres", {})], [("two_spheres", 0, "toroidal")]),
@@ -48,6 +55,24 @@ CASES = {
     "wet_packing_kept_lists": ([(1, "in.wet_packing", SLOW), (1, "in.wet_packing", dict(SLOW, neighcheck="yes")),
                                 (2, "in.wet_packing", dict(SLOW, neighcheck="yes"))],
                                [("liquid", 1), ("liquid", 2), ("same_bridges", 0, 1), ("same_bridges", 0, 2)]),
+    # liquid conserved: formation by rule F, rupture by rule R, on 1 and 2 ranks (the spheres
+    # on different ranks: each rank takes the draw from its own sphere only)
+    "conserved_two_spheres": ([(1, "in.two_spheres", CONSERVED), (2, "in.two_spheres", CONSERVED)],
+                              [("conserved_pair", 0, "0.25", "0.01"), ("conserved_pair", 1, "0.25", "0.01"),
+                               ("same", 0, 1)]),
+    "conserved_two_spheres_unequal": ([(1, "in.two_spheres", CONSERVED_UNEQUAL),
+                                       (2, "in.two_spheres", CONSERVED_UNEQUAL)],
+                                      [("conserved_pair", 0, "1", "0.01"), ("conserved_pair", 1, "1", "0.01"),
+                                       ("same", 0, 1)]),
+    # the bridged pair crosses the rank boundary, then both spheres migrate with their free liquid
+    "conserved_two_spheres_migrate": ([(2, "in.two_spheres", dict(MIGRATE, **CONSERVED))],
+                                      [("conserved_pair", 0, "0.25", "0.01")]),
+    # the wet packing: lists rebuilt every step on 1 and 2 ranks, and kept between rebuilds on 2
+    # ranks; total conserved, liquid moved; the same bridges on 1 and 2 ranks
+    "conserved_wet_packing": ([(1, "in.wet_packing", CONSERVED), (2, "in.wet_packing", CONSERVED),
+                               (2, "in.wet_packing", dict(SLOW, neighcheck="yes", **CONSERVED))],
+                              [("conserved_liquid", 0), ("conserved_liquid", 1), ("conserved_liquid", 2),
+                               ("same_bridges", 0, 1)]),
     # particle-wall bridges (wall_bridges yes): one sphere pulled off the plane z = 0 / off the
     # inner surface of the cylinder R = 5 mm (examples/liggghts/in.sphere_wall)
     "sphere_plane": ([(1, "in.sphere_wall", {})], [("sphere_wall", 0, "toroidal", "plane", "0")]),
@@ -111,6 +136,16 @@ ERRORS = {
     "error_ghost_velocity": ({"viscosity": "0.05", "ghostvel": "no", "contacts": "0"},
                              "fix capillary: viscosity > 0 or receding_theta < theta needs the ghost particles' "
                              "velocities"),
+    "error_liquid": ({"conserved": "1", "liquid": "migrating"},
+                     "fix capillary: liquid = 'migrating': valid values are eq5, conserved"),
+    "error_bridge_max_fraction": ({"conserved": "1", "fmax": "1.5"},
+                                  "fix capillary: bridge_max_fraction = 1.500000: valid range is (0, 1]"),
+    "error_bridge_min_fraction": ({"conserved": "1", "fmin": "0.5"},
+                                  "fix capillary: bridge_min_fraction = 0.500000: valid range is [0, "
+                                  "bridge_max_fraction = 0.250000]"),
+    # the bounds given with liquid eq5 (in.two_spheres -var conserved 2)
+    "error_bounds_eq5": ({"conserved": "2"}, "fix capillary: bridge_max_fraction given with liquid eq5: the bounds "
+                                             "belong to liquid conserved"),
     # the same bad law with LIGGGHTS's random "Tip of the day" forced (liggghts.asan.supp): the
     # error must still reach the output, and the tip's line (the text of a freed string, then
     # "(fix_capillary.cpp:LINE)" as on the ERROR line) must follow to show the path was taken
@@ -192,6 +227,10 @@ def main():
             law, theta, receding, eta, ratio, wall, radius, velocity, require = check[2:]
             args = ["moving_wall", dumps[check[1]], law, TWO[0], theta, *TWO[2:], receding, eta, ratio, wall, radius,
                     velocity, require]
+        elif check[0] == "conserved_pair":  # the two-sphere input's law, fluid, particles; FMAX FMIN
+            args = ["conserved_pair", dumps[check[1]], "toroidal"] + TWO + [check[2], check[3]]
+        elif check[0] == "conserved_liquid":  # the packing's w, rho_w (examples/liggghts/in.wet_packing)
+            args = ["conserved_liquid", dumps[check[1]], prints[check[1]], "0.0001", "1000"]
         elif check[0] in ("same", "same_bridges"):
             args = [check[0], dumps[check[1]], dumps[check[2]]]
         else:  # liquid: the packing's w, rho_s, rho_w (examples/liggghts/in.wet_packing)
