@@ -455,6 +455,13 @@ int moving(char** a, bool wall) {
   return failures ? 1 : 0;
 }
 
+/// A double with all its digits.
+std::string g17(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
 /// conserved_pair: see the comment at the top.
 int conserved_pair(char** a) {
   namespace dem = capillary::dem;
@@ -503,8 +510,12 @@ int conserved_pair(char** a) {
     expect(f.at(1, "f_cap[1]") == n_expected && f.at(2, "f_cap[1]") == n_expected, at + ": bridge counts");
     const double F1 = b.exists() ? V1 - d.from_i : V1 - d.from_i + back1;
     const double F2 = b.exists() ? V2 - d.from_j : V2 - d.from_j + back2;
-    if (std::abs(f.at(1, "f_cap[2]") - F1) > 1e-12 * V1) expect_close(at + ": free liquid of atom 1", f.at(1, "f_cap[2]"), F1, 0);
-    if (std::abs(f.at(2, "f_cap[2]") - F2) > 1e-12 * V2) expect_close(at + ": free liquid of atom 2", f.at(2, "f_cap[2]"), F2, 0);
+    // to 1e-12 of the particle's V_i (F_k may be 0)
+    const double got1 = f.at(1, "f_cap[2]"), got2 = f.at(2, "f_cap[2]");
+    expect(std::abs(got1 - F1) <= 1e-12 * V1,
+           at + ": free liquid of atom 1 " + g17(got1) + " m^3, expected " + g17(F1) + " (to 1e-12 V_1)");
+    expect(std::abs(got2 - F2) <= 1e-12 * V2,
+           at + ": free liquid of atom 2 " + g17(got2) + " m^3, expected " + g17(F2) + " (to 1e-12 V_2)");
     for (const char* c : {"x", "y", "z"}) {
       const double e = (c[0] == 'x' ? dx : c[0] == 'y' ? dy : dz) / dist;
       const std::string col = std::string("f") + c;

@@ -64,6 +64,11 @@ CASES = {
                                        (2, "in.two_spheres", CONSERVED_UNEQUAL)],
                                       [("conserved_pair", 0, "1", "0.01"), ("conserved_pair", 1, "1", "0.01"),
                                        ("same", 0, 1)]),
+    # f_max = 1 with equal spheres: the bridge takes all the liquid, 2 V_i, Eq. 5's volume for a lone
+    # pair, so it ruptures at the neighbour reach itself (the largest rupture distance): the
+    # return must not be lost at the reach
+    "conserved_two_spheres_all": ([(1, "in.two_spheres", dict(CONSERVED, fmax="1"))],
+                                  [("conserved_pair", 0, "1", "0.01")]),
     # the bridged pair crosses the rank boundary, then both spheres migrate with their free liquid
     "conserved_two_spheres_migrate": ([(2, "in.two_spheres", dict(MIGRATE, **CONSERVED))],
                                       [("conserved_pair", 0, "0.25", "0.01")]),
