@@ -17,6 +17,11 @@
 ///       type called directly) at the dumped gap (z - r, or R - rho - r) with V = V_1 (the wall
 ///       carries no liquid, N = 1), towards the wall, from contact until the first step beyond
 ///       the law's rupture distance for that geometry, and 0 from then on (1e-12 relative).
+///   check sphere_wall_conserved DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W plane|cylinder R FMAX FMIN
+///       The same with `liquid conserved` (the dump has f_cap[1], f_cap[2]): the bridge has rule
+///       W's volume, wall_draw(V_1, FMAX V_1) (liquid_conserved.hpp; closed form min(V_1, FMAX
+///       V_1), 1e-15), its force the kernel at that volume; the sphere's free liquid is V_1 - V
+///       while bridged and V_1 from the rupture on (1e-12 V_1), its bridge count 1, then 0.
 ///   check moving_pair DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO REQUIRE
 ///   check moving_wall DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO plane|cylinder R VW REQUIRE
 ///       The same two spheres (or the sphere at the wall, as sphere_wall) in any motion given by
@@ -138,6 +143,13 @@ void expect(bool ok, const std::string& what) {
   std::printf("FAIL %s\n", what.c_str());
 }
 
+/// A double with all its digits.
+std::string g17(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
 /// Force and rupture distance of law `name` (the kernel types themselves, not the CLI table).
 struct kernel {
   std::function<double(const geometry&, const fluid&, double)> force, rupture;
@@ -243,17 +255,22 @@ int two_spheres(char** a) {
   return failures ? 1 : 0;
 }
 
-int sphere_wall(char** a) {
+int sphere_wall(char** a, bool conserved) {
+  namespace dem = capillary::dem;
   const auto frames = read_dump(a[0]);
   const kernel k = kernel_named(a[1]);
   const fluid fl{std::atof(a[2]), std::atof(a[3]) * capillary::constants<double>::deg};
   const double w = std::atof(a[4]), rho_s = std::atof(a[5]), rho_w = std::atof(a[6]);
   const bool cylinder = std::string(a[7]) == "cylinder";
   const double R = std::atof(a[8]);
+  // conserved (rule W): the bridge takes the sphere's offer, all its liquid V_1 (k = 1), up to
+  // f_max V_1 (the library's wall_draw), and gives all of it back at the rupture
+  const double f_max = conserved ? std::atof(a[9]) : 1.0;
   capillary::bridge<policy> b;
   int bridged_separated = 0, after_rupture = 0;
   for (const frame& f : frames) {
     const double x = f.at(1, "x"), y = f.at(1, "y"), z = f.at(1, "z"), r = f.at(1, "radius");
+    const double V1 = capillary::liquid_per_particle<policy>(r, w, rho_s, rho_w);  // Eq. 6
     double gap = 0, n[3] = {0, 0, -1};  // unit vector from the sphere towards the wall
     if (cylinder) {
       const double rho = std::sqrt(x * x + y * y);
@@ -265,13 +282,24 @@ int sphere_wall(char** a) {
       gap = z - r;
     }
     const geometry g = geometry::sphere_wall(r, gap);
-    const double V = capillary::liquid_per_particle<policy>(r, w, rho_s, rho_w);  // Eq. 6, N = 1
+    // Eq. 5 with N = 1 and a wall without liquid: V_1; conserved: rule W
+    const double V = conserved ? dem::wall_draw(V1, dem::bridge_volume_bound(f_max, V1, 0.0)).volume : V1;
+    if (conserved) {
+      expect_close("rule W volume against min(V_1, f_max V_1)", V, std::min(V1, f_max * V1), 1e-15);
+      expect(V >= std::atof(a[10]) * V1, "the wall bridge would not form (V below f_min V_1)");
+    }
     b.set_volume(V);
     b.update(gap, gap > 0 ? k.rupture(g, fl, V) : 0.0);
     const double F = b.exists() ? k.force(g, fl, V) : 0.0;
     if (b.exists() && gap > 0) ++bridged_separated;
     if (!b.exists()) ++after_rupture;
     const std::string at = "step " + std::to_string(f.step) + " (gap " + std::to_string(gap) + " m)";
+    if (conserved) {
+      // free liquid V_1 - V while bridged, all of V_1 back after the rupture (1e-12 V_1)
+      const double F1 = b.exists() ? V1 - V : V1, got = f.at(1, "f_cap[2]");
+      expect(std::abs(got - F1) <= 1e-12 * V1, at + ": free liquid " + g17(got) + " m^3, expected " + g17(F1));
+      expect(f.at(1, "f_cap[1]") == (b.exists() ? 1.0 : 0.0), at + ": bridge count");
+    }
     for (int c = 0; c < 3; ++c) {
       const std::string col = std::string("f") + char('x' + c);
       if (F == 0.0 || n[c] == 0.0)
@@ -453,13 +481,6 @@ int moving(char** a, bool wall) {
               frames.size(), stretched_steps, approach, after_rupture, distinct, viscous, tangential, least_difference,
               failures);
   return failures ? 1 : 0;
-}
-
-/// A double with all its digits.
-std::string g17(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
 }
 
 /// conserved_pair: see the comment at the top.
@@ -694,7 +715,8 @@ int main(int argc, char** argv) {
   try {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "two_spheres" && argc == 9) return two_spheres(argv + 2);
-    if (mode == "sphere_wall" && argc == 11) return sphere_wall(argv + 2);
+    if (mode == "sphere_wall" && argc == 11) return sphere_wall(argv + 2, false);
+    if (mode == "sphere_wall_conserved" && argc == 13) return sphere_wall(argv + 2, true);
     if (mode == "moving_pair" && argc == 13) return moving(argv + 2, false);
     if (mode == "moving_wall" && argc == 16) return moving(argv + 2, true);
     if (mode == "same" && argc == 4) return same(argv + 2);

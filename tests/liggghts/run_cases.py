@@ -85,6 +85,11 @@ CASES = {
                             [("sphere_wall", 0, "soulie", "plane", "0")]),
     "sphere_cylinder": ([(1, "in.sphere_wall", {"cylinder": "1"})],
                         [("sphere_wall", 0, "toroidal", "cylinder", "0.005")]),
+    # liquid conserved, rule W: the bridge draws from the sphere only and gives it all back
+    "conserved_sphere_plane": ([(1, "in.sphere_wall", CONSERVED)],
+                               [("sphere_wall_conserved", 0, "toroidal", "plane", "0", "0.25", "0.01")]),
+    "conserved_sphere_cylinder": ([(1, "in.sphere_wall", dict(CONSERVED, cylinder="1"))],
+                                  [("sphere_wall_conserved", 0, "toroidal", "cylinder", "0.005", "0.25", "0.01")]),
     # moving_* checks: law, theta, receding, viscosity, min gap, what the run must cover
     # the viscous force alone: sphere 2 away and back, sphere 1 spinning
     "two_spheres_viscous": ([(1, "in.two_spheres", dict(VISCOUS, spin="0.01"))],
@@ -225,6 +230,8 @@ def main():
             args = ["two_spheres", dumps[check[1]], check[2]] + TWO
         elif check[0] == "sphere_wall":
             args = ["sphere_wall", dumps[check[1]], check[2]] + TWO + [check[3], check[4]]
+        elif check[0] == "sphere_wall_conserved":  # as sphere_wall, then FMAX FMIN
+            args = ["sphere_wall_conserved", dumps[check[1]], check[2]] + TWO + list(check[3:7])
         elif check[0] == "moving_pair":  # law, theta, receding, eta, ratio, require
             law, theta, receding, eta, ratio, require = check[2:]
             args = ["moving_pair", dumps[check[1]], law, TWO[0], theta, *TWO[2:], receding, eta, ratio, require]
