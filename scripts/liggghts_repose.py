@@ -180,6 +180,12 @@ def main():
         # whose centre is above the cylinder's bottom edge), as capillary::dem's wet runs
         v["capwalls"] = ("wall_bridges yes wall zplane 0.0 wall zcylinder %.17g 0.0 0.0 incyl" %
                          (0.5 * card["geometry"]["diameter_m"]) if a.wall_bridges == "yes" else "wall_bridges no")
+        # the card's liquid model: capillary repose --liquid conserved runs fix capillary's
+        # liquid conserved with the card's bounds (docs/coupling.md)
+        liq = card.get("liquid", {})
+        if liq.get("model") == "conserved":
+            v["capwalls"] += " liquid conserved bridge_max_fraction %.17g bridge_min_fraction %.17g" % (
+                liq["bridge_max_fraction"], liq["bridge_min_fraction"])
         if a.prepare_only:
             continue
         final = os.path.join(work, "final.dump")
