@@ -448,8 +448,16 @@ void FixCapillary::post_force(int /*vflag*/) {
       const bool i_first = tag[i] < tag[j];
       const int lo = i_first ? i : j, hi = i_first ? j : i;
       if (rsq <= 0.0) {
-        // coincident centres: no force; a conserved bridge keeps its liquid
-        if (conserved_ && had) records_.record.push_back({jj, j, had_volume});
+        // coincident centres: no force; a conserved bridge keeps its liquid (and is counted)
+        if (conserved_ && had) {
+          records_.record.push_back({jj, j, had_volume});
+          count_bridge(i);
+          if (j_local) count_bridge(j);
+          if (j_local || i_first) {
+            bridges_ += 1.0;
+            liquid_ += had_volume;
+          }
+        }
         continue;
       }
       const double dist = std::sqrt(rsq);
