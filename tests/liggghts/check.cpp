@@ -17,11 +17,14 @@
 ///       type called directly) at the dumped gap (z - r, or R - rho - r) with V = V_1 (the wall
 ///       carries no liquid, N = 1), towards the wall, from contact until the first step beyond
 ///       the law's rupture distance for that geometry, and 0 from then on (1e-12 relative).
-///   check sphere_wall_conserved DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W plane|cylinder R FMAX FMIN
+///   check sphere_wall_conserved DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W plane|cylinder R FMAX FMIN VZ DT
 ///       The same with `liquid conserved` (the dump has f_cap[1], f_cap[2]): the bridge has rule
 ///       W's volume, wall_draw(V_1, FMAX V_1) (liquid_conserved.hpp; closed form min(V_1, FMAX
 ///       V_1), 1e-15), its force the kernel at that volume; the sphere's free liquid is V_1 - V
 ///       while bridged and V_1 from the rupture on (1e-12 V_1), its bridge count 1, then 0.
+///       VZ > 0: the cylinder acts only on its group, the beads at or above z = VZ t (t = step
+///       DT, fix capillary/above): the bridge must end, and its liquid come back, at the first
+///       step the sphere is below that edge, before the rupture distance (required once).
 ///   check moving_pair DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO REQUIRE
 ///   check moving_wall DUMP LAW GAMMA THETA_DEG W RHO_S RHO_W RECEDING_DEG ETA RATIO plane|cylinder R VW REQUIRE
 ///       The same two spheres (or the sphere at the wall, as sphere_wall) in any motion given by
@@ -266,8 +269,10 @@ int sphere_wall(char** a, bool conserved) {
   // conserved (rule W): the bridge takes the sphere's offer, all its liquid V_1 (k = 1), up to
   // f_max V_1 (the library's wall_draw), and gives all of it back at the rupture
   const double f_max = conserved ? std::atof(a[9]) : 1.0;
+  // the cylinder's group left at z < VZ t (fix capillary/above's edge, the same expression)
+  const double release = conserved ? std::atof(a[11]) : 0.0, dt = conserved ? std::atof(a[12]) : 0.0;
   capillary::bridge<policy> b;
-  int bridged_separated = 0, after_rupture = 0;
+  int bridged_separated = 0, after_rupture = 0, released = 0;
   for (const frame& f : frames) {
     const double x = f.at(1, "x"), y = f.at(1, "y"), z = f.at(1, "z"), r = f.at(1, "radius");
     const double V1 = capillary::liquid_per_particle<policy>(r, w, rho_s, rho_w);  // Eq. 6
@@ -289,7 +294,15 @@ int sphere_wall(char** a, bool conserved) {
       expect(V >= std::atof(a[10]) * V1, "the wall bridge would not form (V below f_min V_1)");
     }
     b.set_volume(V);
+    const bool in_group = !(release > 0) || z >= 0.0 + release * double(f.step) * dt;
+    if (!in_group && b.exists()) {
+      // out of the cylinder's group: rule W, the bridge gives its liquid back (here before L_r)
+      expect(gap <= k.rupture(g, fl, V), "the release came after the rupture distance: nothing tested");
+      ++released;
+    }
+    if (!in_group) b = capillary::bridge<policy>{};
     b.update(gap, gap > 0 ? k.rupture(g, fl, V) : 0.0);
+    if (!in_group) b = capillary::bridge<policy>{};
     const double F = b.exists() ? k.force(g, fl, V) : 0.0;
     if (b.exists() && gap > 0) ++bridged_separated;
     if (!b.exists()) ++after_rupture;
@@ -310,8 +323,10 @@ int sphere_wall(char** a, bool conserved) {
   }
   expect(bridged_separated >= 10, "fewer than 10 steps with a stretched bridge: " + std::to_string(bridged_separated));
   expect(after_rupture >= 10, "fewer than 10 steps after the rupture: " + std::to_string(after_rupture));
-  std::printf("%zu steps, %d with a stretched bridge, %d after the rupture, %d failures\n", frames.size(),
-              bridged_separated, after_rupture, failures);
+  if (release > 0) expect(released == 1, "the sphere did not leave the cylinder's group while bridged");
+  std::printf("%zu steps, %d with a stretched bridge, %d after the rupture%s, %d failures\n", frames.size(),
+              bridged_separated, after_rupture, released ? " (released: out of the cylinder's group)" : "",
+              failures);
   return failures ? 1 : 0;
 }
 
@@ -716,7 +731,7 @@ int main(int argc, char** argv) {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "two_spheres" && argc == 9) return two_spheres(argv + 2);
     if (mode == "sphere_wall" && argc == 11) return sphere_wall(argv + 2, false);
-    if (mode == "sphere_wall_conserved" && argc == 13) return sphere_wall(argv + 2, true);
+    if (mode == "sphere_wall_conserved" && argc == 15) return sphere_wall(argv + 2, true);
     if (mode == "moving_pair" && argc == 13) return moving(argv + 2, false);
     if (mode == "moving_wall" && argc == 16) return moving(argv + 2, true);
     if (mode == "same" && argc == 4) return same(argv + 2);

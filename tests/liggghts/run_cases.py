@@ -90,6 +90,12 @@ CASES = {
                                [("sphere_wall_conserved", 0, "toroidal", "plane", "0", "0.25", "0.01")]),
     "conserved_sphere_cylinder": ([(1, "in.sphere_wall", dict(CONSERVED, cylinder="1"))],
                                   [("sphere_wall_conserved", 0, "toroidal", "cylinder", "0.005", "0.25", "0.01")]),
+    # the same with the cylinder's group left while bridged (the edge z = 10 m/s t passes the
+    # centre, z = 2 mm, at step 200: out of the group from step 201 on, gap 0.2 mm, L_r 0.35 mm):
+    # the liquid must come back then
+    "conserved_sphere_cylinder_release": ([(1, "in.sphere_wall", dict(CONSERVED, cylinder="1", release="10"))],
+                                          [("sphere_wall_conserved", 0, "toroidal", "cylinder", "0.005", "0.25",
+                                            "0.01", "10")]),
     # moving_* checks: law, theta, receding, viscosity, min gap, what the run must cover
     # the viscous force alone: sphere 2 away and back, sphere 1 spinning
     "two_spheres_viscous": ([(1, "in.two_spheres", dict(VISCOUS, spin="0.01"))],
@@ -230,8 +236,9 @@ def main():
             args = ["two_spheres", dumps[check[1]], check[2]] + TWO
         elif check[0] == "sphere_wall":
             args = ["sphere_wall", dumps[check[1]], check[2]] + TWO + [check[3], check[4]]
-        elif check[0] == "sphere_wall_conserved":  # as sphere_wall, then FMAX FMIN
-            args = ["sphere_wall_conserved", dumps[check[1]], check[2]] + TWO + list(check[3:7])
+        elif check[0] == "sphere_wall_conserved":  # as sphere_wall, then FMAX FMIN, the release's VZ, dt
+            args = ["sphere_wall_conserved", dumps[check[1]], check[2]] + TWO + list(check[3:7]) + \
+                [check[7] if len(check) > 7 else "0", "1e-6"]
         elif check[0] == "moving_pair":  # law, theta, receding, eta, ratio, require
             law, theta, receding, eta, ratio, require = check[2:]
             args = ["moving_pair", dumps[check[1]], law, TWO[0], theta, *TWO[2:], receding, eta, ratio, require]
