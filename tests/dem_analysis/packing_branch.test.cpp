@@ -94,36 +94,45 @@ TEST_CASE("a packing continued with another card equals that card's run from scr
 
 TEST_CASE("a post-settle time step: the settle keeps dt, the later phases step with it, a packing branches to it",
           "[dem][scenario][packing]") {
-  // The tiny card steps at dt = 2e-5 s (0.39 of the critical step); after the settle at 1e-5 s.
+  // The tiny card steps at dt = 2e-5 s (0.39 of the critical step); after the settle at
+  // 2.5e-5 s (0.49, inside the engine's bound of 0.5; the check interval 2e-3 s and the wet
+  // settle 0.02 s stay whole numbers of steps, 80 and 800).
+  constexpr double dt2 = 2.5e-5;
+  // The packing: the dry card up to the end of its settle (the settled callback).
   std::string packing;
-  const cyl dry = from_scratch(tiny(0.0), &packing);
-  sc::cylinder_test card = tiny(0.02);
-  card.dt_after_settle = 1e-5;
-  const cyl scratch = from_scratch(card);
-  // Steps: the settle's from the packing (taken at the settle's end), the rest at the new step.
   std::uint64_t settle_steps = 0;
   {
-    cyl p(tiny(0.0));
-    std::istringstream is(packing);
-    p.load(is);
-    settle_steps = p.steps();
-    REQUIRE(p.engine().run_parameters().dt == 2e-5);
+    cyl dry(tiny(0.0));
+    dry.set_settled_callback([&] {
+      std::ostringstream os;
+      dry.save(os);
+      packing = os.str();
+      settle_steps = dry.steps();
+    });
+    while (packing.empty()) dry.advance();
   }
   REQUIRE(settle_steps > 0);
-  CHECK(scratch.engine().run_parameters().dt == 1e-5);
+  const auto branch = [&packing](const sc::cylinder_test& c) {
+    cyl h(c);
+    std::istringstream is(packing);
+    h.start_from_packing(is, c);
+    return h;
+  };
+  sc::cylinder_test card = tiny(0.02);
+  card.dt_after_settle = dt2;
+  const cyl scratch = from_scratch(card);
+  CHECK(scratch.engine().run_parameters().dt == dt2);
   CHECK(scratch.state().t_settled == Approx(double(settle_steps) * 2e-5).epsilon(1e-9));
-  // simulated time = settle steps x 2e-5 + later steps x 1e-5 (the engine sums dt per step)
+  // simulated time = settle steps x 2e-5 + later steps x dt2 (the engine sums dt per step)
   CHECK(scratch.engine().time() ==
-        Approx(double(settle_steps) * 2e-5 + double(scratch.steps() - settle_steps) * 1e-5).epsilon(1e-9));
-  // The wet settle lasts wet_settle_time at the new step: its steps are 0.02 s / 1e-5 s.
+        Approx(double(settle_steps) * 2e-5 + double(scratch.steps() - settle_steps) * dt2).epsilon(1e-9));
+  // The wet settle lasts wet_settle_time at the new step (800 steps, not 1,000).
   CHECK(scratch.state().t_lift - scratch.state().t_settled == Approx(card.wet_settle_time).margin(1e-9));
 
   // Branched from the dry card's packing: bitwise the run from scratch; and a checkpoint of it
   // in the lift (the engine's step is in the engine blob), resumed, the same again.
   {
-    cyl branched(card);
-    std::istringstream is(packing);
-    branched.start_from_packing(is, card);
+    cyl branched = branch(card);
     while (branched.current_phase() != sc::phase::lift) branched.advance();
     for (int k = 0; k < 200; ++k) branched.advance();
     std::ostringstream os;
@@ -133,15 +142,18 @@ TEST_CASE("a post-settle time step: the settle keeps dt, the later phases step w
     cyl resumed(card);
     std::istringstream cs(os.str());
     resumed.load(cs);
-    REQUIRE(resumed.engine().run_parameters().dt == 1e-5);
+    REQUIRE(resumed.engine().run_parameters().dt == dt2);
     REQUIRE(resumed.run());
     require_same(resumed, scratch);
   }
-  // dt_after_settle equal to dt is the card without it, bit for bit.
+  // dt_after_settle equal to dt is the card without it, bit for bit (both branched).
   {
     sc::cylinder_test same = tiny(0.02);
     same.dt_after_settle = same.run.dt;
-    require_same(from_scratch(same), from_scratch(tiny(0.02)));
+    cyl a = branch(same), b = branch(tiny(0.02));
+    REQUIRE(a.run());
+    REQUIRE(b.run());
+    require_same(a, b);
   }
   // Beyond the stability bound: refused by name before the run starts, also for a packing.
   sc::cylinder_test fast = tiny(0.02);
@@ -150,7 +162,6 @@ TEST_CASE("a post-settle time step: the settle keeps dt, the later phases step w
   cyl h(fast);
   std::istringstream is(packing);
   CHECK_THROWS_WITH(h.start_from_packing(is, fast), Catch::Contains("dt_after_settle"));
-  (void)dry;
 }
 
 TEST_CASE("a packing is refused for a card that settles differently", "[dem][scenario][packing]") {
