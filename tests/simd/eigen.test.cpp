@@ -84,8 +84,11 @@ TEMPLATE_TEST_CASE("batch cos: uniform lanes and mixed lanes agree with std::cos
   constexpr int n = B::SizeAtCompileTime;
   // Uniform lanes (the fast path for double): every lane is std::cos of the angle.
   for (double th : {0.0, -0.0, 0.349065850398866, 1.5, 3.0, 100.0}) {
-    const B c = m::cos(B::Constant(S(th)));
-    const B ref = B::Constant(S(th)).cos();  // Eigen's lane-wise evaluation
+    // An array, not B::Constant(...) itself: math::cos of that expression type would take the
+    // generic math_traits (Eigen's lane-wise cos) and never reach the uniform path.
+    const B u = B::Constant(S(th));
+    const B c = m::cos(u);
+    const B ref = u.cos();  // Eigen's lane-wise evaluation
     for (int i = 0; i < n; ++i) {
       CAPTURE(th, i);
       CHECK(same_bits<B>(c[i], ref[i]));
@@ -109,6 +112,30 @@ TEMPLATE_TEST_CASE("batch cos: uniform lanes and mixed lanes agree with std::cos
   const B refy = y.cos();
   CHECK(std::isnan(cy[0]));
   for (int i = 1; i < n; ++i) CHECK(same_bits<B>(cy[i], refy[i]));
+}
+
+// The uniform path remembers its last angle per thread (simd/eigen.hpp, uniform_cos). Whatever
+// the order of angles, every result is std::cos of the angle of that call: alternating angles,
+// -0 after +0 (equal as values, cos(-0) == cos(+0) == 1), all-NaN lanes (never equal, so the
+// lane-wise path) and an infinite angle (cos is NaN). The memo is thread_local; no test here can
+// show a race reliably (a shared memo's race window is one store wide), so that rests on the code.
+TEMPLATE_TEST_CASE("batch cos: the remembered uniform angle never returns another angle's cosine",
+                   "[simd][cos]", (capillary::batch<8>), (capillary::batch<4>)) {
+  using B = TestType;
+  using S = typename B::Scalar;
+  namespace m = capillary::math;
+  const S a = S(0.349065850398866), b = S(1.2);
+  for (S th : {a, a, b, a, S(0.0), S(-0.0), S(qnan), a, S(-a), S(pinf), b}) {
+    const B u = B::Constant(th);  // an array (see the test above)
+    const B c = m::cos(u);
+    for (int i = 0; i < B::SizeAtCompileTime; ++i) {
+      CAPTURE(th, i);
+      if (std::isnan(th) || std::isinf(th))
+        CHECK(std::isnan(c[i]));
+      else
+        CHECK(same_bits<B>(c[i], std::cos(th)));
+    }
+  }
 }
 
 TEMPLATE_TEST_CASE("batch pow with a scalar exponent is std::pow per lane", "[simd][pow]",
