@@ -9,19 +9,36 @@
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
 
-// GCC 12's AVX-512 intrinsics (-march with AVX-512) leave the result of _mm512_undefined_pd and
-// its kin uninitialized on purpose, and -Wuninitialized / -Wmaybe-uninitialized report it at
-// every Eigen packet function inlined into the caller (GCC bug 105593, fixed in GCC 13). The
-// warnings are located in the intrinsics headers, so they are silenced for those headers only:
-// included here, first, with the two warnings off; everything after sees them as before.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+// Eigen's own warnings are silenced here, for Eigen's headers only (diagnostic pragmas act on
+// where a warning is located, so everything outside stays checked, including the user's code):
+// - GCC 12's AVX-512 intrinsics (-march with AVX-512) leave the result of _mm512_undefined_pd
+//   and its kin uninitialized on purpose, and -Wuninitialized / -Wmaybe-uninitialized report it
+//   at every Eigen packet function inlined into the caller (GCC bug 105593, fixed in GCC 13).
+//   Those warnings are located in the intrinsics headers, so these are included first, here.
+// - Eigen 3.4's AVX and AVX-512 packet math has unused variables (-Wunused-variable; GCC and
+//   clang, with -march=native on AVX2 machines too), and clang's -Wpedantic flags a compound
+//   literal in its Half.h (-Wc99-extensions).
+// A CMake consumer of capillary::simd sees Eigen as a system include, which hides most of these;
+// a build that puts Eigen on -I, or a user's -Werror build, does not.
+#if defined(__clang__)
+#  pragma clang diagnostic push
+#  pragma clang diagnostic ignored "-Wunused-variable"
+#  pragma clang diagnostic ignored "-Wc99-extensions"
+#elif defined(__GNUC__)
 #  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wunused-variable"
 #  pragma GCC diagnostic ignored "-Wuninitialized"
 #  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#if defined(__AVX512F__)
 #  include <immintrin.h>
-#  pragma GCC diagnostic pop
 #endif
 #include <Eigen/Core>
+#if defined(__clang__)
+#  pragma clang diagnostic pop
+#elif defined(__GNUC__)
+#  pragma GCC diagnostic pop
+#endif
 
 #include <cmath>
 #include <type_traits>
