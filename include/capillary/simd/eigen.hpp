@@ -14,7 +14,8 @@
 // - GCC 12's AVX-512 intrinsics (-march with AVX-512) leave the result of _mm512_undefined_pd
 //   and its kin uninitialized on purpose, and -Wuninitialized / -Wmaybe-uninitialized report it
 //   at every Eigen packet function inlined into the caller (GCC bug 105593, fixed in GCC 13).
-//   Those warnings are located in the intrinsics headers, so these are included first, here.
+//   Those warnings are located in the intrinsics headers, which Eigen/Core includes here, inside
+//   the region (a translation unit that includes <immintrin.h> before this header gets them).
 // - Eigen 3.4's AVX and AVX-512 packet math has unused variables (-Wunused-variable; GCC and
 //   clang, with -march=native on AVX2 machines too), and clang's -Wpedantic flags a compound
 //   literal in its Half.h (-Wc99-extensions).
@@ -29,9 +30,6 @@
 #  pragma GCC diagnostic ignored "-Wunused-variable"
 #  pragma GCC diagnostic ignored "-Wuninitialized"
 #  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#if defined(__AVX512F__)
-#  include <immintrin.h>
 #endif
 #include <Eigen/Core>
 #if defined(__clang__)
