@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Force-law throughput: `force/<law>/<policy>` for every law of capillary::all_laws and the
 // policies double = raw<double>, float = raw<float>, units = si<double> (Boost.Units),
-// batch = raw<batch<8>> (Eigen), plus two anchors of the toroidal formula in the same
+// batch = raw<batch<8>> (Eigen), bound = raw<double> through capillary::bind(law, fluid), one
+// pair per call (the path a DEM's force pass takes), batch_bound = batch through bind, plus two anchors of the toroidal formula in the same
 // binary: `force/toroidal/handwritten` (plain scalar loop, the law's operations written
 // out) and `force/toroidal/c_vectorised` (plain C loop that GCC vectorises, c_reference.cpp).
 //
@@ -15,6 +16,7 @@
 #include <capillary/constants.hpp>
 #include "workload.hpp"
 
+#include <capillary/bound_law.hpp>
 #include <capillary/fluid.hpp>
 #include <capillary/geometry.hpp>
 #include <capillary/laws.hpp>
@@ -116,6 +118,29 @@ template <class Law>
   }
 }
 
+// The law bound to the fluid once (capillary::bind), then one pair per call: the path a DEM's
+// force pass takes (raw<double>), and the same binding over batches.
+template <class Law, class U>
+[[gnu::noipa, gnu::flatten]] void run_bound(const capillary::bound_law<Law, U>& k, const soa<U>& in,
+                                            typename U::force* out) {
+  for (std::size_t i = 0; i < cb::n_pairs; ++i)
+    out[i] = k.force(pair_geometry<U>::spheres(in.r1[i], in.r2[i], in.gap[i]), in.V[i]);
+}
+
+template <class Law>
+[[gnu::noipa, gnu::flatten]] void run_batch_bound(const capillary::bound_law<Law, raw<batch_t>>& k,
+                                                  const cb::workload& w, double* out) {
+  using U = raw<batch_t>;
+  for (std::size_t i = 0; i < cb::n_pairs; i += batch_lanes) {
+    const batch_t r1 = Eigen::Map<const batch_t>(w.r1 + i);
+    const batch_t r2 = Eigen::Map<const batch_t>(w.r2 + i);
+    const batch_t gap = Eigen::Map<const batch_t>(w.gap + i);
+    const batch_t V = Eigen::Map<const batch_t>(w.V + i);
+    const batch_t F = k.force(pair_geometry<U>::spheres(r1, r2, gap), V);
+    Eigen::Map<batch_t>(out + i) = F;
+  }
+}
+
 // The toroidal law's operations written out by hand (laws/toroidal.hpp, paper Eqs. 3-4,
 // sphere-sphere branch), per pair, including its cos(theta), the h > 0 and the V > 0 guards.
 [[gnu::noipa, gnu::flatten]] void toroidal_handwritten(const double* r1, const double* r2, const double* gap,
@@ -161,6 +186,33 @@ void bm_batch(benchmark::State& st) {
   const auto out = make_array<double>();
   for (auto _ : st) {
     run_batch(law, w, f, out->data());
+    benchmark::DoNotOptimize(out->data());
+    benchmark::ClobberMemory();
+  }
+  finish(st);
+}
+
+template <class Law>
+void bm_bound(benchmark::State& st) {
+  using U = raw<double>;
+  const auto k = capillary::bind(Law{}, make_fluid<U>());
+  const auto in = make_soa<U>(cb::the_workload());
+  const auto out = make_array<double>();
+  for (auto _ : st) {
+    run_bound(k, *in, out->data());
+    benchmark::DoNotOptimize(out->data());
+    benchmark::ClobberMemory();
+  }
+  finish(st);
+}
+
+template <class Law>
+void bm_batch_bound(benchmark::State& st) {
+  const auto k = capillary::bind(Law{}, make_fluid<raw<batch_t>>());
+  const cb::workload& w = cb::the_workload();
+  const auto out = make_array<double>();
+  for (auto _ : st) {
+    run_batch_bound(k, w, out->data());
     benchmark::DoNotOptimize(out->data());
     benchmark::ClobberMemory();
   }
@@ -217,6 +269,21 @@ std::vector<double> forces_double(const Law& law) {
 }
 
 template <class Law>
+std::vector<double> forces_bound(const Law& law) {
+  const auto in = make_soa<raw<double>>(cb::the_workload());
+  const auto out = make_array<double>();
+  run_bound(capillary::bind(law, make_fluid<raw<double>>()), *in, out->data());
+  return std::vector<double>(out->v, out->v + cb::n_pairs);
+}
+
+template <class Law>
+std::vector<double> forces_batch_bound(const Law& law) {
+  const auto out = make_array<double>();
+  run_batch_bound(capillary::bind(law, make_fluid<raw<batch_t>>()), cb::the_workload(), out->data());
+  return std::vector<double>(out->v, out->v + cb::n_pairs);
+}
+
+template <class Law>
 std::vector<double> forces_batch(const Law& law) {
   const auto out = make_array<double>();
   run_batch(law, cb::the_workload(), make_fluid<raw<batch_t>>(), out->data());
@@ -240,6 +307,18 @@ bool check(const std::string& key, const std::vector<double>& got, const std::ve
   return true;
 }
 
+/// The machine kind of docs/performance.md's tables: the widest x86 vector ISA the CPU has.
+std::string machine_kind() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return "x86-64 AVX-512";
+  if (__builtin_cpu_supports("avx2")) return "x86-64 AVX2";
+  return "x86-64";
+#else
+  return "other";
+#endif
+}
+
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -255,6 +334,7 @@ std::string cpu_model() {
 
 int main(int argc, char** argv) {
   benchmark::AddCustomContext("cpu_model", cpu_model());
+  benchmark::AddCustomContext("machine_kind", machine_kind());
   benchmark::AddCustomContext("compiler", __VERSION__);
   benchmark::AddCustomContext("variant", CAPILLARY_BENCH_VARIANT);
   benchmark::AddCustomContext("flags", CAPILLARY_BENCH_FLAGS);
@@ -274,12 +354,16 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((base + "float").c_str(), bm_scalar<Law, raw<float>>);
     benchmark::RegisterBenchmark((base + "units").c_str(), bm_scalar<Law, si<double>>);
     benchmark::RegisterBenchmark((base + "batch").c_str(), bm_batch<Law>);
+    benchmark::RegisterBenchmark((base + "bound").c_str(), bm_bound<Law>);
+    benchmark::RegisterBenchmark((base + "batch_bound").c_str(), bm_batch_bound<Law>);
 
     const Law law{};
     const std::vector<double> ref = forces_double(law);
     check(Law::name + std::string("/float"), forces_scalar<raw<float>>(law), ref, 1e-4);
     check(Law::name + std::string("/units"), forces_scalar<si<double>>(law), ref, 1e-12);
     check(Law::name + std::string("/batch"), forces_batch(law), ref, 1e-12);
+    check(Law::name + std::string("/bound"), forces_bound(law), ref, 1e-12);
+    check(Law::name + std::string("/batch_bound"), forces_batch_bound(law), ref, 1e-12);
     if constexpr (std::is_same_v<Law, capillary::laws::toroidal>) {
       const cb::workload& w = cb::the_workload();
       std::vector<double> hw(cb::n_pairs), cv(cb::n_pairs);

@@ -3,11 +3,13 @@
 
 Usage: bench/report.py [--write docs/performance.md] [--command CMD] RESULT.json [...]
 
-One JSON per build variant (portable, avx2), as bench/run.sh writes them. Figures are the
-medians over the repetitions of items_per_second (pairs evaluated per second, CPU time);
-ratios are ratios of time per pair, i.e. inverse throughput ratios, taken from the same run.
-With --write, only the region between the markers below is replaced, so other sections of
-the file (e.g. "## Exact meniscus", "## DEM") are kept. Standard library only.
+One JSON per build variant (portable, avx2, native), as bench/run.sh writes them, all from one
+machine. Figures are the medians over the repetitions of items_per_second (pairs evaluated per
+second, CPU time), shown as time per pair; ratios are ratios of time per pair taken from the
+same run. The output is one block per machine kind (the context's machine_kind, e.g. "x86-64
+AVX2"): with --write, only the block of this machine kind between its markers is replaced (or
+added after the last block), so the other machine kinds' tables and the other sections of the
+file (e.g. "## Exact meniscus", "## DEM") are kept. Standard library only.
 """
 
 import argparse
@@ -17,9 +19,10 @@ import pathlib
 import re
 import sys
 
-BEGIN = "<!-- laws-bench:begin -->"
-END = "<!-- laws-bench:end -->"
-POLICIES = ["double", "float", "units", "batch"]
+BEGIN = "<!-- laws-bench:begin {kind} -->"
+END = "<!-- laws-bench:end {kind} -->"
+BLOCK_RE = re.compile(r"<!-- laws-bench:begin ?(.*?) -->.*?<!-- laws-bench:end ?\1 -->\n?", re.S)
+POLICIES = ["double", "bound", "float", "units", "batch", "batch_bound"]
 ANCHORS = ["handwritten", "c_vectorised"]
 GOAL_UNITS = 1.10  # units/double time ratio, at most
 GOAL_BATCH = 1.5  # batch/c_vectorised time ratio, at most
@@ -63,11 +66,12 @@ def ips(runs, law, policy):
     return e.get("median") if e else None
 
 
-def fmt_rate(runs, law, policy):
+def fmt_time(runs, law, policy):
+    """Median time per pair in ns (from the median throughput), with the CV of the throughput."""
     e = runs.get((law, policy))
-    if not e or e.get("median") is None:
+    if not e or not e.get("median"):
         return "—"
-    s = f"{e['median'] / 1e6:.1f}"
+    s = f"{1e9 / e['median']:.2f}"
     if e.get("cv") is not None and math.isfinite(e["cv"]):
         s += f" ({100 * e['cv']:.0f}%)"
     return s
@@ -93,7 +97,7 @@ def fmt_ratio(r, goal=None):
 def variant_section(path, ctx, runs, laws):
     v = ctx.get("variant", pathlib.Path(path).stem)
     out = []
-    out.append(f"### Build variant `{v}`\n")
+    out.append(f"#### Build variant `{v}`\n")
     reps = sorted({e.get("reps") for e in runs.values() if e.get("reps")})
     out.append(
         f"- flags: `{ctx.get('flags', '?')}`; Eigen SIMD in use: {ctx.get('eigen_simd', '?')}; "
@@ -115,29 +119,35 @@ def variant_section(path, ctx, runs, laws):
             f"float {max(flt, default=0.0):.2g}"
         )
     out.append("")
-    out.append("Median throughput, million pairs per second (coefficient of variation over the repetitions):\n")
-    out.append("| law | double | float | units | batch |")
-    out.append("|---|---:|---:|---:|---:|")
+    out.append("Median time per pair, ns (coefficient of variation of the throughput over the repetitions); "
+               "`bound` is the per-pair path a DEM calls (`bind(law, fluid)`, `raw<double>`), "
+               "`batch_bound` the same binding over batches:\n")
+    out.append("| law | " + " | ".join(POLICIES) + " |")
+    out.append("|---|" + "---:|" * len(POLICIES))
     for law in laws:
-        out.append(f"| {law} | " + " | ".join(fmt_rate(runs, law, p) for p in POLICIES) + " |")
+        out.append(f"| {law} | " + " | ".join(fmt_time(runs, law, p) for p in POLICIES) + " |")
     for a in ANCHORS:
         if ("toroidal", a) in runs:
-            out.append(f"| toroidal **{a}** (anchor) | {fmt_rate(runs, 'toroidal', a)} | | | |")
+            out.append(f"| toroidal **{a}** (anchor) | {fmt_time(runs, 'toroidal', a)} |" + " |" * (len(POLICIES) - 1))
     out.append("")
     out.append("Ratios of time per pair, same run (lower is faster; 1.00 = equal):\n")
-    out.append("| law | units/double (goal ≤ 1.10) | float/double | batch/double | double/handwritten | batch/c_vectorised (goal ≤ 1.5) |")
-    out.append("|---|---:|---:|---:|---:|---:|")
+    out.append("| law | units/double (goal ≤ 1.10) | float/double | bound/double | batch/double | batch_bound/double "
+               "| double/handwritten | batch/c_vectorised (goal ≤ 1.5) | batch_bound/c_vectorised |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for law in laws:
         row = [
             fmt_ratio(time_ratio(runs, law, "units", law, "double"), GOAL_UNITS),
             fmt_ratio(time_ratio(runs, law, "float", law, "double")),
+            fmt_ratio(time_ratio(runs, law, "bound", law, "double")),
             fmt_ratio(time_ratio(runs, law, "batch", law, "double")),
+            fmt_ratio(time_ratio(runs, law, "batch_bound", law, "double")),
         ]
         if law == "toroidal":
             row.append(fmt_ratio(time_ratio(runs, law, "double", "toroidal", "handwritten")))
             row.append(fmt_ratio(time_ratio(runs, law, "batch", "toroidal", "c_vectorised"), GOAL_BATCH))
+            row.append(fmt_ratio(time_ratio(runs, law, "batch_bound", "toroidal", "c_vectorised")))
         else:
-            row += ["", ""]
+            row += ["", "", ""]
         out.append(f"| {law} | " + " | ".join(row) + " |")
     out.append("")
     return "\n".join(out), v
@@ -157,50 +167,64 @@ def summary(results):
                 + ("goal ≤ 1.10 holds for every law" if ok else
                    "goal ≤ 1.10 missed for " + ", ".join(l for l in laws if (time_ratio(runs, l, 'units', l, 'double') or 0) > GOAL_UNITS)))
         if b is not None:
+            bb = time_ratio(runs, "toroidal", "batch_bound", "toroidal", "c_vectorised")
             lines.append(
                 f"- `{v}`: toroidal batch/c_vectorised = {b:.2f} — goal ≤ 1.5 "
-                + ("holds" if b <= GOAL_BATCH else "missed"))
+                + ("holds" if b <= GOAL_BATCH else "missed")
+                + (f" (batch_bound/c_vectorised = {bb:.2f})" if bb is not None else ""))
         e = {p: time_ratio(runs, "exact_table", p, "toroidal", p) for p in POLICIES}
         if e["double"] is not None:
             lines.append(
                 f"- `{v}`: exact_table/toroidal (time per pair, same policy) = {e['double']:.1f} (double) — goal ≤ 10 "
                 + ("holds" if e["double"] <= GOAL_EXACT else "missed")
-                + "; " + ", ".join(f"{e[p]:.1f} ({p})" for p in POLICIES[1:] if e[p] is not None))
+                + "; " + ", ".join(f"{e[p]:.1f} ({p})" for p in POLICIES if p != "double" and e[p] is not None))
     return "\n".join(lines)
+
+
+def machine_kind(ctx):
+    return ctx.get("machine_kind", "unknown machine kind")
 
 
 def render(results, command):
     ctx0 = results[0][1]
+    kind = machine_kind(ctx0)
     caches = ", ".join(
         f"L{c['level']} {c['type'][0].lower()} {c['size'] // 1024} KiB" for c in ctx0.get("caches", [])
     )
-    out = [BEGIN, "<!-- generated by bench/report.py from bench/results/*.json; edit the script, not this block -->", ""]
-    out.append("### Machine and command\n")
+    out = [BEGIN.format(kind=kind),
+           "<!-- generated by bench/report.py from bench/results/<machine kind>/*.json; edit the script, not this block -->", ""]
+    out.append(f"### {kind}: {ctx0.get('cpu_model', '?')}\n")
     out.append(
         f"- CPU: {ctx0.get('cpu_model', '?')}, {ctx0.get('num_cpus', '?')} logical CPUs at "
         f"{ctx0.get('mhz_per_cpu', '?')} MHz{'; caches: ' + caches if caches else ''}"
     )
+    out.append(f"- date: {ctx0.get('date', '?')}; commit: {ctx0.get('commit', '?')}")
     out.append(f"- compiler: GCC {ctx0.get('compiler', '?')}")
     out.append(f"- workload: {ctx0.get('workload', '?')}")
     out.append(f"- command: `{command}`")
     out.append("")
-    out.append("### Goals\n")
+    out.append("#### Goals\n")
     out.append(summary(results))
     out.append("")
     for path, ctx, runs, laws in results:
         text, _ = variant_section(path, ctx, runs, laws)
         out.append(text)
-    out.append(END)
-    return "\n".join(out) + "\n"
+    out.append(END.format(kind=kind))
+    return "\n".join(out) + "\n", kind
 
 
-def write(doc, block):
+def write(doc, block, kind):
+    """Replace this machine kind's block, else add it after the last block (or at the end)."""
     p = pathlib.Path(doc)
     text = p.read_text() if p.exists() else "# Performance\n\n"
-    if BEGIN in text and END in text:
-        head, rest = text.split(BEGIN, 1)
-        _, tail = rest.split(END, 1)
-        text = head + block.rstrip("\n") + tail
+    blocks = list(BLOCK_RE.finditer(text))
+    same = [m for m in blocks if m.group(1) == kind]
+    if same:
+        m = same[0]
+        text = text[: m.start()] + block + text[m.end():]
+    elif blocks:
+        m = blocks[-1]
+        text = text[: m.end()] + "\n" + block + text[m.end():]
     else:
         text = text.rstrip("\n") + "\n\n## Force laws\n\n" + block
     p.write_text(text)
@@ -219,9 +243,14 @@ def main(argv):
             print(f"report.py: no force/<law>/<policy> results in {path}", file=sys.stderr)
             return 1
         results.append((path, ctx, runs, laws))
-    block = render(results, args.command)
+    kinds = {machine_kind(ctx) for _, ctx, _, _ in results}
+    if len(kinds) > 1:
+        print(f"report.py: results of different machine kinds ({', '.join(sorted(kinds))}); "
+              "one machine per call", file=sys.stderr)
+        return 1
+    block, kind = render(results, args.command)
     if args.write:
-        write(args.write, block)
+        write(args.write, block, kind)
     else:
         sys.stdout.write(block)
     return 0
