@@ -243,6 +243,9 @@ def main(argv):
             print(f"report.py: no force/<law>/<policy> results in {path}", file=sys.stderr)
             return 1
         results.append((path, ctx, runs, laws))
+    # The variants in build order whatever the order of the files (a shell glob sorts avx2 first).
+    order = ["portable", "avx2", "native"]
+    results.sort(key=lambda r: order.index(r[1].get("variant")) if r[1].get("variant") in order else len(order))
     kinds = {machine_kind(ctx) for _, ctx, _, _ in results}
     if len(kinds) > 1:
         print(f"report.py: results of different machine kinds ({', '.join(sorted(kinds))}); "
