@@ -105,6 +105,17 @@ TEMPLATE_TEST_CASE("batch cos: uniform lanes and mixed lanes agree with std::cos
     else
       CHECK(same_bits<B>(c[i], ref[i]));
   }
+  // Equal lanes but one, the last or lane 1 (the uniform test compares every packet of the batch,
+  // not only the first): the lane-wise path, every lane its own cosine.
+  for (int odd : {n - 1, 1}) {
+    B z = B::Constant(S(0.5));
+    z[odd] = S(0.7);
+    const B cz = m::cos(z);
+    for (int i = 0; i < n; ++i) {
+      CAPTURE(odd, i);
+      CHECK(same_bits<B>(cz[i], S(std::cos(z[i]))));
+    }
+  }
   // A NaN in lane 0 with otherwise equal lanes takes the lane-wise path.
   B y = B::Constant(S(0.5));
   y[0] = S(qnan);
