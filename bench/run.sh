@@ -63,6 +63,14 @@ for i in "${!variants[@]}"; do
           "$build/bench/${targets[$i]}_config/bench_config.hpp")
   echo "run.sh: variant ${variants[$i]} (${targets[$i]}), flags: $flags"
   "$build/bench/${targets[$i]}" "${args[@]}" --benchmark_out="$json" --benchmark_out_format=json
+  # The results are committed: the executable's path on this machine becomes its name.
+  /usr/bin/python3 - "$json" <<'PY'
+import json, os, sys
+p = sys.argv[1]
+d = json.load(open(p))
+d["context"]["executable"] = os.path.basename(d["context"].get("executable", ""))
+json.dump(d, open(p, "w"), indent=2)
+PY
   jsons+=("$json")
 done
 echo "run.sh: load at end: $(uptime)"
