@@ -39,6 +39,8 @@
 #endif
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 namespace capillary {
@@ -87,18 +89,29 @@ struct math_traits<Eigen::Array<S, R, C, O, MR, MC>> {
   EIGEN_DONT_INLINE static T cos_lanes(const T& x) { return x.cos(); }
   static T sin(const T& x) { return x.sin(); }
   /// Every lane == lane 0 (false when lane 0 is NaN); no early exit, so no branches.
-  /// With packets: one compare per packet against lane 0 broadcast, and one test of the result.
+  /// With packets: one compare per packet against lane 0 broadcast, the masks and-ed, and the
+  /// lanes of the result tested as integers (a mask lane is all ones or all zeros; as a double,
+  /// all ones is a NaN, so a floating-point test would break under -ffinite-math-only).
   static bool all_lanes_equal(const T& x) {
     namespace ei = Eigen::internal;
     using P = typename ei::find_best_packet<S, T::SizeAtCompileTime>::type;
     constexpr int ps = ei::unpacket_traits<P>::size;
-    if constexpr (ps > 1 && T::SizeAtCompileTime != Eigen::Dynamic && T::SizeAtCompileTime % ps == 0) {
+    using Bits = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    if constexpr (ps > 1 && sizeof(S) == sizeof(Bits) && T::SizeAtCompileTime != Eigen::Dynamic &&
+                  T::SizeAtCompileTime % ps == 0) {
       const P x0 = ei::pset1<P>(x.coeff(0));
       P eq = ei::pcmp_eq(ei::ploadu<P>(x.data()), x0);
       for (int i = ps; i < T::SizeAtCompileTime; i += ps)
         eq = ei::pand(eq, ei::pcmp_eq(ei::ploadu<P>(x.data() + i), x0));
-      // eq's lanes are all ones (equal) or all zeros; any zero lane left in ~eq's complement?
-      return !ei::predux_any(ei::pandnot(ei::ptrue(eq), eq));
+      S mask[ps];
+      ei::pstoreu(mask, eq);
+      Bits all = ~Bits(0);
+      for (int j = 0; j < ps; ++j) {
+        Bits b;
+        std::memcpy(&b, &mask[j], sizeof b);
+        all &= b;
+      }
+      return all == ~Bits(0);
     } else {
       bool same = true;
       for (Eigen::Index i = 1; i < x.size(); ++i) same &= x.coeff(i) == x.coeff(0);
