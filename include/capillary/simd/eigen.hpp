@@ -9,21 +9,38 @@
 #include <capillary/math.hpp>
 #include <capillary/units.hpp>
 
-// GCC 12's AVX-512 intrinsics (-march with AVX-512) leave the result of _mm512_undefined_pd and
-// its kin uninitialized on purpose, and -Wuninitialized / -Wmaybe-uninitialized report it at
-// every Eigen packet function inlined into the caller (GCC bug 105593, fixed in GCC 13). The
-// warnings are located in the intrinsics headers, so they are silenced for those headers only:
-// included here, first, with the two warnings off; everything after sees them as before.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+// Eigen's own warnings are silenced here, for Eigen's headers only (diagnostic pragmas act on
+// where a warning is located, so everything outside stays checked, including the user's code):
+// - GCC 12's AVX-512 intrinsics (-march with AVX-512) leave the result of _mm512_undefined_pd
+//   and its kin uninitialized on purpose, and -Wuninitialized / -Wmaybe-uninitialized report it
+//   at every Eigen packet function inlined into the caller (GCC bug 105593, fixed in GCC 13).
+//   Those warnings are located in the intrinsics headers, which Eigen/Core includes here, inside
+//   the region (a translation unit that includes <immintrin.h> before this header gets them).
+// - Eigen 3.4's AVX and AVX-512 packet math has unused variables (-Wunused-variable; GCC and
+//   clang, with -march=native on AVX2 machines too), and clang's -Wpedantic flags a compound
+//   literal in its Half.h (-Wc99-extensions).
+// A CMake consumer of capillary::simd sees Eigen as a system include, which hides most of these;
+// a build that puts Eigen on -I, or a user's -Werror build, does not.
+#if defined(__clang__)
+#  pragma clang diagnostic push
+#  pragma clang diagnostic ignored "-Wunused-variable"
+#  pragma clang diagnostic ignored "-Wc99-extensions"
+#elif defined(__GNUC__)
 #  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wunused-variable"
 #  pragma GCC diagnostic ignored "-Wuninitialized"
 #  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#  include <immintrin.h>
-#  pragma GCC diagnostic pop
 #endif
 #include <Eigen/Core>
+#if defined(__clang__)
+#  pragma clang diagnostic pop
+#elif defined(__GNUC__)
+#  pragma GCC diagnostic pop
+#endif
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 namespace capillary {
@@ -45,24 +62,61 @@ struct math_traits<Eigen::Array<S, R, C, O, MR, MC>> {
   static T cbrt(const T& x) { return x.unaryExpr([](S v) { return std::cbrt(v); }); }
   // Eigen 3.4 has no packet cos for double: x.cos() is one std::cos call per lane. When
   // every lane holds the same angle (one fluid for all pairs, the usual DEM case) call
-  // std::cos once: bit-identical to the lane-wise path (cos is even, so -0 == +0 is safe;
+  // std::cos once, and not at all when the angle is the one of the thread's previous call
+  // (uniform_cos): bit-identical to the lane-wise path (cos is even, so -0 == +0 is safe;
   // a NaN lane is unequal and takes the lane-wise path). bench/ measures the gain.
   static T cos(const T& x) {
     if constexpr (Eigen::internal::packet_traits<S>::HasCos) {
       return x.cos();  // float: Eigen's packet cos
     } else {
-      if (all_lanes_equal(x)) return T::Constant(std::cos(x.coeff(0)));
+      if (all_lanes_equal(x)) return T::Constant(uniform_cos(x.coeff(0)));
       return cos_lanes(x);
     }
+  }
+  /// std::cos(v) with the last argument remembered per thread. A uniform batch is one fluid's
+  /// contact angle, the same on every call of a run, so this saves a libm call per batch and the
+  /// spill of every vector register around it. Bit-identical to std::cos (the only distinct
+  /// values that compare equal are -0 and +0, and cos(-0) == cos(+0); NaN never compares equal).
+  static S uniform_cos(S v) {
+    thread_local S last_arg = S(0), last_cos = S(1);
+    if (!(v == last_arg)) {
+      last_cos = std::cos(v);
+      last_arg = v;
+    }
+    return last_cos;
   }
   // Out of line: N inlined std::cos calls only add to the inlined size of every law.
   EIGEN_DONT_INLINE static T cos_lanes(const T& x) { return x.cos(); }
   static T sin(const T& x) { return x.sin(); }
   /// Every lane == lane 0 (false when lane 0 is NaN); no early exit, so no branches.
+  /// With packets: one compare per packet against lane 0 broadcast, the masks and-ed, and the
+  /// lanes of the result tested as integers (a mask lane is all ones or all zeros; as a double,
+  /// all ones is a NaN, so a floating-point test would break under -ffinite-math-only).
   static bool all_lanes_equal(const T& x) {
-    bool same = true;
-    for (Eigen::Index i = 1; i < x.size(); ++i) same &= x.coeff(i) == x.coeff(0);
-    return same;
+    namespace ei = Eigen::internal;
+    using P = typename ei::find_best_packet<S, T::SizeAtCompileTime>::type;
+    constexpr int ps = ei::unpacket_traits<P>::size;
+    using Bits = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    if constexpr (ps > 1 && sizeof(S) == sizeof(Bits) && T::SizeAtCompileTime != Eigen::Dynamic &&
+                  T::SizeAtCompileTime % ps == 0) {
+      const P x0 = ei::pset1<P>(x.coeff(0));
+      P eq = ei::pcmp_eq(ei::ploadu<P>(x.data()), x0);
+      for (int i = ps; i < T::SizeAtCompileTime; i += ps)
+        eq = ei::pand(eq, ei::pcmp_eq(ei::ploadu<P>(x.data() + i), x0));
+      S mask[ps];
+      ei::pstoreu(mask, eq);
+      Bits all = ~Bits(0);
+      for (int j = 0; j < ps; ++j) {
+        Bits b;
+        std::memcpy(&b, &mask[j], sizeof b);
+        all &= b;
+      }
+      return all == ~Bits(0);
+    } else {
+      bool same = true;
+      for (Eigen::Index i = 1; i < x.size(); ++i) same &= x.coeff(i) == x.coeff(0);
+      return same;
+    }
   }
   static T tan(const T& x) { return x.tan(); }
   static T acos(const T& x) { return x.acos(); }
