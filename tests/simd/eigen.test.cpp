@@ -125,12 +125,11 @@ TEMPLATE_TEST_CASE("batch cos: uniform lanes and mixed lanes agree with std::cos
   for (int i = 1; i < n; ++i) CHECK(same_bits<B>(cy[i], refy[i]));
 }
 
-// The uniform path remembers its last angle per thread (simd/eigen.hpp, uniform_cos). Whatever
+// The uniform path (simd/eigen.hpp: one std::cos for a batch whose lanes are equal): whatever
 // the order of angles, every result is std::cos of the angle of that call: alternating angles,
 // -0 after +0 (equal as values, cos(-0) == cos(+0) == 1), all-NaN lanes (never equal, so the
-// lane-wise path) and an infinite angle (cos is NaN). The memo is thread_local; no test here can
-// show a race reliably (a shared memo's race window is one store wide), so that rests on the code.
-TEMPLATE_TEST_CASE("batch cos: the remembered uniform angle never returns another angle's cosine",
+// lane-wise path) and an infinite angle (cos is NaN).
+TEMPLATE_TEST_CASE("batch cos: the uniform path returns each call's own angle's cosine",
                    "[simd][cos]", (capillary::batch<8>), (capillary::batch<4>)) {
   using B = TestType;
   using S = typename B::Scalar;

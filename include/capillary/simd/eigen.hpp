@@ -62,28 +62,17 @@ struct math_traits<Eigen::Array<S, R, C, O, MR, MC>> {
   static T cbrt(const T& x) { return x.unaryExpr([](S v) { return std::cbrt(v); }); }
   // Eigen 3.4 has no packet cos for double: x.cos() is one std::cos call per lane. When
   // every lane holds the same angle (one fluid for all pairs, the usual DEM case) call
-  // std::cos once, and not at all when the angle is the one of the thread's previous call
-  // (uniform_cos): bit-identical to the lane-wise path (cos is even, so -0 == +0 is safe;
-  // a NaN lane is unequal and takes the lane-wise path). bench/ measures the gain.
+  // std::cos once: bit-identical to the lane-wise path (cos is even, so -0 == +0 is safe;
+  // a NaN lane is unequal and takes the lane-wise path). No memo across calls: the kernels
+  // keep no state (a caller that evaluates one fluid many times binds it once, bound_law.hpp,
+  // and pays no cosine at all). bench/ measures both.
   static T cos(const T& x) {
     if constexpr (Eigen::internal::packet_traits<S>::HasCos) {
       return x.cos();  // float: Eigen's packet cos
     } else {
-      if (all_lanes_equal(x)) return T::Constant(uniform_cos(x.coeff(0)));
+      if (all_lanes_equal(x)) return T::Constant(std::cos(x.coeff(0)));
       return cos_lanes(x);
     }
-  }
-  /// std::cos(v) with the last argument remembered per thread. A uniform batch is one fluid's
-  /// contact angle, the same on every call of a run, so this saves a libm call per batch and the
-  /// spill of every vector register around it. Bit-identical to std::cos (the only distinct
-  /// values that compare equal are -0 and +0, and cos(-0) == cos(+0); NaN never compares equal).
-  static S uniform_cos(S v) {
-    thread_local S last_arg = S(0), last_cos = S(1);
-    if (!(v == last_arg)) {
-      last_cos = std::cos(v);
-      last_arg = v;
-    }
-    return last_cos;
   }
   // Out of line: N inlined std::cos calls only add to the inlined size of every law.
   EIGEN_DONT_INLINE static T cos_lanes(const T& x) { return x.cos(); }
