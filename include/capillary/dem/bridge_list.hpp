@@ -8,7 +8,7 @@
 #include <capillary/units.hpp>
 
 #include <capillary/dem/pair_state.hpp>
-#include <capillary/dem/params.hpp>
+#include <capillary/dem/interactions.hpp>
 #include <capillary/dem/vec3.hpp>
 #include <capillary/dem/viscous_pair.hpp>
 #include <capillary/dem/walls.hpp>
@@ -38,16 +38,17 @@ struct bridge_info {
 };
 
 namespace detail {
-/// The capillary force (with the angle the force pass picks) and the viscous force of a bridge
-/// of volume V with geometry g, normal n from body 1 to body 2 and relative motion m, into b;
-/// the viscous force is the one on body 2 (interactions.hpp's add_bridge_force()).
-template <class System, class S>
-void bridge_forces(const System& sys, const pair_geometry<raw<S>>& g, S V, const v3<S>& n, const bridge_motion<S>& m,
-                   bridge_info& b) {
-  b.receding = has_hysteresis(sys.liquid_) && m.gap_rate > S(0);
-  b.force = double((b.receding ? sys.kernel_r_ : sys.kernel_).force(g, V));
-  if (sys.liquid_.viscosity > 0) {
-    const viscous_result<S> v = viscous_force(viscous_bridge{sys.liquid_.viscous_min_gap_ratio}, g, sys.fluid_r_, V, n, m);
+/// The capillary force (with the law the force pass picks, moving_kernel()) and the viscous
+/// force of a bridge of volume V with geometry g, normal n from body 1 to body 2 and relative
+/// motion m, into b: the pieces of interactions.hpp's add_bridge_force(), kept apart; the
+/// viscous force is the one on body 2.
+template <class S, class Kernel, class Rupture>
+void bridge_forces(const bridge_model<S, Kernel, Rupture>& liq, const pair_geometry<raw<S>>& g, S V, const v3<S>& n,
+                   const bridge_motion<S>& m, bridge_info& b) {
+  b.receding = receding_now(liq, m.gap_rate);
+  b.force = double(moving_kernel(liq, m.gap_rate).force(g, V));
+  if (liq.viscous) {
+    const viscous_result<S> v = viscous_force(liq.visc, g, liq.fl, V, n, m);
     b.viscous[0] = double(v.f2.x);
     b.viscous[1] = double(v.f2.y);
     b.viscous[2] = double(v.f2.z);
@@ -66,6 +67,7 @@ std::vector<bridge_info> bridge_list(const System& sys) {
   using S = typename System::scalar;
   using index = typename System::index;
   using policy = raw<S>;
+  const auto liq = sys.liquid_model(true);  // the same angles and viscous model as the pass
   const auto motion_of = [&sys](index i, v3<S>& v, v3<S>& w) {
     v = v3<S>{sys.v_[0][i], sys.v_[1][i], sys.v_[2][i]};
     w = v3<S>{sys.w_[0][i], sys.w_[1][i], sys.w_[2][i]};
@@ -87,7 +89,7 @@ std::vector<bridge_info> bridge_list(const System& sys) {
       v3<S> vi, wi, vj, wj;
       motion_of(i, vi, wi);
       motion_of(j, vj, wj);
-      detail::bridge_forces(sys, pair_geometry<policy>::spheres(sys.r_[i], sys.r_[j], gap), h.volume, n,
+      detail::bridge_forces(liq, pair_geometry<policy>::spheres(sys.r_[i], sys.r_[j], gap), h.volume, n,
                             pair_motion(vi, wi, sys.r_[i], vj, wj, sys.r_[j], n, gap), b);
       out.push_back(b);
     }
@@ -122,7 +124,7 @@ std::vector<bridge_info> bridge_list(const System& sys) {
       b.gap = double(gap);
       v3<S> vi, wi;
       motion_of(i, vi, wi);
-      detail::bridge_forces(sys, pair_geometry<policy>::sphere_wall(sys.r_[i], gap), h.volume, n,
+      detail::bridge_forces(liq, pair_geometry<policy>::sphere_wall(sys.r_[i], gap), h.volume, n,
                             wall_motion(vi, wi, sys.r_[i], v3<S>{w.vx, w.vy, w.vz}, n, gap), b);
       for (double& c : b.viscous) c = -c;  // detail::bridge_forces() gives the wall's (body 2)
       out.push_back(b);

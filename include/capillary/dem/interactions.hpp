@@ -78,6 +78,18 @@ fluid<raw<S>> receding_fluid(const liquid_params& l) noexcept {
   return f;
 }
 
+/// Whether a bridge whose gap changes at gap_rate (dh/dt) has the receding angle: hysteresis.hpp's
+/// moving_bridge_fluid(), theta_r while the gap grows (with hysteresis), theta_a otherwise.
+template <class S, class Kernel, class Rupture>
+CAPILLARY_DEM_INLINE bool receding_now(const bridge_model<S, Kernel, Rupture>& liq, S gap_rate) noexcept {
+  return liq.hysteresis && gap_rate > S(0);
+}
+/// The law bound to that angle.
+template <class S, class Kernel, class Rupture>
+CAPILLARY_DEM_INLINE const Kernel& moving_kernel(const bridge_model<S, Kernel, Rupture>& liq, S gap_rate) noexcept {
+  return receding_now(liq, gap_rate) ? liq.kernel_receding : liq.kernel;
+}
+
 /// The forces of an existing bridge of volume V in geometry g with normal nrm (from body 1 to
 /// body 2), as the force on body 2 and the torques on 1 and 2 added to f2, t1, t2: the law's
 /// capillary force (attractive; with theta_r while the gap grows if there is hysteresis) and the
@@ -92,9 +104,7 @@ CAPILLARY_DEM_INLINE void add_bridge_force(const bridge_model<S, Kernel, Rupture
     return;
   }
   const bridge_motion<S> m = motion();
-  // hysteresis.hpp's moving_bridge_fluid(): theta_r while dh/dt > 0, theta_a otherwise
-  const Kernel& k = liq.hysteresis && m.gap_rate > S(0) ? liq.kernel_receding : liq.kernel;
-  f2 -= k.force(g, volume) * nrm;
+  f2 -= moving_kernel(liq, m.gap_rate).force(g, volume) * nrm;
   if (liq.viscous) {
     const viscous_result<S> v = viscous_force(liq.visc, g, liq.fl, volume, nrm, m);
     f2 += v.f2;

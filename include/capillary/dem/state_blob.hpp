@@ -94,15 +94,13 @@ template <class T>
 /// contact angle in liquid_params without them, format 3 the liquid model and the conserved
 /// liquid without those, format 2 the 64-byte pair record without those).
 inline constexpr std::uint64_t engine_magic = 0x314d454450414336ull;
-/// The tags of formats 1 ("1CAPDEM1", before 0.1.0), 2 ("2CAPDEM1", before the conserved
-/// liquid model), 3 ("3CAPDEM1", before the viscous force and hysteresis), 4 ("4CAPDEM1",
-/// before the rupture energy) and 5 ("5CAPDEM1", before the dropped bridges' energy), refused
-/// by name.
-inline constexpr std::uint64_t engine_magic_v1 = 0x314d454450414331ull;
-inline constexpr std::uint64_t engine_magic_v2 = 0x314d454450414332ull;
-inline constexpr std::uint64_t engine_magic_v3 = 0x314d454450414333ull;
-inline constexpr std::uint64_t engine_magic_v4 = 0x314d454450414334ull;
-inline constexpr std::uint64_t engine_magic_v5 = 0x314d454450414335ull;
+/// The older formats, refused by name: their tags differ from engine_magic only in the first
+/// byte, the format's digit ("1CAPDEM1" ... "5CAPDEM1"); entry k - 1 says what format k was
+/// written before.
+inline constexpr int engine_format = 6;
+inline constexpr const char* engine_older_formats[engine_format - 1] = {
+    "0.1.0", "the conserved liquid model", "the viscous bridge force and contact-angle hysteresis",
+    "the rupture energy log", "the dropped bridges' energy"};
 
 /// Writes the fields that state_fields() lists (a bool as one byte).
 class writer {
@@ -273,21 +271,11 @@ void read_state(std::istream& is, System& s) {
   reader r(is);
   std::uint64_t tag = 0;
   r(tag);
-  if (tag == engine_magic_v1)
-    throw std::runtime_error("capillary::dem: a DEM state blob of format 1 (written before 0.1.0); this build reads "
-                             "format 6");
-  if (tag == engine_magic_v2)
-    throw std::runtime_error("capillary::dem: a DEM state blob of format 2 (written before the conserved liquid "
-                             "model); this build reads format 6");
-  if (tag == engine_magic_v3)
-    throw std::runtime_error("capillary::dem: a DEM state blob of format 3 (written before the viscous bridge force "
-                             "and contact-angle hysteresis); this build reads format 6");
-  if (tag == engine_magic_v4)
-    throw std::runtime_error("capillary::dem: a DEM state blob of format 4 (written before the rupture energy log); "
-                             "this build reads format 6");
-  if (tag == engine_magic_v5)
-    throw std::runtime_error("capillary::dem: a DEM state blob of format 5 (written before the dropped bridges' "
-                             "energy); this build reads format 6");
+  const int digit = int(tag & 0xffu) - '0';
+  if ((tag & ~std::uint64_t(0xff)) == (engine_magic & ~std::uint64_t(0xff)) && digit >= 1 && digit < engine_format)
+    throw std::runtime_error("capillary::dem: a DEM state blob of format " + std::to_string(digit) +
+                             " (written before " + engine_older_formats[digit - 1] + "); this build reads format " +
+                             std::to_string(engine_format));
   if (tag != engine_magic) throw std::runtime_error("capillary::dem: not a DEM state blob");
   std::uint32_t scalar_size = 0;
   r(scalar_size);

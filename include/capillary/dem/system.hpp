@@ -401,9 +401,6 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
   friend void blob::check_state(const System&);
   template <class System>
   friend std::vector<bridge_info> bridge_list(const System&);
-  template <class System, class T>
-  friend void detail::bridge_forces(const System&, const pair_geometry<raw<T>>&, T, const v3<T>&,
-                                    const bridge_motion<T>&, bridge_info&);
   using pass_data = force_pass_data<S, bound_law<Law, policy>, Rupture>;
 
   bool wet() const noexcept { return liquid_.w > 0; }
@@ -464,6 +461,13 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
     end_force_pass();
   }
 
+  /// The liquid side of the interactions (interactions.hpp's bridge_model) as the force pass
+  /// and bridge_list() read it; `on`: bridges on.
+  bridge_model<S, bound_law<Law, policy>, Rupture> liquid_model(bool on) const noexcept {
+    return {kernel_,    rupture_,   fluid_r_,  on, conserved(), liquid_.bridge_max_fraction, liquid_.bridge_min_fraction,
+            kernel_r_,  has_hysteresis(liquid_), liquid_.viscosity > 0, viscous_bridge{liquid_.viscous_min_gap_ratio}};
+  }
+
   /// Serial set-up of a force pass (derived per-pair constants, wall records, scratch, the
   /// pass number the threads signal with); returns what the threads read.
   pass_data begin_force_pass(bool kick) {
@@ -474,18 +478,12 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
     wall_rec_.prepare_pass();
     work_.begin(std::size_t(max_threads()), list_.most_pairs);
     const bool liquid_on = wet();
-    const bool cons = conserved();
-    const double fx = liquid_.bridge_max_fraction, fn = liquid_.bridge_min_fraction;
-    const bool hyst = has_hysteresis(liquid_), visc = liquid_.viscosity > 0;
-    const viscous_bridge vb{liquid_.viscous_min_gap_ratio};
     return pass_data{view(), {f_[0].data(), f_[1].data(), f_[2].data()}, {t_[0].data(), t_[1].data(), t_[2].data()},
                      {v_[0].data(), v_[1].data(), v_[2].data()}, {w_[0].data(), w_[1].data(), w_[2].data()},
                      inv_I_.data(), nb_next_.data(),
                      list_.start.data(), list_.partner.data(), list_.in_start.data(), list_.in_pair.data(),
                      list_.in_i.data(), list_.hist.data(), pc_.data(), out_.data(),
-                     coeffs_, {kernel_, rupture_, fluid_r_, liquid_on, cons, fx, fn, kernel_r_, hyst, visc, vb},
-                     {kernel_, rupture_, fluid_r_, liquid_on && liquid_.wall_bridges, cons, fx, fn, kernel_r_, hyst,
-                      visc, vb},
+                     coeffs_, liquid_model(liquid_on), liquid_model(liquid_on && liquid_.wall_bridges),
                      {S(run_.gx), S(run_.gy), S(run_.gz)}, S(contact_.local_damping), S(0.5) * S(run_.dt), kick,
                      walls_.data(), walls_.size(), wall_rec_.records(), wall_rec_.live(),
                      work_.cand.data(), work_.cand_d.data(), work_.ruptures.data(), std::uint64_t(list_.pairs()),
@@ -513,18 +511,13 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
     for (const auto& r : work_.ruptures) all.insert(all.end(), r.begin(), r.end());
     std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
     for (const rupture_event<S>& e : all) {
-      if (e.dropped) {  // a wall bridge dropped at gap e.gap < L_r: the work it had left
-        ++drops_;
-        if (!(e.volume > S(0))) continue;
-        const pair_geometry<policy> g = pair_geometry<policy>::sphere_wall(e.r1, e.gap > S(0) ? e.gap : S(0));
-        dropped_energy_ += double(bridge_energy(kernel_r_.law(), g, fluid_r_, e.volume, rupture_));
-        continue;
-      }
-      ++ruptures_;
+      // a rupture at L_r: W(0); a wall bridge dropped at gap h < L_r: W(max(h, 0)), the work it had left
+      ++(e.dropped ? drops_ : ruptures_);
       if (!(e.volume > S(0))) continue;
+      const S h = e.gap > S(0) ? e.gap : S(0);  // 0 for every rupture event
       const pair_geometry<policy> g =
-          e.wall ? pair_geometry<policy>::sphere_wall(e.r1, S(0)) : pair_geometry<policy>::spheres(e.r1, e.r2, S(0));
-      rupture_energy_ += double(bridge_energy(kernel_r_.law(), g, fluid_r_, e.volume, rupture_));
+          e.wall ? pair_geometry<policy>::sphere_wall(e.r1, h) : pair_geometry<policy>::spheres(e.r1, e.r2, h);
+      (e.dropped ? dropped_energy_ : rupture_energy_) += double(bridge_energy(kernel_r_.law(), g, fluid_r_, e.volume, rupture_));
     }
   }
 
