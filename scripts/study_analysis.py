@@ -4,7 +4,9 @@
 alpha = a + b Bo^c over the wet runs in both Bond-number conventions, finds the regimes of
 alpha(w), and draws the figures.
 
-    /usr/bin/python3 scripts/study_analysis.py [--csv docs/study/results.csv] [--out docs/study]
+    /usr/bin/python3 scripts/study_analysis.py [--csv CSV ...] [--out docs/study]
+
+(default CSVs: docs/study/results.csv, plan_w.json's, and docs/study/results_bo.csv, plan_bo.json's)
 
 Writes OUT/fit.json ({"printed": {a, b, c, ci95, rms_deg, n}, "consistent": {...}}),
 OUT/alpha_vs_w.png, OUT/alpha_vs_bo.png, and prints a Markdown summary (seed means per
@@ -93,7 +95,8 @@ def regimes(ws, means):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--csv", default="docs/study/results.csv")
+    ap.add_argument("--csv", nargs="+", default=["docs/study/results.csv", "docs/study/results_bo.csv"],
+                    help="study CSVs (plan_w, plan_bo, ...); a missing one is reported and skipped")
     ap.add_argument("--out", default="docs/study")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -101,9 +104,14 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rows = read(a.csv)
+    rows = []
+    for path in a.csv:
+        if os.path.exists(path):
+            rows += read(path)
+        else:
+            print(f"study_analysis.py: {path} not found (no runs of it yet?): skipped", file=sys.stderr)
     if not rows:
-        sys.exit(f"{a.csv}: no runs yet")
+        sys.exit(f"{', '.join(a.csv)}: no runs yet")
     g = groups(rows)
     print(f"Runs: {len(rows)} in {len(g)} configurations.\n")
     print("| preset | D [mm] | w | gamma [mN/m] | theta [deg] | R_min [mm] | rho_s | g | seeds | alpha A [deg] "
@@ -129,7 +137,7 @@ def main():
             except RuntimeError as e:
                 result[conv] = {"error": str(e)}
         result["runs"] = len(wet)
-        result["source"] = os.path.basename(a.csv)
+        result["source"] = [os.path.basename(p) for p in a.csv if os.path.exists(p)]
         with open(os.path.join(a.out, "fit.json"), "w") as f:
             json.dump(result, f, indent=2)
             f.write("\n")
