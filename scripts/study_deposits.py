@@ -4,6 +4,7 @@
 plan_w.json, a row per water content, a column per seed, every panel to the same scale.
 
     /usr/bin/python3 scripts/study_deposits.py [--csv docs/study/results.csv] [--out docs/study/deposits.png]
+                                               [--profiles-out docs/study/profiles.png]
 
 Reads the CSV that `capillary study` writes and, for each row of the paper preset that varies
 only w (and the seed and the post-settle step), the run directory named by its `command`
@@ -11,7 +12,9 @@ only w (and the seed and the post-settle step), the run directory named by its `
 repository, run the study first). A panel shows the beads in front of the heap's axis (the
 half nearer the camera, which carries the silhouette) as discs to scale, coloured by depth,
 beads stuck to the cylinder wall in red, and is titled with w and the angle alpha_A; runs
-stepped at 2e-5 s after the settle are marked with a dagger.
+stepped at 2e-5 s after the settle are marked with a dagger. The second figure draws the same
+runs' mean profiles z(rho) (profile.csv: the mean over the sectors), a panel per seed, with the
+cylinder's inner radius marked.
 """
 import argparse
 import csv
@@ -56,6 +59,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--csv", nargs="+", default=["docs/study/results.csv"])
     ap.add_argument("--out", default="docs/study/deposits.png")
+    ap.add_argument("--profiles-out", default="docs/study/profiles.png")
     a = ap.parse_args()
     rows = w_study_rows(a.csv)
     missing = [o["--out"] for _, _, _, o in rows if not os.path.exists(os.path.join(o["--out"], "fits.csv"))]
@@ -98,7 +102,43 @@ def main():
     fig.tight_layout()
     fig.savefig(a.out, dpi=130)
     print(a.out)
+    draw_profiles(runs, seeds, ws, a.profiles_out)
+    print(a.profiles_out)
     return 0
+
+
+def draw_profiles(runs, seeds, ws, path):
+    """The mean profiles z(rho) of every run, a panel per seed, a colour per w."""
+    cmap = plt.get_cmap("viridis")
+    fig, axes = plt.subplots(1, len(seeds), figsize=(4.2 * len(seeds), 3.4), squeeze=False, sharey=True)
+    for k, s in enumerate(seeds):
+        ax = axes[0][k]
+        radius = None
+        for i, w in enumerate(ws):
+            if (s, w) not in runs:
+                continue
+            r, o, (_, _, _, prof) = runs[(s, w)]
+            radius = 500 * float(r["diameter_m"])
+            rho = [float(p["rho_mid_m"]) * 1e3 for p in prof]
+            z = [float(p["z_mean_m"]) * 1e3 for p in prof]
+            ax.plot(rho, z, lw=1.1, color=cmap(i / max(len(ws) - 1, 1)),
+                    label=f"{100 * w:g} %" + ("\u2020" if "--dt-after-settle" in o else ""))
+        if radius:
+            ax.axvline(radius, color="0.5", lw=0.7, ls="--")
+            ax.text(radius + 0.5, 1, "cylinder wall", fontsize=6, color="0.4", rotation=90, va="bottom")
+        ax.set_title(f"seed {s}", fontsize=8)
+        ax.set_xlabel("rho [mm]", fontsize=7)
+        ax.tick_params(labelsize=6)
+        ax.set_xlim(left=0)
+        ax.set_ylim(bottom=0)
+    axes[0][0].set_ylabel("mean height z(rho) [mm]", fontsize=7)
+    fullest = max(range(len(seeds)), key=lambda k: len(axes[0][k].get_lines()))
+    axes[0][fullest].legend(fontsize=6, title="w", title_fontsize=6, frameon=False)
+    fig.suptitle("Mean deposit profiles of the paper preset (mean over 12 sectors); "
+                 "\u2020: 2e-5 s after the settle", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
 
 
 if __name__ == "__main__":
