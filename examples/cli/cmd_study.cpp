@@ -9,7 +9,10 @@
 ///                   (checkpoint.bin while the settle is unfinished: resumed like a run)
 ///   runs/ID/        one `capillary repose --out` directory per run (result.json when done,
 ///                   checkpoint.bin while unfinished), plus stdout.json and log.txt
-///   results.csv     one row per finished run, in plan order (rewritten after every run)
+///   results.csv     one row per finished run, in plan order (rewritten after every run; several
+///                   plans may share DIR one after another, results.csv is then the last one's:
+///                   give each its --csv). One study process per DIR at a time: two would start
+///                   the same runs.
 /// A run whose result.json exists is done and skipped; one with a checkpoint is resumed
 /// (`--resume`); the others start from their group's packing (`--from-packing`), which gives
 /// the same bits as the run from scratch that the CSV's `command` column spells out. SIGINT or
@@ -223,7 +226,8 @@ std::size_t write_csv(const std::vector<st::run>& runs, const fs::path& out, con
   }
   for (const fs::path& p : {out / "results.csv", extra.empty() ? fs::path() : fs::path(extra)}) {
     if (p.empty()) continue;
-    const fs::path tmp = p.string() + ".tmp";
+    // a name of this process's own: several study processes may share one --out
+    const fs::path tmp = p.string() + ".tmp." + std::to_string(::getpid());
     {
       std::ofstream f(tmp);
       f << os.str();
@@ -429,6 +433,7 @@ int run_study(const study_options& o) {
               {"finished_now", finished_now},
               {"failed", failed},
               {"csv", (out / "results.csv").string()},
+              {"csv_copy", o.csv},
               {"status", g_stop ? "interrupted" : failed ? "failed" : rows == runs.size() ? "complete" : "incomplete"},
               {"wall_s", seconds_since(t0)}};
   cli::print_json(j);
@@ -447,7 +452,9 @@ cli::run_callback setup(CLI::App& sub) {
   sub.add_option("PLAN", o->plan, "The study plan (JSON)")->required();
   sub.add_option("--out", o->out, "Study directory (packings/, runs/, results.csv)")->default_str("study");
   sub.add_option("--jobs", o->jobs, "Runs at a time (each with the plan's --threads)")->default_str("1");
-  sub.add_option("--csv", o->csv, "Also write the CSV to this file");
+  sub.add_option("--csv", o->csv,
+                 "Also write the CSV to this file (several plans may share one --out, whose results.csv is then the "
+                 "plan run last)");
   sub.add_flag("--dry-run", o->dry_run, "Print the commands that would run, run nothing");
   cli::add_quantity(sub, "--progress", o->progress, cli::quantity_kind::time,
                     "Status of the running runs on stderr every this much wall-clock time", "60s");
