@@ -14,6 +14,7 @@
 #pragma once
 
 #include <capillary/constants.hpp>
+#include <capillary/dem/lanes.hpp>
 #include <capillary/dem/params.hpp>
 #include <capillary/dem/vec3.hpp>
 
@@ -72,23 +73,25 @@ struct contact_history {
 };
 
 /// Removes the n component of a stored vector and rescales it to keep its length
-/// (docs/dem-model.md §3 "rotated into the current tangent plane"; §8 pitfall 3).
-template <class S>
-CAPILLARY_DEM_INLINE void rotate_into_plane(v3<S>& a, const v3<S>& n) noexcept {
-  const S l0 = norm2(a);
-  if (l0 == S(0)) return;
-  const v3<S> p = a - dot(a, n) * n;
-  const S l1 = norm2(p);
-  a = l1 > S(0) ? std::sqrt(l0 / l1) * p : v3<S>{S(0), S(0), S(0)};
+/// (docs/dem-model.md §3 "rotated into the current tangent plane"; §8 pitfall 3). P: a lane
+/// type (lanes.hpp); a zero vector stays as it is, one along n becomes zero.
+template <class P>
+CAPILLARY_DEM_INLINE void rotate_into_plane(v3<P>& a, const v3<P>& n) noexcept {
+  const P l0 = norm2(a);
+  const v3<P> p = a - dot(a, n) * n;
+  const P l1 = norm2(p);
+  const v3<P> zero{P(0), P(0), P(0)};
+  const v3<P> rotated = select(l1 > P(0), lane_sqrt(l0 / l1) * p, zero);
+  a = select(l0 == P(0), a, rotated);
 }
 
-/// Result of one contact evaluation.
-template <class S>
+/// Result of one contact evaluation (per lane of lane type P).
+template <class P>
 struct contact_result {
-  v3<S> f2;     ///< total contact force on body 2
-  v3<S> nxs;    ///< n x (tangential force on 2), for the torques
-  bool slip;    ///< shear spring at its Coulomb limit
-  bool rr_slip; ///< rolling moment at its limit
+  v3<P> f2;                ///< total contact force on body 2
+  v3<P> nxs;               ///< n x (tangential force on 2), for the torques
+  lane_mask_t<P> slip;     ///< shear spring at its Coulomb limit
+  lane_mask_t<P> rr_slip;  ///< rolling moment at its limit
 };
 
 /// The constants of one contact that depend only on the two bodies, not on the overlap:
@@ -96,14 +99,14 @@ struct contact_result {
 /// of once per contact and step.
 /// Each is the same expression, in the same evaluation order, as the per-step code had, so
 /// caching them changes no bit.
-template <class S>
+template <class P>
 struct contact_pair_coeffs {
-  S kn;        ///< normal stiffness (deformability method, caller)
-  S ks_dt;     ///< ks dt, ks = kn / kappa*
-  S c_n;       ///< normal dashpot 2 beta_n sqrt(m_c kn)
-  S c_s;       ///< shear dashpot 2 beta_s sqrt(m_c ks) = 2 beta_s sqrt(1/kappa*) sqrt(m_c kn)
-  S kr_dt;     ///< kr dt, kr = kr_factor ks Rbar^2
-  S mur_rbar;  ///< mu_r Rbar (rolling limit per unit Fn_l)
+  P kn;        ///< normal stiffness (deformability method, caller)
+  P ks_dt;     ///< ks dt, ks = kn / kappa*
+  P c_n;       ///< normal dashpot 2 beta_n sqrt(m_c kn)
+  P c_s;       ///< shear dashpot 2 beta_s sqrt(m_c ks) = 2 beta_s sqrt(1/kappa*) sqrt(m_c kn)
+  P kr_dt;     ///< kr dt, kr = kr_factor ks Rbar^2
+  P mur_rbar;  ///< mu_r Rbar (rolling limit per unit Fn_l)
 };
 
 /// What contact_pair_coeffs is derived from, as stored per list pair (24 bytes for double
@@ -121,13 +124,13 @@ CAPILLARY_DEM_INLINE contact_pair_base<S> make_pair_base(S kn, S mc, S rbar) noe
   return {kn, std::sqrt(mc * kn), rbar};
 }
 
-/// The body-pair constants from their base.
-template <class S>
-CAPILLARY_DEM_INLINE contact_pair_coeffs<S> expand_pair_coeffs(const contact_coeffs<S>& c, const contact_pair_base<S>& b) noexcept {
-  const S ks = b.kn * c.inv_kratio;
+/// The body-pair constants from their base (per lane of lane type P).
+template <class S, class P>
+CAPILLARY_DEM_INLINE contact_pair_coeffs<P> expand_pair_coeffs(const contact_coeffs<S>& c, const contact_pair_base<P>& b) noexcept {
+  const P ks = b.kn * c.inv_kratio;
   // dashpots by critical-damping ratio: c_n = 2 beta_n sqrt(m_c kn), c_s = 2 beta_s sqrt(m_c ks)
   // rolling resistance: kr = ks Rbar^2 (times rr_kr_factor)
-  const S kr = c.kr_factor * ks * b.rbar * b.rbar;
+  const P kr = c.kr_factor * ks * b.rbar * b.rbar;
   return {b.kn, ks * c.dt, c.two_beta_n * b.sq, c.two_beta_s * c.sqrt_inv_kratio * b.sq, kr * c.dt, c.mu_r * b.rbar};
 }
 
@@ -138,34 +141,36 @@ CAPILLARY_DEM_INLINE contact_pair_coeffs<S> make_pair_coeffs(const contact_coeff
 }
 
 /// One touching contact with the precomputed body-pair constants pc. Updates h.fs and h.mr.
-template <class S>
-CAPILLARY_DEM_INLINE contact_result<S> rrlinear(const contact_coeffs<S>& c, const contact_pair_coeffs<S>& pc, const v3<S>& n,
-                                                S delta, const v3<S>& vc, const v3<S>& dw,
-                                                contact_history<S>& h) noexcept {
+/// P: a lane type (lanes.hpp), a scalar or a pack of pairs evaluated lane by lane; the limits
+/// are select()s, so a pack's lanes get their scalar instantiation's bits.
+template <class S, class P>
+CAPILLARY_DEM_INLINE contact_result<P> rrlinear(const contact_coeffs<S>& c, const contact_pair_coeffs<P>& pc, const v3<P>& n,
+                                                P delta, const v3<P>& vc, const v3<P>& dw,
+                                                contact_history<P>& h) noexcept {
   // normal: linear spring, compression only (absolute update, lin_mode 0), plus dashpot
-  const S fn_l = pc.kn * delta;
-  const S vn = dot(vc, n);
-  S fn = fn_l - pc.c_n * vn;
-  if (c.no_tension && fn < S(0)) fn = S(0);
+  const P fn_l = pc.kn * delta;
+  const P vn = dot(vc, n);
+  P fn = fn_l - pc.c_n * vn;
+  if (c.no_tension) fn = select(fn < P(0), P(0), fn);
   // shear: incremental spring with history, Coulomb limit mu Fn_l
-  const v3<S> vt = vc - vn * n;
+  const v3<P> vt = vc - vn * n;
   rotate_into_plane(h.fs, n);
-  v3<S> fs = h.fs - pc.ks_dt * vt;
-  const S fs_max = c.mu * fn_l;
-  const S fs2 = norm2(fs);
-  const bool slip = fs2 > fs_max * fs_max;
-  if (slip) fs = (fs_max / std::sqrt(fs2)) * fs;
+  v3<P> fs = h.fs - pc.ks_dt * vt;
+  const P fs_max = c.mu * fn_l;
+  const P fs2 = norm2(fs);
+  const lane_mask_t<P> slip = fs2 > fs_max * fs_max;
+  fs = select(slip, (fs_max / lane_sqrt(fs2)) * fs, fs);
   h.fs = fs;
-  const S cs = (slip && c.slip_cut) ? S(0) : pc.c_s;
-  const v3<S> st = fs - cs * vt;
+  const P cs = c.slip_cut ? select(slip, P(0), pc.c_s) : pc.c_s;
+  const v3<P> st = fs - cs * vt;
   // rolling resistance: bend part of the relative rotation only, limit mu_r Rbar Fn_l
-  const v3<S> dwt = dw - dot(dw, n) * n;
+  const v3<P> dwt = dw - dot(dw, n) * n;
   rotate_into_plane(h.mr, n);
-  v3<S> mr = h.mr - pc.kr_dt * dwt;
-  const S mr_max = pc.mur_rbar * fn_l;
-  const S mr2 = norm2(mr);
-  const bool rr_slip = mr2 > mr_max * mr_max;
-  if (rr_slip) mr = (mr_max / std::sqrt(mr2)) * mr;
+  v3<P> mr = h.mr - pc.kr_dt * dwt;
+  const P mr_max = pc.mur_rbar * fn_l;
+  const P mr2 = norm2(mr);
+  const lane_mask_t<P> rr_slip = mr2 > mr_max * mr_max;
+  mr = select(rr_slip, (mr_max / lane_sqrt(mr2)) * mr, mr);
   h.mr = mr;
   return {fn * n + st, cross(n, st), slip, rr_slip};
 }

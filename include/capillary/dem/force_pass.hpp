@@ -21,6 +21,7 @@
 
 #include <capillary/dem/contact.hpp>
 #include <capillary/dem/interactions.hpp>
+#include <capillary/dem/pair_batch.hpp>
 #include <capillary/dem/pair_state.hpp>
 #include <capillary/dem/threads.hpp>
 #include <capillary/dem/vec3.hpp>
@@ -57,18 +58,29 @@ struct pair_out {
   std::uint32_t bridged = 0;
 };
 
+/// The force pass evaluates the pairs of a block of consecutive particles together (their
+/// contacts in packs, pair_batch.hpp): a block ends after the particle whose pairs reach
+/// block_pairs kept candidates, or after block_particles particles.
+inline constexpr std::size_t block_pairs = 64;
+inline constexpr std::size_t block_particles = 64;
+
 /// What the threads of the force passes share between passes: the sync slots, the
-/// per-thread scratch of the prefilter and the pass number they signal with.
+/// per-thread scratch of the prefilter and of the packed evaluation, and the pass number
+/// they signal with.
 template <class S>
 struct force_pass_workspace {
   sync_slots<S> sync;
   std::vector<std::vector<std::uint32_t>> cand;  ///< per thread: the pairs kept by the prefilter
+  std::vector<std::vector<std::uint32_t>> cand_i;  ///< per thread: their first particles
   std::vector<std::vector<separation<S>>> cand_d;  ///< per thread: their centre separations
+  std::vector<std::vector<std::uint32_t>> ev;  ///< per thread: the candidates evaluated here
+  std::vector<std::vector<std::uint32_t>> cbeg;  ///< per thread: each block particle's first candidate
+  std::vector<pair_batch_scratch<S>> batch;  ///< per thread: their normals, gaps and contacts
   std::vector<std::vector<rupture_event<S>>> ruptures;  ///< per thread: this pass's ruptures
   std::uint64_t pass = 0;  ///< force passes so far (the threads' signal value)
 
-  /// Room for `threads` threads and `most_pairs` pairs of one particle; counts the pass.
-  /// The rupture lists are emptied (their capacity is kept, so a pass rarely allocates).
+  /// Room for `threads` threads and `most_pairs` pairs of one particle (as i or as j); counts
+  /// the pass. The rupture lists are emptied (their capacity is kept, so a pass rarely allocates).
   void begin(std::size_t threads, std::size_t most_pairs) {
     sync.ensure(threads);
     if (ruptures.size() < threads) ruptures.resize(threads);
@@ -76,12 +88,20 @@ struct force_pass_workspace {
       r.clear();
       if (r.capacity() < 64) r.reserve(64);
     }
-    cand.resize(threads);
-    for (auto& c : cand)
-      if (c.size() < most_pairs) c.resize(most_pairs);
-    cand_d.resize(threads);
-    for (auto& c : cand_d)
-      if (c.size() < most_pairs) c.resize(most_pairs);
+    const std::size_t room = most_pairs + block_pairs;  // a block's candidates
+    const auto ensure = [&](auto& per_thread) {
+      per_thread.resize(threads);
+      for (auto& c : per_thread)
+        if (c.size() < room) c.resize(room);
+    };
+    ensure(cand);
+    ensure(cand_i);
+    ensure(cand_d);
+    ensure(ev);
+    cbeg.resize(threads);
+    for (auto& c : cbeg) c.resize(block_particles + 1);
+    batch.resize(threads);
+    for (auto& b : batch) b.ensure(room);
     ++pass;
   }
 };
@@ -118,7 +138,11 @@ struct force_pass_data {
   pair_state<S>* const* wall_hist;         ///< per wall: the particles' records
   unsigned char* const* wall_live;         ///< per wall: touching | bridged of each record
   std::vector<index>* cand;                ///< per thread: scratch for the prefilter's pairs
+  std::vector<index>* cand_i;              ///< per thread: their first particles
   std::vector<separation<S>>* cand_d;      ///< per thread: their centre separations
+  std::vector<index>* ev;                  ///< per thread: the candidates evaluated by the thread
+  std::vector<index>* cbeg;                ///< per thread: each block particle's first candidate
+  pair_batch_scratch<S>* batch;            ///< per thread: the packed evaluation's results
   std::vector<rupture_event<S>>* ruptures;  ///< per thread: the ruptures of this pass (appended)
   std::uint64_t pairs;                     ///< pairs in the list (the first wall rupture key)
   std::uint64_t n;                         ///< particles (wall rupture keys)
@@ -198,7 +222,12 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
   std::vector<rupture_event<S>>& ruptures = fp.ruptures[std::size_t(t)];
   const std::uint64_t pv_n = fp.n;
   index* cand = fp.cand[std::size_t(t)].data();
+  index* cand_i = fp.cand_i[std::size_t(t)].data();
   separation<S>* cand_d = fp.cand_d[std::size_t(t)].data();
+  index* ev = fp.ev[std::size_t(t)].data();
+  index* cbeg = fp.cbeg[std::size_t(t)].data();
+  pair_batch_scratch<S>& batch = fp.batch[std::size_t(t)];
+  const pair_candidates<S> cands{cand, cand_i, cand_d};
   const index lo = index(lo_), hi = index(hi_);
   const index p_lo = begin[lo];
   // the pairs from earlier chunks (evaluated here, kept for their first particle's owner),
@@ -206,11 +235,21 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
   for (index j = lo; j < hi; ++j) {
     v3<S> F{S(0), S(0), S(0)}, T{S(0), S(0), S(0)};
     std::uint32_t nb = 0;
-    for (index q = ib[j]; q < ib[j + 1] && ip[q] < p_lo; ++q) {
-      const index p = ip[q];
-      const pair_result<S> r = pair_force(pv, cc, liq, ii[q], j, hs[p], pcs[p]);
+    index m = 0;
+    for (index q = ib[j]; q < ib[j + 1] && ip[q] < p_lo; ++q, ++m) {
+      const index i = ii[q];
+      const v3<S> d{xs[j] - xs[i], ys[j] - ys[i], zs[j] - zs[i]};
+      cand[m] = ip[q];
+      cand_i[m] = i;
+      cand_d[m] = separation<S>{d, norm2(d)};
+      ev[m] = m;
+    }
+    if (m > 0) packed_contacts(pv, cc, hs, pcs, js, cands, ev, m, batch);
+    for (index k = 0; k < m; ++k) {
+      const index p = cand[k], i = cand_i[k];
+      const pair_result<S> r = finish_pair(pv, liq, i, j, hs[p], cand_d[k].d2, batch.at(k));
       out[p] = pair_out<S>{r.f2, r.t1, r.bridged};
-      if (r.ruptured) note_rupture(ruptures, p, rs[ii[q]], rs[j], hs[p].volume);
+      if (r.ruptured) note_rupture(ruptures, p, rs[i], rs[j], hs[p].volume);
       if (!(r.bridged | hs[p].touching)) continue;
       F += r.f2;
       T += r.t2;
@@ -222,20 +261,24 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
   }
   if (nt > 1) fp.sync->signal(std::size_t(t), fp.pass);
   bool waited = nt == 1 || t == nt - 1;
-  for (index i = lo; i < hi; ++i) {
-    if (!waited && begin[i + 1] > begin[i] && js[begin[i + 1] - 1] >= hi) {
-      busy.pause();
-      for (std::ptrdiff_t k = t + 1; k < nt; ++k) fp.sync->wait(std::size_t(k), fp.pass);
-      busy.resume();
-      waited = true;
-    }
-    // prefilter without a data-dependent branch: the pairs that are apart and unbridged
-    // (about half of them) contribute nothing and are dropped here, so the evaluation loop
-    // below does not mispredict on them; a pair that has just separated is cleared here,
-    // as pair_force() would. Pairs reaching into a later chunk are kept (their result is in
-    // out[]).
-    index nc = 0;
-    {
+  // the chunk in blocks of particles: the pairs of a block are filtered, their contacts
+  // evaluated in packs, then each particle's sum is taken in order
+  for (index blk = lo; blk < hi;) {
+    index nc = 0, ne = 0, bend = blk;
+    while (bend < hi && nc < block_pairs && bend - blk < block_particles) {
+      const index i = bend;
+      if (!waited && begin[i + 1] > begin[i] && js[begin[i + 1] - 1] >= hi) {
+        busy.pause();
+        for (std::ptrdiff_t k = t + 1; k < nt; ++k) fp.sync->wait(std::size_t(k), fp.pass);
+        busy.resume();
+        waited = true;
+      }
+      // prefilter without a data-dependent branch: the pairs that are apart and unbridged
+      // (about half of them) contribute nothing and are dropped here, so the evaluation loop
+      // below does not mispredict on them; a pair that has just separated is cleared here,
+      // as pair_force() would. Pairs reaching into a later chunk are kept (their result is in
+      // out[]); the others are also listed in ev[] for the packed evaluation.
+      cbeg[i - blk] = nc;
       const S xi = xs[i], yi = ys[i], zi = zs[i], ri = rs[i];
       for (index p = begin[i]; p < begin[i + 1]; ++p) {
         const index j = js[p];
@@ -244,64 +287,75 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
         const S rsum = ri + rs[j];
         // keep = not apart (also for NaN, as pair_force()), bridged, or in a later chunk;
         // integer arithmetic, so that the compiler emits no branch
-        const unsigned keep = unsigned(!(d2 > rsum * rsum)) | unsigned(hs[p].bridged) | unsigned(j >= hi);
+        const unsigned later = unsigned(j >= hi);
+        const unsigned keep = unsigned(!(d2 > rsum * rsum)) | unsigned(hs[p].bridged) | later;
         cand[nc] = p;
+        cand_i[nc] = i;
         cand_d[nc] = separation<S>{{dx, dy, dz}, d2};
+        ev[ne] = nc;
+        ne += keep & (later ^ 1u);
         nc += keep;
         if (hs[p].touching & (keep ^ 1u)) { hs[p].c = contact_history<S>{}; hs[p].touching = 0; hs[p].slip = 0; }
       }
+      ++bend;
     }
-    v3<S> F{fx[i], fy[i], fz[i]}, T{tx[i], ty[i], tz[i]};
-    std::uint32_t nb = nbn[i];
-    for (index c = 0; c < nc; ++c) {
-      const index p = cand[c];
-      const index j = js[p];
-      if (j < hi) {
-        const pair_result<S> r = pair_force(pv, cc, liq, i, j, hs[p], pcs[p], cand_d[c].d, cand_d[c].d2);
-        if (r.ruptured) note_rupture(ruptures, p, rs[i], rs[j], hs[p].volume);
-        if (r.bridged | hs[p].touching) {
-          F -= r.f2;
-          T += r.t1;
-          fx[j] += r.f2.x; fy[j] += r.f2.y; fz[j] += r.f2.z;
-          tx[j] += r.t2.x; ty[j] += r.t2.y; tz[j] += r.t2.z;
-          nb += r.bridged;
-          nbn[j] += r.bridged;
-        }
-      } else {
-        const pair_out<S>& o = out[p];
-        if (o.bridged | hs[p].touching) {
-          F -= o.f2;
-          T += o.t1;
-          nb += o.bridged;
+    cbeg[bend - blk] = nc;
+    if (ne > 0) packed_contacts(pv, cc, hs, pcs, js, cands, ev, ne, batch);
+    index e = 0;  // the next packed result
+    for (index i = blk; i < bend; ++i) {
+      v3<S> F{fx[i], fy[i], fz[i]}, T{tx[i], ty[i], tz[i]};
+      std::uint32_t nb = nbn[i];
+      for (index c = cbeg[i - blk]; c < cbeg[i - blk + 1]; ++c) {
+        const index p = cand[c];
+        const index j = js[p];
+        if (j < hi) {
+          const pair_result<S> r = finish_pair(pv, liq, i, j, hs[p], cand_d[c].d2, batch.at(e++));
+          if (r.ruptured) note_rupture(ruptures, p, rs[i], rs[j], hs[p].volume);
+          if (r.bridged | hs[p].touching) {
+            F -= r.f2;
+            T += r.t1;
+            fx[j] += r.f2.x; fy[j] += r.f2.y; fz[j] += r.f2.z;
+            tx[j] += r.t2.x; ty[j] += r.t2.y; tz[j] += r.t2.z;
+            nb += r.bridged;
+            nbn[j] += r.bridged;
+          }
+        } else {
+          const pair_out<S>& o = out[p];
+          if (o.bridged | hs[p].touching) {
+            F -= o.f2;
+            T += o.t1;
+            nb += o.bridged;
+          }
         }
       }
-    }
-    for (std::size_t k = 0; k < nw; ++k) {
-      wall_drop<S> drop;
-      const std::uint32_t wr = wall_force(pv, cc, wall_liq, ws[k], whs[k][i], wls[k][i], i, F, T, drop);
-      nb += wr & 1u;
-      if (wr & (wall_ruptured | wall_dropped)) {
-        const std::uint64_t key = fp.pairs + std::uint64_t(k) * std::uint64_t(pv_n) + i;
-        if (wr & wall_ruptured) note_wall_rupture(ruptures, key, rs[i], whs[k][i].volume);
-        else note_wall_drop(ruptures, key, rs[i], drop);
+      for (std::size_t k = 0; k < nw; ++k) {
+        wall_drop<S> drop;
+        const std::uint32_t wr = wall_force(pv, cc, wall_liq, ws[k], whs[k][i], wls[k][i], i, F, T, drop);
+        nb += wr & 1u;
+        if (wr & (wall_ruptured | wall_dropped)) {
+          const std::uint64_t key = fp.pairs + std::uint64_t(k) * std::uint64_t(pv_n) + i;
+          if (wr & wall_ruptured) note_wall_rupture(ruptures, key, rs[i], whs[k][i].volume);
+          else note_wall_drop(ruptures, key, rs[i], drop);
+        }
+      }
+      const S mi = ms[i];
+      F.x += mi * g[0]; F.y += mi * g[1]; F.z += mi * g[2];
+      if (alpha > S(0)) {  // PFC local damping: F -= alpha |F| sign(v), per component
+        F.x -= alpha * std::abs(F.x) * sgn(vx[i]); F.y -= alpha * std::abs(F.y) * sgn(vy[i]);
+        F.z -= alpha * std::abs(F.z) * sgn(vz[i]);
+        T.x -= alpha * std::abs(T.x) * sgn(wx[i]); T.y -= alpha * std::abs(T.y) * sgn(wy[i]);
+        T.z -= alpha * std::abs(T.z) * sgn(wz[i]);
+      }
+      fx[i] = F.x; fy[i] = F.y; fz[i] = F.z;
+      tx[i] = T.x; ty[i] = T.y; tz[i] = T.z;
+      nbn[i] = nb;
+      if (kick) {  // second half kick of velocity Verlet: v += dt/2 F/m, w += dt/2 T/I
+        const S a = hdt * im[i], b = hdt * iI[i];
+        vx[i] += a * F.x; vy[i] += a * F.y; vz[i] += a * F.z;
+        wx[i] += b * T.x; wy[i] += b * T.y; wz[i] += b * T.z;
       }
     }
-    const S mi = ms[i];
-    F.x += mi * g[0]; F.y += mi * g[1]; F.z += mi * g[2];
-    if (alpha > S(0)) {  // PFC local damping: F -= alpha |F| sign(v), per component
-      F.x -= alpha * std::abs(F.x) * sgn(vx[i]); F.y -= alpha * std::abs(F.y) * sgn(vy[i]);
-      F.z -= alpha * std::abs(F.z) * sgn(vz[i]);
-      T.x -= alpha * std::abs(T.x) * sgn(wx[i]); T.y -= alpha * std::abs(T.y) * sgn(wy[i]);
-      T.z -= alpha * std::abs(T.z) * sgn(wz[i]);
-    }
-    fx[i] = F.x; fy[i] = F.y; fz[i] = F.z;
-    tx[i] = T.x; ty[i] = T.y; tz[i] = T.z;
-    nbn[i] = nb;
-    if (kick) {  // second half kick of velocity Verlet: v += dt/2 F/m, w += dt/2 T/I
-      const S a = hdt * im[i], b = hdt * iI[i];
-      vx[i] += a * F.x; vy[i] += a * F.y; vz[i] += a * F.z;
-      wx[i] += b * T.x; wy[i] += b * T.y; wz[i] += b * T.z;
-    }
+    blk = bend;
   }
 }
 

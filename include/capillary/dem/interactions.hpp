@@ -169,42 +169,47 @@ contact_pair_base<S> pair_base(const particle_view<S>& pv, const contact_coeffs<
   return make_pair_base(kn, mc, rbar);
 }
 
-/// Pair (i, j) with centre separation d = x_j - x_i, d2 = |d|^2: contact (rrlinear) and
-/// bridge (volume V_i/N_i + V_j/N_j, Eq. 5); updates the pair's record h.
+/// The contact of a touching pair (gap < 0) with unit normal nrm from i to j, lane-wise (P: a
+/// lane type, lanes.hpp): the force on j and the torques on i and j, from the bodies' radii,
+/// velocities and angular velocities and the contact's history hc (updated).
+template <class P>
+struct pair_contact {
+  v3<P> f2, t1, t2;
+  lane_mask_t<P> slip, rr_slip;
+};
+template <class S, class P>
+CAPILLARY_DEM_INLINE pair_contact<P> touching_pair(const contact_coeffs<S>& cc, const contact_pair_base<P>& pc,
+                                                   const v3<P>& nrm, P gap, P ri, P rj, const v3<P>& vi,
+                                                   const v3<P>& wi, const v3<P>& vj, const v3<P>& wj,
+                                                   contact_history<P>& hc) noexcept {
+  const P delta = -gap;
+  const P a1 = ri - S(0.5) * delta, a2 = rj - S(0.5) * delta;
+  // vc = (v_j + w_j x (x_c - x_j)) - (v_i + w_i x (x_c - x_i)), x_c - x_i = a1 n, x_c - x_j = -a2 n
+  const v3<P> vc = (vj - vi) - cross(a1 * wi + a2 * wj, nrm);
+  const contact_result<P> c = rrlinear(cc, expand_pair_coeffs(cc, pc), nrm, delta, vc, wj - wi, hc);
+  return {c.f2, -(a1 * c.nxs) - hc.mr, hc.mr - a2 * c.nxs, c.slip, c.rr_slip};
+}
+
+/// What pair_force() computes of a pair before its liquid: the unit normal, the surface gap
+/// and, where gap < 0, the contact (its new history in c). pair_batch.hpp computes it for
+/// packs of pairs.
+template <class S>
+struct pair_geometry_contact {
+  v3<S> nrm;
+  S gap;
+  v3<S> f2, t1, t2;
+  contact_history<S> c;
+  unsigned char slip;  ///< pair_state::slip of a touching pair
+};
+
+/// The liquid side of pair (i, j) with unit normal nrm and gap (bridge volume V_i/N_i + V_j/N_j,
+/// Eq. 5, or the conserved model): updates the bridge of h, adds its forces to res and sets
+/// res.bridged and res.ruptured.
 template <class S, class Kernel, class Rupture, class I>
-CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const contact_coeffs<S>& cc,
-                                               const bridge_model<S, Kernel, Rupture>& liq, I i, I j,
-                                               pair_state<S>& h, const contact_pair_base<S>& pc, const v3<S>& d,
-                                               S d2) noexcept {
+CAPILLARY_DEM_INLINE void pair_liquid(const particle_view<S>& pv, const bridge_model<S, Kernel, Rupture>& liq, I i,
+                                      I j, pair_state<S>& h, const v3<S>& nrm, S gap, pair_result<S>& res) noexcept {
   using policy = raw<S>;
-  const S ri = pv.r[i], rj = pv.r[j], rsum = ri + rj;
-  const v3<S> zero{S(0), S(0), S(0)};
-  if (d2 > rsum * rsum && !h.bridged) {  // apart, no bridge: the common case
-    if (h.touching) { h.c = contact_history<S>{}; h.touching = 0; h.slip = 0; }
-    return {zero, zero, zero, 0, 0};
-  }
-  const S dist = std::sqrt(d2);
-  const v3<S> nrm = (S(1) / dist) * d;
-  const S gap = dist - rsum;
-  pair_result<S> res{zero, zero, zero, 0, 0};
-  if (gap < S(0)) {
-    const S delta = -gap;
-    const S a1 = ri - S(0.5) * delta, a2 = rj - S(0.5) * delta;
-    const v3<S> vi{pv.v[0][i], pv.v[1][i], pv.v[2][i]}, wi{pv.w[0][i], pv.w[1][i], pv.w[2][i]};
-    const v3<S> vj{pv.v[0][j], pv.v[1][j], pv.v[2][j]}, wj{pv.w[0][j], pv.w[1][j], pv.w[2][j]};
-    // vc = (v_j + w_j x (x_c - x_j)) - (v_i + w_i x (x_c - x_i)), x_c - x_i = a1 n, x_c - x_j = -a2 n
-    const v3<S> vc = (vj - vi) - cross(a1 * wi + a2 * wj, nrm);
-    const contact_result<S> c = rrlinear(cc, expand_pair_coeffs(cc, pc), nrm, delta, vc, wj - wi, h.c);
-    res.f2 = c.f2;
-    res.t1 = -(a1 * c.nxs) - h.c.mr;
-    res.t2 = h.c.mr - a2 * c.nxs;
-    h.touching = 1;
-    h.slip = (unsigned char)((c.slip ? 1 : 0) | (c.rr_slip ? 2 : 0));
-  } else if (h.touching) {
-    h.c = contact_history<S>{};
-    h.touching = 0;
-    h.slip = 0;
-  }
+  const S ri = pv.r[i], rj = pv.r[j];
   // the relative motion at the bridge (only read with hysteresis or viscosity)
   const auto motion = [&] {
     v3<S> vi, wi, vj, wj;
@@ -248,7 +253,67 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
       h.set_bridge(bridge<policy>{});
     }
   }
+}
+
+/// Pair (i, j) with centre separation d2 = |x_j - x_i|^2 whose normal, gap and contact are
+/// given (pair_geometry_contact): the rest of pair_force(), which updates the pair's record h.
+template <class S, class Kernel, class Rupture, class I>
+CAPILLARY_DEM_INLINE pair_result<S> finish_pair(const particle_view<S>& pv, const bridge_model<S, Kernel, Rupture>& liq,
+                                                I i, I j, pair_state<S>& h, S d2,
+                                                const pair_geometry_contact<S>& gc) noexcept {
+  const S rsum = pv.r[i] + pv.r[j];
+  const v3<S> zero{S(0), S(0), S(0)};
+  if (d2 > rsum * rsum && !h.bridged) {  // apart, no bridge: the common case
+    if (h.touching) { h.c = contact_history<S>{}; h.touching = 0; h.slip = 0; }
+    return {zero, zero, zero, 0, 0};
+  }
+  pair_result<S> res{zero, zero, zero, 0, 0};
+  if (gc.gap < S(0)) {
+    h.c = gc.c;
+    res.f2 = gc.f2;
+    res.t1 = gc.t1;
+    res.t2 = gc.t2;
+    h.touching = 1;
+    h.slip = gc.slip;
+  } else if (h.touching) {
+    h.c = contact_history<S>{};
+    h.touching = 0;
+    h.slip = 0;
+  }
+  pair_liquid(pv, liq, i, j, h, gc.nrm, gc.gap, res);
   return res;
+}
+
+/// Pair (i, j) with centre separation d = x_j - x_i, d2 = |d|^2: contact (rrlinear) and
+/// bridge (volume V_i/N_i + V_j/N_j, Eq. 5); updates the pair's record h. The scalar
+/// reference of pair_batch.hpp's packed evaluation (the force pass evaluates every pair there).
+template <class S, class Kernel, class Rupture, class I>
+CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const contact_coeffs<S>& cc,
+                                               const bridge_model<S, Kernel, Rupture>& liq, I i, I j,
+                                               pair_state<S>& h, const contact_pair_base<S>& pc, const v3<S>& d,
+                                               S d2) noexcept {
+  const S ri = pv.r[i], rj = pv.r[j], rsum = ri + rj;
+  const v3<S> zero{S(0), S(0), S(0)};
+  if (d2 > rsum * rsum && !h.bridged) {  // apart, no bridge: the common case
+    if (h.touching) { h.c = contact_history<S>{}; h.touching = 0; h.slip = 0; }
+    return {zero, zero, zero, 0, 0};
+  }
+  pair_geometry_contact<S> gc{};
+  const S dist = std::sqrt(d2);
+  gc.nrm = (S(1) / dist) * d;
+  gc.gap = dist - rsum;
+  if (gc.gap < S(0)) {
+    v3<S> vi, wi, vj, wj;
+    particle_motion(pv, i, vi, wi);
+    particle_motion(pv, j, vj, wj);
+    gc.c = h.c;
+    const pair_contact<S> c = touching_pair(cc, pc, gc.nrm, gc.gap, ri, rj, vi, wi, vj, wj, gc.c);
+    gc.f2 = c.f2;
+    gc.t1 = c.t1;
+    gc.t2 = c.t2;
+    gc.slip = (unsigned char)((c.slip ? 1 : 0) | (c.rr_slip ? 2 : 0));
+  }
+  return finish_pair(pv, liq, i, j, h, d2, gc);
 }
 
 /// The same, computing the centre separation from the positions.

@@ -33,7 +33,7 @@ struct neighbor_list {
   std::vector<index> in_start{0};   ///< pairs (i, j) of particle j: in_start[j] .. in_start[j+1]-1
   std::vector<index> in_pair;       ///< their pair numbers, increasing
   std::vector<index> in_i;          ///< their i
-  index most_pairs = 0;             ///< most pairs of one particle (as i)
+  index most_pairs = 0;             ///< most pairs of one particle, as i or as j
 
   std::size_t pairs() const noexcept { return partner.size(); }
 
@@ -183,7 +183,8 @@ struct neighbor_list {
     in_pair.resize(partner.size());
     in_i.resize(partner.size());
     most_pairs = 0;
-    for (std::size_t i = 0; i < n; ++i) most_pairs = std::max(most_pairs, index(start[i + 1] - start[i]));
+    for (std::size_t i = 0; i < n; ++i)
+      most_pairs = std::max({most_pairs, index(start[i + 1] - start[i]), index(in_start[i + 1] - in_start[i])});
     std::vector<index> fill(in_start.begin(), in_start.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
       for (index p = start[i]; p < start[i + 1]; ++p) {

@@ -486,7 +486,8 @@ class system : public liquid_accounts<system<S, Law, Rupture>, S> {
                      coeffs_, liquid_model(liquid_on), liquid_model(liquid_on && liquid_.wall_bridges),
                      {S(run_.gx), S(run_.gy), S(run_.gz)}, S(contact_.local_damping), S(0.5) * S(run_.dt), kick,
                      walls_.data(), walls_.size(), wall_rec_.records(), wall_rec_.live(),
-                     work_.cand.data(), work_.cand_d.data(), work_.ruptures.data(), std::uint64_t(list_.pairs()),
+                     work_.cand.data(), work_.cand_i.data(), work_.cand_d.data(), work_.ev.data(), work_.cbeg.data(),
+                     work_.batch.data(), work_.ruptures.data(), std::uint64_t(list_.pairs()),
                      std::uint64_t(size()), &work_.sync, work_.pass};
   }
   void end_force_pass() {
