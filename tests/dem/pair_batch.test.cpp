@@ -159,12 +159,13 @@ int compare(const pairs_world& s, const dem::contact_coeffs<double>& cc, const m
   } else {
     dem::packed_contacts(pv, cc, hb.data(), s.pc.data(), s.partner.data(), c, ev.data(), std::size_t(n), out);
   }
+  const dem::pair_batch_results<double> packed(out);
   int slipped = 0;
   for (int k = 0; k < n; ++k) {
     const std::uint32_t p = cand[std::size_t(k)], i = cand_i[std::size_t(k)], j = s.partner[p];
     const dem::separation<double>& sd = cand_d[std::size_t(k)];
     const dem::pair_result<double> a = dem::pair_force(pv, cc, liq, i, j, ha[p], s.pc[p], sd.d, sd.d2);
-    const dem::pair_result<double> b = dem::finish_pair(pv, liq, i, j, hb[p], sd.d2, out.at(std::size_t(k)));
+    const dem::pair_result<double> b = dem::finish_pair(pv, liq, i, j, hb[p], sd.d2, packed.at(std::size_t(k)));
     INFO("pair " << p << " of " << first << " + " << n);
     REQUIRE(same(a, b));
     REQUIRE(same(ha[p], hb[p]));

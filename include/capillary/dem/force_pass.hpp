@@ -227,6 +227,7 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
   index* ev = fp.ev[std::size_t(t)].data();
   index* cbeg = fp.cbeg[std::size_t(t)].data();
   pair_batch_scratch<S>& batch = fp.batch[std::size_t(t)];
+  const pair_batch_results<S> packed(batch);  // (the scratch is not resized during the pass)
   const pair_candidates<S> cands{cand, cand_i, cand_d};
   const index lo = index(lo_), hi = index(hi_);
   const index p_lo = begin[lo];
@@ -247,7 +248,7 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
     if (m > 0) packed_contacts(pv, cc, hs, pcs, js, cands, ev, m, batch);
     for (index k = 0; k < m; ++k) {
       const index p = cand[k], i = cand_i[k];
-      const pair_result<S> r = finish_pair(pv, liq, i, j, hs[p], cand_d[k].d2, batch.at(k));
+      const pair_result<S> r = finish_pair(pv, liq, i, j, hs[p], cand_d[k].d2, packed.at(k));
       out[p] = pair_out<S>{r.f2, r.t1, r.bridged};
       if (r.ruptured) note_rupture(ruptures, p, rs[i], rs[j], hs[p].volume);
       if (!(r.bridged | hs[p].touching)) continue;
@@ -309,7 +310,7 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
         const index p = cand[c];
         const index j = js[p];
         if (j < hi) {
-          const pair_result<S> r = finish_pair(pv, liq, i, j, hs[p], cand_d[c].d2, batch.at(e++));
+          const pair_result<S> r = finish_pair(pv, liq, i, j, hs[p], cand_d[c].d2, packed.at(e++));
           if (r.ruptured) note_rupture(ruptures, p, rs[i], rs[j], hs[p].volume);
           if (r.bridged | hs[p].touching) {
             F -= r.f2;

@@ -53,19 +53,30 @@ struct pair_batch_scratch {
   }
   S* operator[](field f) noexcept { return buf.data() + std::size_t(f) * cap; }
   const S* operator[](field f) const noexcept { return buf.data() + std::size_t(f) * cap; }
+};
 
+/// The scratch's results as plain pointers, taken once per pass: a byte store (a pair record's
+/// flags) may alias a vector's members, so reading through the vectors would reload them.
+template <class S>
+struct pair_batch_results {
+  using field = typename pair_batch_scratch<S>::field;
+  const S* f[field::count];
+  const unsigned char* slip;
+
+  explicit pair_batch_results(const pair_batch_scratch<S>& b) noexcept : slip(b.slip.data()) {
+    for (int k = 0; k < field::count; ++k) f[k] = b[field(k)];
+  }
   /// Pair k's normal, gap and contact, as finish_pair() reads them.
   pair_geometry_contact<S> at(std::size_t k) const noexcept {
-    const pair_batch_scratch& b = *this;
     pair_geometry_contact<S> g;
-    g.nrm = {b[nx][k], b[ny][k], b[nz][k]};
-    g.gap = b[gap][k];
-    g.f2 = {b[f2x][k], b[f2y][k], b[f2z][k]};
-    g.t1 = {b[t1x][k], b[t1y][k], b[t1z][k]};
-    g.t2 = {b[t2x][k], b[t2y][k], b[t2z][k]};
-    g.c.fs = {b[fsx][k], b[fsy][k], b[fsz][k]};
-    g.c.mr = {b[mrx][k], b[mry][k], b[mrz][k]};
-    g.slip = b.slip[k];
+    g.nrm = {f[field::nx][k], f[field::ny][k], f[field::nz][k]};
+    g.gap = f[field::gap][k];
+    g.f2 = {f[field::f2x][k], f[field::f2y][k], f[field::f2z][k]};
+    g.t1 = {f[field::t1x][k], f[field::t1y][k], f[field::t1z][k]};
+    g.t2 = {f[field::t2x][k], f[field::t2y][k], f[field::t2z][k]};
+    g.c.fs = {f[field::fsx][k], f[field::fsy][k], f[field::fsz][k]};
+    g.c.mr = {f[field::mrx][k], f[field::mry][k], f[field::mrz][k]};
+    g.slip = slip[k];
     return g;
   }
 };
