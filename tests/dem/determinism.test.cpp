@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -145,6 +146,44 @@ TEST_CASE("pairs that neither touch nor carry a bridge change no bit", "[dem][de
     CHECK(b.rebuilds() < a.rebuilds());
     CHECK(same_state(a, b));
   }
+}
+
+// A particle with far more incoming pairs than any particle has outgoing ones: a large sphere,
+// after the 150 small ones touching its surface (a Fibonacci lattice). With the large one
+// first in the second chunk, all its pairs come from the first chunk and are
+// evaluated together, so the pass's scratch must hold a particle's incoming pairs too
+// (neighbor_list::most_pairs counts both); the result must be the serial one.
+TEST_CASE("a particle whose many pairs all come from an earlier chunk", "[dem][determinism][threads]") {
+#if defined(_OPENMP)
+  const auto make = [] {
+    run_params rp;
+    rp.dt = 3e-6;  // within the stable step of the small spheres on the large one
+    capillary::dem::system<double> s(contact_params{}, liquid_params{}, rp);
+    const double R = 10e-3, r = 1e-3, c = R + 0.99 * r;  // centres at 1 % overlap
+    for (int k = 0; k < 150; ++k) {
+      const double z = 1 - (2 * k + 1) / 150.0, rho = std::sqrt(1 - z * z), phi = 2.399963229728653 * k;
+      s.add_particle({c * rho * std::cos(phi), c * rho * std::sin(phi), 0.05 + c * z}, r, 2500.0);
+    }
+    s.add_particle({0, 0, 0.05}, R, 2500.0);
+    // spheres apart from the rest, after it in index order, so that the pass runs in parallel
+    // (parallel_min_particles)
+    for (int k = 0; k < 200; ++k) s.add_particle({3e-3 * (k % 15), 3e-3 * (k / 15), 0.1}, r, 2500.0);
+    return s;
+  };
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  auto a = make();
+  a.run(100);
+  CHECK(a.contacts() > 100);
+  omp_set_num_threads(2);
+  auto b = make();
+  b.set_thread_split({0, 150, b.size()});
+  b.run(100);
+  CHECK(same_state(a, b));
+  omp_set_num_threads(saved);
+#else
+  WARN("built without OpenMP: thread chunks not exercised");
+#endif
 }
 
 TEST_CASE("set_thread_split refuses bounds that are not a split", "[dem][balance]") {
