@@ -145,7 +145,7 @@ CAPILLARY_DEM_INLINE contact_pair_coeffs<S> make_pair_coeffs(const contact_coeff
 /// are select()s, so a pack's lanes get their scalar instantiation's bits.
 template <class S, class P>
 CAPILLARY_DEM_INLINE contact_result<P> rrlinear(const contact_coeffs<S>& c, const contact_pair_coeffs<P>& pc, const v3<P>& n,
-                                                P delta, const v3<P>& vc, const v3<P>& dw,
+                                                const P& delta, const v3<P>& vc, const v3<P>& dw,
                                                 contact_history<P>& h) noexcept {
   // normal: linear spring, compression only (absolute update, lin_mode 0), plus dashpot
   const P fn_l = pc.kn * delta;

@@ -179,9 +179,9 @@ struct pair_contact {
 };
 template <class S, class P>
 CAPILLARY_DEM_INLINE pair_contact<P> touching_pair(const contact_coeffs<S>& cc, const contact_pair_base<P>& pc,
-                                                   const v3<P>& nrm, P gap, P ri, P rj, const v3<P>& vi,
-                                                   const v3<P>& wi, const v3<P>& vj, const v3<P>& wj,
-                                                   contact_history<P>& hc) noexcept {
+                                                   const v3<P>& nrm, const P& gap, const P& ri, const P& rj,
+                                                   const v3<P>& vi, const v3<P>& wi, const v3<P>& vj,
+                                                   const v3<P>& wj, contact_history<P>& hc) noexcept {
   const P delta = -gap;
   const P a1 = ri - S(0.5) * delta, a2 = rj - S(0.5) * delta;
   // vc = (v_j + w_j x (x_c - x_j)) - (v_i + w_i x (x_c - x_i)), x_c - x_i = a1 n, x_c - x_j = -a2 n

@@ -18,7 +18,7 @@ struct v3 {
 template <class S> inline v3<S> operator+(const v3<S>& a, const v3<S>& b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class S> inline v3<S> operator-(const v3<S>& a, const v3<S>& b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 template <class S> inline v3<S> operator-(const v3<S>& a) noexcept { return {-a.x, -a.y, -a.z}; }
-template <class S> inline v3<S> operator*(S s, const v3<S>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
+template <class S> inline v3<S> operator*(const S& s, const v3<S>& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
 template <class S> inline v3<S>& operator+=(v3<S>& a, const v3<S>& b) noexcept { a.x += b.x; a.y += b.y; a.z += b.z; return a; }
 template <class S> inline v3<S>& operator-=(v3<S>& a, const v3<S>& b) noexcept { a.x -= b.x; a.y -= b.y; a.z -= b.z; return a; }
 template <class S> inline S dot(const v3<S>& a, const v3<S>& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
