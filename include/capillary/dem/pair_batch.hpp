@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 /// \file
 /// \brief The packed part of the force pass's pair evaluation: centre distance, unit normal,
-///        surface gap and the rrlinear contact of a list of pairs, two pairs per SSE2 register
-///        for double (lanes.hpp), written to a per-thread scratch; finish_pair()
-///        (interactions.hpp) then does the rest of each pair (its record, its liquid bridge) in
-///        the pass's canonical order.
+///        surface gap and the rrlinear contact of a list of pairs, for double four pairs per
+///        AVX register on a CPU with AVX, else two per SSE2 register (lanes.hpp), written to a
+///        per-thread scratch; finish_pair() (interactions.hpp) then does the rest of each pair
+///        (its record, its liquid bridge) in the pass's canonical order.
 ///
 /// Every lane computes the contact, also for a pair that turns out not to touch (gap >= 0: a
 /// bridged pair apart, whose contact finish_pair() ignores), so the packs need no branch. Each
