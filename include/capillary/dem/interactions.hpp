@@ -316,15 +316,6 @@ CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const
   return finish_pair(pv, liq, i, j, h, d2, gc);
 }
 
-/// The same, computing the centre separation from the positions.
-template <class S, class Kernel, class Rupture, class I>
-CAPILLARY_DEM_INLINE pair_result<S> pair_force(const particle_view<S>& pv, const contact_coeffs<S>& cc,
-                                               const bridge_model<S, Kernel, Rupture>& liq, I i, I j,
-                                               pair_state<S>& h, const contact_pair_base<S>& pc) noexcept {
-  const v3<S> d{pv.x[0][j] - pv.x[0][i], pv.x[1][j] - pv.x[1][i], pv.x[2][j] - pv.x[2][i]};
-  return pair_force(pv, cc, liq, i, j, h, pc, d, norm2(d));
-}
-
 /// Bit of wall_force()'s result: the bridge ruptured in this evaluation (the rupture criterion,
 /// gap > L_r; not a bridge dropped because the particle left the wall's extent or the liquid
 /// was switched off). Its volume at rupture stays in the record.
