@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   catch2 libbenchmark-dev libeigen3-dev libboost-dev libgsl-dev libxxhash-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy python3-scipy
   liggghts libliggghts-dev libopenmpi-dev
   python3-dev pybind11-dev python3-pybind11 python3-pytest
   clang libclang-rt-dev libomp-dev
