@@ -123,3 +123,38 @@ def test_size_table_keeps_default_runs_at_0_and_1_percent(tmp_path):
     assert cells[1][:5] == ["30", "1 %", "2", "28.00, 29.00", "28.50 ± 0.71"]
     assert cells[2][:5] == ["62", "1 %", "1", "31.00", "31.00"]
     assert (tmp_path / "alpha_vs_diameter.png").stat().st_size > 1000
+
+
+def test_merge_keeps_one_row_per_run_and_refuses_a_conflict(tmp_path):
+    # two CSVs of one plan, one run in both: one row each, sorted by seed then w; the same run with
+    # another angle in a third CSV is an error naming the run
+    def cmd(seed, w):
+        return f"capillary repose --seed {seed} --w {w} --out out/study/runs/seed-{seed}_w-{w}"
+
+    head = COLUMNS + ["command"]
+
+    def write(path, rs):
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=head, lineterminator="\n")
+            w.writeheader()
+            for r in rs:
+                w.writerow({k: r[k] for k in head})
+
+    r11 = row(seed=1, w=0.01, alpha_deg=31.0, command=cmd(1, "1%"))
+    r20 = row(seed=2, w=0.0, alpha_deg=26.5, command=cmd(2, 0))
+    r10 = row(seed=1, w=0.0, alpha_deg=26.4, command=cmd(1, 0))
+    write(tmp_path / "a.csv", [r20, r11])
+    write(tmp_path / "b.csv", [r11, r10])
+    merge = os.path.join(SRC, "scripts", "study_merge_csv.py")
+    out = tmp_path / "m.csv"
+    p = subprocess.run([sys.executable, merge, str(tmp_path / "a.csv"), str(tmp_path / "b.csv"), "--out", str(out)],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    with open(out) as f:
+        got = [(r["seed"], r["w"], r["alpha_deg"]) for r in csv.DictReader(f)]
+    assert got == [("1", "0.0", "26.4"), ("1", "0.01", "31.0"), ("2", "0.0", "26.5")]
+    write(tmp_path / "c.csv", [row(seed=1, w=0.01, alpha_deg=31.5, command=cmd(1, "1%"))])
+    p = subprocess.run([sys.executable, merge, str(tmp_path / "a.csv"), str(tmp_path / "c.csv"), "--out",
+                        str(tmp_path / "bad.csv")], capture_output=True, text=True, timeout=60)
+    assert p.returncode != 0 and "seed-1_w-1%" in p.stderr
+    assert not (tmp_path / "bad.csv").exists()
