@@ -4,7 +4,8 @@
 plan_w.json, a row per water content, a column per seed, every panel to the same scale.
 
     /usr/bin/python3 scripts/study_deposits.py [--csv docs/study/results.csv] [--out docs/study/deposits.png]
-                                               [--profiles-out docs/study/profiles.png]
+                                               [--profiles-out docs/study/profiles.png] [--seeds 2 3]
+                                               [--skip-missing]
 
 Reads the CSV that `capillary study` writes and, for each row of the paper preset that varies
 only w (and the seed and the post-settle step), the run directory named by its `command`
@@ -60,11 +61,20 @@ def main():
     ap.add_argument("--csv", nargs="+", default=["docs/study/results.csv"])
     ap.add_argument("--out", default="docs/study/deposits.png")
     ap.add_argument("--profiles-out", default="docs/study/profiles.png")
+    ap.add_argument("--seeds", type=int, nargs="+", help="only these seeds' columns")
+    ap.add_argument("--skip-missing", action="store_true",
+                    help="leave out the rows whose run directory is not on this machine (listed on stderr) "
+                         "instead of stopping")
     a = ap.parse_args()
-    rows = w_study_rows(a.csv)
+    rows = [x for x in w_study_rows(a.csv) if a.seeds is None or x[0] in a.seeds]
     missing = [o["--out"] for _, _, _, o in rows if not os.path.exists(os.path.join(o["--out"], "fits.csv"))]
-    if missing:
+    if missing and not a.skip_missing:
         sys.exit("study_deposits.py: run directories not found (run the study first): " + ", ".join(missing))
+    if missing:
+        print("study_deposits.py: left out, no run directory here: " + ", ".join(missing), file=sys.stderr)
+        rows = [x for x in rows if x[3]["--out"] not in missing]
+    if not rows:
+        sys.exit("study_deposits.py: no run to draw")
     seeds = sorted({s for s, _, _, _ in rows})
     ws = sorted({w for _, w, _, _ in rows})
     runs = {(s, w): (r, o, load_run(o["--out"])) for s, w, r, o in rows}
@@ -78,7 +88,8 @@ def main():
         for k, s in enumerate(seeds):
             ax = axes[i][k]
             if (s, w) not in runs:
-                ax.text(0, 0.5 * zr, "not run yet", ha="center", va="center", fontsize=7, color="0.5")
+                ax.text(0, 0.5 * zr, "not run yet" if not a.skip_missing else "not run yet, or its run\n"
+                        "directory not on this machine", ha="center", va="center", fontsize=7, color="0.5")
                 ax.set_xlim(-xr, xr)
                 ax.set_ylim(0, zr)
                 ax.set_aspect("equal")
