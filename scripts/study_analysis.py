@@ -114,15 +114,16 @@ def main():
         sys.exit(f"{', '.join(a.csv)}: no runs yet")
     g = groups(rows)
     print(f"Runs: {len(rows)} in {len(g)} configurations.\n")
-    print("| preset | D [mm] | w | gamma [mN/m] | theta [deg] | R_min [mm] | rho_s | g | seeds | alpha A [deg] "
-          "(mean ± std) | Bo printed | Eq. 13 [deg] | stuck | porosity (core) | fill [mm] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| preset | D [mm] | w | gamma [mN/m] | theta [deg] | R_min [mm] | rho_s | g | seeds | alpha A per seed "
+          "[deg] | alpha A [deg] (mean ± std) | Bo printed | Eq. 13 [deg] | stuck | porosity (core) | fill [mm] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for k, rs in sorted(g.items(), key=lambda kv: (kv[0][0], kv[0][1], kv[0][3], kv[0][4], kv[0][5], kv[0][2])):
         al = np.array([r["alpha_deg"] for r in rs])
         sd = f" ± {al.std(ddof=1):.1f}" if len(al) > 1 else ""
         bo = rs[0]["Bo_printed"]
+        per_seed = ", ".join(f"{r['alpha_deg']:.2f} ({r['seed']})" for r in sorted(rs, key=lambda r: r["seed"]))
         print(f"| {k[0]} | {k[1] * 1e3:.0f} | {k[2] * 100:g} % | {k[3] * 1e3:.0f} | {k[4]:.0f} | {k[5] * 1e3:g} | "
-              f"{k[6]:.0f} | {k[7]:.2f} | {len(rs)} | {al.mean():.1f}{sd} | {bo:.3g} | "
+              f"{k[6]:.0f} | {k[7]:.2f} | {len(rs)} | {per_seed} | {al.mean():.1f}{sd} | {bo:.3g} | "
               f"{eq13(bo) if bo > 0 else float('nan'):.1f} | {sum(r['stuck_to_wall'] for r in rs)} | "
               f"{np.mean([r['porosity'] for r in rs]):.3f} | {np.mean([r['fill_height_m'] for r in rs]) * 1e3:.1f} |")
 
