@@ -35,6 +35,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
@@ -61,6 +62,9 @@ struct study_options {
   int jobs = 1;
   bool dry_run = false;
   double progress = 60;
+  /// No run or packing starts later than this after the study's start [s] (a batch job's time
+  /// limit less a run's length); the running ones finish, the rest waits for the next invocation.
+  double start_deadline = std::numeric_limits<double>::infinity();
 };
 
 /// One child process to run: a packing or a run.
@@ -249,6 +253,7 @@ int run_study(const study_options& o) {
   }
   const std::vector<st::run> runs = st::expand(plan);
   if (o.jobs < 1) throw capillary::invalid_argument("jobs", o.jobs, "[1, inf)");
+  if (!(o.start_deadline >= 0)) throw capillary::invalid_argument("start-deadline", o.start_deadline, "[0, inf) s");
   const fs::path out(o.out);
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
 
@@ -326,9 +331,17 @@ int run_study(const study_options& o) {
       if (j.args[k] == "--from-packing") return fs::exists(j.args[k + 1]);
     return true;  // a resume
   };
-  while (!g_stop && (!packings.empty() || !pending.empty() || !running.empty())) {
+  bool deadline_passed = false;  // --start-deadline: nothing more starts
+  while (!g_stop && (!running.empty() || (!deadline_passed && (!packings.empty() || !pending.empty())))) {
+    if (!deadline_passed && seconds_since(t0) > o.start_deadline) {
+      deadline_passed = true;
+      if (!packings.empty() || !pending.empty())
+        std::cerr << fmt::format("capillary study: start deadline ({:g} s) passed: {} runs and {} packings not "
+                                 "started; the running ones finish; run the same command to go on\n",
+                                 o.start_deadline, pending.size(), packings.size());
+    }
     // start what can start: runs whose packing exists first (results early), then packings
-    while (int(running.size()) < o.jobs && !g_stop) {
+    while (int(running.size()) < o.jobs && !g_stop && !deadline_passed) {
       std::optional<job> next;  // a run that can start (plan order), else the next packing
       for (auto it = pending.begin(); it != pending.end(); ++it)
         if (packing_ready(*it)) {
@@ -347,6 +360,7 @@ int run_study(const study_options& o) {
       std::cerr << fmt::format("capillary study: start {} {}\n", next->packing ? "packing" : "run", next->name);
       running.push_back(std::move(*next));
     }
+    if (running.empty() && deadline_passed) break;
     if (running.empty()) {  // nothing runs and nothing can start: their packings failed
       for (const job& j : pending) {
         std::cerr << "capillary study: run " << j.name << " not started: its packing failed\n";
@@ -432,6 +446,7 @@ int run_study(const study_options& o) {
               {"finished", rows},
               {"finished_now", finished_now},
               {"failed", failed},
+              {"not_started", deadline_passed ? pending.size() : std::size_t(0)},
               {"csv", (out / "results.csv").string()},
               {"csv_copy", o.csv},
               {"status", g_stop ? "interrupted" : failed ? "failed" : rows == runs.size() ? "complete" : "incomplete"},
@@ -458,6 +473,10 @@ cli::run_callback setup(CLI::App& sub) {
   sub.add_flag("--dry-run", o->dry_run, "Print the commands that would run, run nothing");
   cli::add_quantity(sub, "--progress", o->progress, cli::quantity_kind::time,
                     "Status of the running runs on stderr every this much wall-clock time", "60s");
+  cli::add_quantity(sub, "--start-deadline", o->start_deadline, cli::quantity_kind::time,
+                    "Start no run or packing later than this after the study's start (a batch job's time limit "
+                    "less a run's length); the running ones finish, the rest waits for the same command again",
+                    "none");
   return [o]() -> int { return run_study(*o); };
 }
 

@@ -223,6 +223,37 @@ def study_resumes_an_interrupted_packing():
 
 
 @case
+def study_start_deadline():
+    """--start-deadline: what has started finishes, nothing starts after the deadline, the JSON
+    counts the runs left, and the same command without it goes on from there; 0 starts nothing;
+    a negative value is refused naming the parameter."""
+    with tempfile.TemporaryDirectory() as tmp:
+        plan = {"base": TINY, "rows": [{"seed": 1, "w": "1%"}]}
+        p = study(tmp, plan, "--start-deadline", "0s")
+        check(p.returncode == 0, p.stderr)
+        out = json.loads(p.stdout)
+        check(out["status"] == "incomplete" and out["finished"] == 0 and out["not_started"] == 1, f"deadline 0: {out}")
+        check("start deadline (0 s) passed" in p.stderr, p.stderr)
+        check(os.listdir(os.path.join(tmp, "s", "packings")) == [], "deadline 0 started a packing")
+        # 50 ms: the packing starts at once (the run needs it), takes far longer than 50 ms (12,500
+        # steps) and finishes; the run, which could start only after it, does not
+        p = study(tmp, plan, "--start-deadline", "50ms")
+        check(p.returncode == 0, p.stderr)
+        out = json.loads(p.stdout)
+        check(out["status"] == "incomplete" and out["finished"] == 0 and out["not_started"] == 1, f"deadline 50 ms: {out}")
+        packed = glob.glob(os.path.join(tmp, "s", "packings", "*", "packing.bin"))
+        check(len(packed) == 1, f"the started packing did not finish: {packed}")
+        p = study(tmp, plan)
+        check(p.returncode == 0, p.stderr)
+        out = json.loads(p.stdout)
+        check(out["status"] == "complete" and out["finished"] == 1 and out["not_started"] == 0, f"again: {out}")
+        check("packings to settle" in p.stderr and ", 0 packings to settle" in p.stderr, p.stderr)
+        p = study(tmp, plan, "--start-deadline", "-1s")
+        check(p.returncode == 2 and p.stdout == "" and "start-deadline" in p.stderr and "[0, inf)" in p.stderr,
+              f"negative deadline: {p.returncode} {p.stderr!r}")
+
+
+@case
 def study_bad_plans():
     with tempfile.TemporaryDirectory() as tmp:
         for plan, word in (({"matrix": [{"w": [0]}], "extra": 1}, "extra"),
