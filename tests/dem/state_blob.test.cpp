@@ -20,6 +20,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace state_blob_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
 
@@ -44,6 +45,21 @@ sys_t wet_heap() {
   return s;
 }
 
+/// The bytes blob::put() writes for a record, and blob::put_vec() for an array's elements (the
+/// padding of a record cleared as they clear it).
+template <class T>
+std::string bytes_of(const T& v) {
+  std::ostringstream o(std::ios::binary);
+  blob::put(o, v);
+  return o.str();
+}
+template <class T>
+std::string bytes_of(const std::vector<T>& v) {
+  std::ostringstream o(std::ios::binary);
+  blob::put_vec(o, v);
+  return o.str().substr(sizeof(std::uint64_t));
+}
+
 /// Writes what write_state() writes, passing each array (count and element bytes) and each
 /// record (bytes) through an edit first. Arrays and records are numbered in the order of
 /// state_fields().
@@ -53,7 +69,7 @@ class tampering_writer {
   tampering_writer(std::ostream& os, edit arrays, edit records) : os_(os), arrays_(std::move(arrays)), records_(std::move(records)) {}
   template <class T>
   void operator()(const T& v) {
-    std::string b(reinterpret_cast<const char*>(&v), sizeof(T));
+    std::string b = bytes_of(v);
     std::uint64_t one = 1;
     const int k = record_++;
     if (records_) records_(k, one, b);
@@ -62,7 +78,7 @@ class tampering_writer {
   template <class T>
   void operator()(const std::vector<T>& v) {
     std::uint64_t n = v.size();
-    std::string b(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    std::string b = bytes_of(v);
     const int k = array_++;
     if (arrays_) arrays_(k, n, b);
     blob::put(os_, n);
@@ -243,6 +259,45 @@ TEST_CASE("pair list: particles very far apart get their pairs without overflow"
     CAPTURE(far);
     CHECK(s.pairs() == 1);
     CHECK(s.contacts() == 1);
+  }
+}
+
+// A record's padding is written as zeros where the compiler can clear it (GCC's
+// __builtin_clear_padding; CAPILLARY_BLOB_CLEARS_PADDING), so that the same state gives the same
+// checkpoint byte for byte; before, two runs of one card wrote different bytes there (stack
+// garbage in the parameter records' padding). The record's values are written unchanged.
+struct padded_record {
+  double a;
+  std::int32_t b;  // 4 bytes of padding follow (alignment of c)
+  double c;
+};
+static_assert(sizeof(padded_record) == 24, "the test needs the padding after b");
+
+TEST_CASE("state blob: a record's padding is written as zeros, its values as they are", "[dem][checkpoint][blob]") {
+  padded_record r;
+  std::memset(static_cast<void*>(&r), 0xAB, sizeof r);  // garbage in the padding, as the stack leaves it
+  r.a = 1.5;
+  r.b = 7;
+  r.c = -2.25;
+  std::vector<padded_record> v(3, r);
+  std::ostringstream one(std::ios::binary), many(std::ios::binary);
+  blob::put(one, r);
+  blob::put_vec(many, v);
+  const std::string s = one.str(), m = many.str();
+  REQUIRE(s.size() == sizeof r);
+  REQUIRE(m.size() == 8 + 3 * sizeof r);
+  padded_record back;
+  std::memcpy(static_cast<void*>(&back), s.data(), sizeof back);
+  CHECK(back.a == 1.5);
+  CHECK(back.b == 7);
+  CHECK(back.c == -2.25);
+  if (CAPILLARY_BLOB_CLEARS_PADDING) {
+    for (std::size_t k = 12; k < 16; ++k) CHECK(s[k] == '\0');
+    for (std::size_t e = 0; e < 3; ++e)
+      for (std::size_t k = 12; k < 16; ++k) CHECK(m[8 + e * sizeof r + k] == '\0');
+    CHECK(m.substr(8, sizeof r) == s);
+  } else {
+    WARN("this compiler has no __builtin_clear_padding: padding is written as it is (readers ignore it)");
   }
 }
 

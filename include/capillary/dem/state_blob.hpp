@@ -27,17 +27,49 @@ namespace capillary::dem::blob {
 
 // ---- helpers -----------------------------------------------------------------------
 
-/// Writes one record verbatim.
+/// Whether put() and put_vec() write the padding bytes of a record as zeros (GCC's
+/// __builtin_clear_padding; Clang 14 has none, and then they write whatever the padding held,
+/// which readers ignore): the same state then gives the same file, byte for byte.
+#if defined(__has_builtin)
+#  if __has_builtin(__builtin_clear_padding)
+#    define CAPILLARY_BLOB_CLEARS_PADDING 1
+#  endif
+#endif
+#if !defined(CAPILLARY_BLOB_CLEARS_PADDING)
+#  define CAPILLARY_BLOB_CLEARS_PADDING 0
+#endif
+
+/// Writes one record verbatim (its padding as zeros where CAPILLARY_BLOB_CLEARS_PADDING).
 template <class T>
 void put(std::ostream& os, const T& v) {
   static_assert(std::is_trivially_copyable_v<T>);
+#if CAPILLARY_BLOB_CLEARS_PADDING
+  T copy = v;
+  __builtin_clear_padding(&copy);
+  os.write(reinterpret_cast<const char*>(&copy), sizeof(T));
+#else
   os.write(reinterpret_cast<const char*>(&v), sizeof(T));
+#endif
 }
-/// Writes an array: u64 count, then the elements verbatim.
+/// Writes an array: u64 count, then the elements verbatim (as put() writes each).
 template <class T>
 void put_vec(std::ostream& os, const std::vector<T>& v) {
   static_assert(std::is_trivially_copyable_v<T>);
   put(os, std::uint64_t(v.size()));
+#if CAPILLARY_BLOB_CLEARS_PADDING
+  if constexpr (!std::is_arithmetic_v<T> && !std::has_unique_object_representations_v<T>) {
+    T buf[64];  // a record that may have padding: through a buffer
+    for (std::size_t k = 0; k < v.size(); k += 64) {
+      const std::size_t n = std::min<std::size_t>(64, v.size() - k);
+      for (std::size_t q = 0; q < n; ++q) {
+        buf[q] = v[k + q];
+        __builtin_clear_padding(&buf[q]);
+      }
+      os.write(reinterpret_cast<const char*>(buf), std::streamsize(n * sizeof(T)));
+    }
+    return;
+  }
+#endif
   os.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
 }
 /// Reads one record written by put(); false on a short read (the caller throws its own error).
