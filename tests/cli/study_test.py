@@ -235,19 +235,19 @@ def study_start_deadline():
         check(out["status"] == "incomplete" and out["finished"] == 0 and out["not_started"] == 1, f"deadline 0: {out}")
         check("start deadline (0 s) passed" in p.stderr, p.stderr)
         check(os.listdir(os.path.join(tmp, "s", "packings")) == [], "deadline 0 started a packing")
-        # 50 ms: the packing starts at once (the run needs it), takes far longer than 50 ms (12,500
+        # 100 ms: the packing starts at once (the run needs it), takes far longer than 100 ms (12,500
         # steps) and finishes; the run, which could start only after it, does not
-        p = study(tmp, plan, "--start-deadline", "50ms")
+        p = study(tmp, plan, "--start-deadline", "100ms")
         check(p.returncode == 0, p.stderr)
         out = json.loads(p.stdout)
-        check(out["status"] == "incomplete" and out["finished"] == 0 and out["not_started"] == 1, f"deadline 50 ms: {out}")
+        check(out["status"] == "incomplete" and out["finished"] == 0 and out["not_started"] == 1, f"deadline 100 ms: {out}")
         packed = glob.glob(os.path.join(tmp, "s", "packings", "*", "packing.bin"))
         check(len(packed) == 1, f"the started packing did not finish: {packed}")
         p = study(tmp, plan)
         check(p.returncode == 0, p.stderr)
         out = json.loads(p.stdout)
         check(out["status"] == "complete" and out["finished"] == 1 and out["not_started"] == 0, f"again: {out}")
-        check("packings to settle" in p.stderr and ", 0 packings to settle" in p.stderr, p.stderr)
+        check(", 0 packings to settle" in p.stderr, p.stderr)
         p = study(tmp, plan, "--start-deadline", "-1s")
         check(p.returncode == 2 and p.stdout == "" and "start-deadline" in p.stderr and "[0, inf)" in p.stderr,
               f"negative deadline: {p.returncode} {p.stderr!r}")

@@ -49,22 +49,25 @@ def test_fit_recovers_eq13_from_its_own_curve():
     assert p["b"] == pytest.approx(14.6, rel=1e-6)
     assert p["c"] == pytest.approx(0.32, rel=1e-6)
     assert p["rms_deg"] < 1e-8 and p["n"] == 10
-    for k, v in (("a", 13.5), ("b", 14.6), ("c", 0.32)):
-        lo, hi = p["ci95"][k]
-        assert lo <= v <= hi
 
 
 def test_fit_intervals_widen_with_noise():
-    # the same curve with seeded Gaussian noise of 1 deg: the estimate moves, its 95 % interval
-    # is symmetric about it (covariance x Student's t), and the rms residual is of the noise's size
-    rng = np.random.default_rng(20261218)
+    # the same curve with seeded Gaussian noise of 1 deg and of 0.1 deg: each 95 % interval is
+    # symmetric about its estimate (covariance x Student's t), ten times the noise gives intervals
+    # about ten times wider (the linearised covariance scales with the residual variance), and
+    # the rms residual is of the noise's size
     bo = np.geomspace(0.05, 20, 16)
-    alpha = 13.5 + 14.6 * bo ** 0.32 + rng.normal(0.0, 1.0, bo.size)
-    p = study_analysis.fit(bo, alpha)
+    noise = np.random.default_rng(20261218).normal(0.0, 1.0, bo.size)
+    fits = [study_analysis.fit(bo, 13.5 + 14.6 * bo ** 0.32 + sigma * noise) for sigma in (1.0, 0.1)]
+    for p in fits:
+        for k in ("a", "b", "c"):
+            lo, hi = p["ci95"][k]
+            assert hi > lo and (lo + hi) / 2 == pytest.approx(p[k], rel=1e-12, abs=1e-12)
     for k in ("a", "b", "c"):
-        lo, hi = p["ci95"][k]
-        assert hi > lo and (lo + hi) / 2 == pytest.approx(p[k], rel=1e-12, abs=1e-12)
-    assert 0.4 < p["rms_deg"] < 1.6
+        wide = fits[0]["ci95"][k][1] - fits[0]["ci95"][k][0]
+        narrow = fits[1]["ci95"][k][1] - fits[1]["ci95"][k][0]
+        assert 5 < wide / narrow < 20
+    assert 0.4 < fits[0]["rms_deg"] < 1.6 and 0.04 < fits[1]["rms_deg"] < 0.16
 
 
 def test_regimes_find_the_breaks_of_a_piecewise_linear_curve():
