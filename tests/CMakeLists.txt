@@ -92,6 +92,26 @@ function(capillary_add_cli_script_tests prefix)
   endforeach()
 endfunction()
 
+# capillary_add_pytest_tests(<prefix> PYTHON exe MODULES m ... TIMEOUT sec [ENVIRONMENT v=x ...]):
+# pytest through CTest, one entry <prefix>:<file> per test_*.py of the calling directory, run by
+# tests/python/run_pytest.py. Skipped, with a message, when `exe` cannot import every module of
+# MODULES.
+function(capillary_add_pytest_tests prefix)
+  cmake_parse_arguments(ARG "" "PYTHON;TIMEOUT" "MODULES;ENVIRONMENT" ${ARGN})
+  list(JOIN ARG_MODULES ", " _modules)
+  execute_process(COMMAND ${ARG_PYTHON} -c "import ${_modules}" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+  if(NOT _rc EQUAL 0)
+    message(STATUS "capillary: ${ARG_PYTHON} cannot import ${_modules}; tests/${prefix} skipped")
+    return()
+  endif()
+  file(GLOB _files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+  foreach(_f IN LISTS _files)
+    get_filename_component(_name ${_f} NAME_WE)
+    add_test(NAME ${prefix}:${_name} COMMAND ${ARG_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/run_pytest.py ${_f})
+    set_tests_properties(${prefix}:${_name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endforeach()
+endfunction()
+
 file(GLOB _capillary_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(_d IN LISTS _capillary_test_dirs)
   if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt)
