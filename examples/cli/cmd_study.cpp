@@ -11,8 +11,10 @@
 ///                   checkpoint.bin while unfinished), plus stdout.json and log.txt
 ///   results.csv     one row per finished run, in plan order (rewritten after every run; several
 ///                   plans may share DIR one after another, results.csv is then the last one's:
-///                   give each its --csv). One study process per DIR at a time: two would start
-///                   the same runs.
+///                   give each its --csv). Several study processes may share DIR (other plans
+///                   that share packings, or the same plan): each job holds its directory's
+///                   `lock` (flock) while it runs, so a job that another process runs is waited
+///                   for and then skipped if finished, never run twice at once.
 /// A run whose result.json exists is done and skipped; one with a checkpoint is resumed
 /// (`--resume`); the others start from their group's packing (`--from-packing`), which gives
 /// the same bits as the run from scratch that the CSV's `command` column spells out. SIGINT or
@@ -29,6 +31,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cerrno>
 #include <cstring>
 #include <deque>
 #include <fcntl.h>
@@ -41,6 +44,7 @@
 #include <set>
 #include <spawn.h>
 #include <sstream>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -72,10 +76,32 @@ struct job {
   bool packing = false;
   std::string name;                ///< packing key or run id
   fs::path dir;
-  std::vector<std::string> args;   ///< after the program name
+  std::vector<std::string> args;   ///< after the program name, from the start
+  std::vector<std::string> resume_args;  ///< the same, from dir's checkpoint
   pid_t pid = -1;
+  int lock = -1;                   ///< dir/lock, held while the job runs (take_lock())
+  bool waiting_reported = false;   ///< "running in another study" said once
   clock_type::time_point started;
 };
+
+/// The arguments a job starts with now: from its checkpoint if it has one (an interrupted run,
+/// or one another study began), else from the start.
+const std::vector<std::string>& current_args(const job& j) {
+  return fs::exists(j.dir / "checkpoint.bin") ? j.resume_args : j.args;
+}
+
+/// Takes the job directory's lock (flock on dir/lock): -1 if another process holds it (another
+/// `capillary study` on the same --out runs this job), else the descriptor to close when the job
+/// ends. The kernel releases it when its holder dies, however it dies.
+int take_lock(const fs::path& dir) {
+  const int fd = ::open((dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("capillary study: cannot open " + (dir / "lock").string() + ": " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
 
 std::optional<cli::json> read_json(const fs::path& p) {
   std::ifstream is(p);
@@ -102,7 +128,8 @@ void add_run_time_options(std::vector<std::string>& args, const st::options& opt
 
 pid_t spawn(const std::string& exe, const job& j) {
   std::vector<std::string> argv_s{exe};
-  argv_s.insert(argv_s.end(), j.args.begin(), j.args.end());
+  const std::vector<std::string>& args = current_args(j);
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& s : argv_s) argv.push_back(s.data());
   argv.push_back(nullptr);
@@ -271,29 +298,25 @@ int run_study(const study_options& o) {
     j.name = r.id;
     j.dir = d;
     const fs::path pk = out / "packings" / r.packing / "packing.bin";
-    if (fs::exists(d / "checkpoint.bin")) {
-      j.args = {"repose", "--resume", d.string(), "--no-render"};
-      add_run_time_options(j.args, r.opts);
-    } else {
-      j.args = {"repose"};
-      for (const std::string& a : st::repose_args(r.opts)) j.args.push_back(a);
-      j.args.insert(j.args.end(), {"--out", d.string(), "--from-packing", pk.string()});
-      if (!fs::exists(pk) && packing_keys.insert(r.packing).second) {
-        job p;
-        p.packing = true;
-        p.name = r.packing;
-        p.dir = out / "packings" / r.packing;
-        if (fs::exists(p.dir / "checkpoint.bin")) {  // an interrupted settle goes on from its checkpoint
-          p.args = {"repose", "--resume", p.dir.string()};
-          add_run_time_options(p.args, r.opts);
-        } else {
-          p.args = {"repose"};
-          for (const std::string& a : st::repose_args(r.opts, st::post_settle_options())) p.args.push_back(a);
-          p.args.insert(p.args.end(), {"--w", "0", "--out", p.dir.string()});
-        }
-        p.args.insert(p.args.end(), {"--packing-only", "--no-render", "--save-packing", pk.string()});
-        packings.push_back(std::move(p));
-      }
+    j.resume_args = {"repose", "--resume", d.string(), "--no-render"};
+    add_run_time_options(j.resume_args, r.opts);
+    j.args = {"repose"};
+    for (const std::string& a : st::repose_args(r.opts)) j.args.push_back(a);
+    j.args.insert(j.args.end(), {"--out", d.string(), "--from-packing", pk.string()});
+    if (!fs::exists(d / "checkpoint.bin") && !fs::exists(pk) && packing_keys.insert(r.packing).second) {
+      job p;
+      p.packing = true;
+      p.name = r.packing;
+      p.dir = out / "packings" / r.packing;
+      // an interrupted settle goes on from its checkpoint
+      p.resume_args = {"repose", "--resume", p.dir.string()};
+      add_run_time_options(p.resume_args, r.opts);
+      p.args = {"repose"};
+      for (const std::string& a : st::repose_args(r.opts, st::post_settle_options())) p.args.push_back(a);
+      p.args.insert(p.args.end(), {"--w", "0", "--out", p.dir.string()});
+      for (auto* a : {&p.args, &p.resume_args})
+        a->insert(a->end(), {"--packing-only", "--no-render", "--save-packing", pk.string()});
+      packings.push_back(std::move(p));
     }
     pending.push_back(std::move(j));
   }
@@ -304,7 +327,7 @@ int run_study(const study_options& o) {
     for (const auto* q : {&packings, &pending})
       for (const job& x : *q) {
         std::string cmd = "capillary";
-        for (const std::string& a : x.args) cmd += " " + shell_quote(a);
+        for (const std::string& a : current_args(x)) cmd += " " + shell_quote(a);
         j.push_back({{"kind", x.packing ? "packing" : "run"}, {"name", x.name}, {"command", cmd}});
       }
     cli::print_json(cli::json{{"runs", runs.size()}, {"done", done}, {"jobs", j}});
@@ -327,9 +350,41 @@ int run_study(const study_options& o) {
     return std::chrono::duration<double>(clock_type::now() - t).count();
   };
   const auto packing_ready = [&](const job& j) {
+    if (fs::exists(j.dir / "checkpoint.bin")) return true;  // a resume
     for (std::size_t k = 0; k + 1 < j.args.size(); ++k)
       if (j.args[k] == "--from-packing") return fs::exists(j.args[k + 1]);
-    return true;  // a resume
+    return true;
+  };
+  // a job whose lock another study holds waits (it is tried again); one that the other study
+  // has finished meanwhile is dropped (a run's row comes from its result.json)
+  std::size_t busy = 0;  // jobs of this pass held by another study
+  const auto done_elsewhere = [&](const job& j) {
+    return j.packing ? fs::exists(j.dir / "packing.bin") : finished(j.dir).has_value();
+  };
+  // starts j if its lock is free: true if started (or no longer needed), false if busy
+  const auto try_start = [&](job& j) {
+    fs::create_directories(j.dir);
+    const int fd = take_lock(j.dir);
+    if (fd < 0) {
+      if (!j.waiting_reported)
+        std::cerr << fmt::format("capillary study: {} {} is running in another study on {} (its lock is held); "
+                                 "waiting\n", j.packing ? "packing" : "run", j.name, out.string());
+      j.waiting_reported = true;
+      ++busy;
+      return false;
+    }
+    if (done_elsewhere(j)) {
+      ::close(fd);
+      std::cerr << fmt::format("capillary study: {} {} was finished by another study\n", j.packing ? "packing" : "run",
+                               j.name);
+      return true;
+    }
+    j.lock = fd;
+    j.started = clock_type::now();
+    j.pid = spawn(exe, j);
+    std::cerr << fmt::format("capillary study: start {} {}\n", j.packing ? "packing" : "run", j.name);
+    running.push_back(std::move(j));
+    return true;
   };
   bool deadline_passed = false;  // --start-deadline: nothing more starts
   while (!g_stop && (!running.empty() || (!deadline_passed && (!packings.empty() || !pending.empty())))) {
@@ -341,26 +396,20 @@ int run_study(const study_options& o) {
                                  o.start_deadline, pending.size(), packings.size());
     }
     // start what can start: runs whose packing exists first (results early), then packings
-    while (int(running.size()) < o.jobs && !g_stop && !deadline_passed) {
-      std::optional<job> next;  // a run that can start (plan order), else the next packing
-      for (auto it = pending.begin(); it != pending.end(); ++it)
-        if (packing_ready(*it)) {
-          next = std::move(*it);
-          pending.erase(it);
-          break;
+    busy = 0;
+    for (auto* q : {&pending, &packings})
+      for (auto it = q->begin(); it != q->end() && int(running.size()) < o.jobs && !g_stop && !deadline_passed;) {
+        if ((q == &pending && !packing_ready(*it)) || !try_start(*it)) {
+          ++it;
+          continue;
         }
-      if (!next && !packings.empty()) {
-        next = std::move(packings.front());
-        packings.pop_front();
+        it = q->erase(it);
       }
-      if (!next) break;
-      fs::create_directories(next->dir);
-      next->started = clock_type::now();
-      next->pid = spawn(exe, *next);
-      std::cerr << fmt::format("capillary study: start {} {}\n", next->packing ? "packing" : "run", next->name);
-      running.push_back(std::move(*next));
-    }
     if (running.empty() && deadline_passed) break;
+    if (running.empty() && busy > 0) {  // only jobs of another study are left: wait for it
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      continue;
+    }
     if (running.empty()) {  // nothing runs and nothing can start: their packings failed
       for (const job& j : pending) {
         std::cerr << "capillary study: run " << j.name << " not started: its packing failed\n";
@@ -389,6 +438,7 @@ int run_study(const study_options& o) {
     if (it == running.end()) continue;
     job j = std::move(*it);
     running.erase(it);
+    ::close(j.lock);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     const double secs = seconds_since(j.started);
     if (j.packing) {
@@ -435,6 +485,7 @@ int run_study(const study_options& o) {
     for (const job& j : running) {
       int s = 0;
       waitpid(j.pid, &s, 0);
+      ::close(j.lock);
     }
     std::cerr << "capillary study: interrupted; the running runs wrote their checkpoints; run the same command to "
                  "go on\n";

@@ -254,6 +254,64 @@ def study_start_deadline():
 
 
 @case
+def study_waits_for_another_studys_job():
+    """Two studies on one --out: a job whose directory lock another process holds is not started
+    (nothing is written to its directory) but waited for; once the lock is free the job runs; a run
+    that the other process finished meanwhile is skipped, not run again."""
+    import fcntl
+    import shlex
+    with tempfile.TemporaryDirectory() as tmp:
+        plan = {"base": TINY, "rows": [{"seed": 1, "w": "1%"}]}
+        p = study(tmp, plan, "--dry-run")
+        check(p.returncode == 0, p.stderr)
+        jobs = {j["kind"]: j for j in json.loads(p.stdout)["jobs"]}
+        pk_dir = os.path.join(tmp, "s", "packings", jobs["packing"]["name"])
+        os.makedirs(pk_dir)
+        with open(os.path.join(pk_dir, "lock"), "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            p = study(tmp, plan, "--start-deadline", "1s")
+            check(p.returncode == 0, p.stderr)
+            out = json.loads(p.stdout)
+            check(out["status"] == "incomplete" and out["finished"] == 0, f"locked packing: {out}")
+            check("is running in another study" in p.stderr, p.stderr)
+            check(sorted(os.listdir(pk_dir)) == ["lock"], f"a locked packing was started: {os.listdir(pk_dir)}")
+            # a study started while the lock is held waits for it, then settles and runs
+            path = os.path.join(tmp, "plan.json")
+            waiting = subprocess.Popen([BIN, "study", path, "--out", os.path.join(tmp, "s")], stdout=subprocess.PIPE,
+                                       stderr=subprocess.PIPE, text=True)
+            time.sleep(1.0)
+            check(waiting.poll() is None, "the study did not wait for the held lock")
+        stdout, stderr = waiting.communicate(timeout=120)
+        check(waiting.returncode == 0, stderr)
+        out = json.loads(stdout)
+        check(out["status"] == "complete" and out["finished_now"] == 1, f"after the lock: {out}")
+        # a run finished by another process while this study waited for its lock is not run again
+        with tempfile.TemporaryDirectory() as tmp2:
+            plan2 = {"base": TINY, "rows": [{"seed": 1, "w": "2%"}]}
+            p = study(tmp2, plan2, "--start-deadline", "100ms")  # settles the packing only
+            check(p.returncode == 0 and os.path.exists(os.path.join(tmp2, "s", "results.csv")), p.stderr)
+            p = study(tmp2, plan2, "--dry-run")
+            run = json.loads(p.stdout)["jobs"][0]
+            check(run["kind"] == "run", f"{run}")
+            run_dir = os.path.join(tmp2, "s", "runs", run["name"])
+            os.makedirs(run_dir)
+            with open(os.path.join(run_dir, "lock"), "w") as lock:
+                fcntl.flock(lock, fcntl.LOCK_EX)
+                waiting = subprocess.Popen([BIN, "study", os.path.join(tmp2, "plan.json"), "--out",
+                                            os.path.join(tmp2, "s")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                           text=True)
+                argv = shlex.split(run["command"])
+                r = subprocess.run([BIN] + argv[1:], capture_output=True, text=True, timeout=120)
+                check(r.returncode == 0, r.stderr)
+            stdout, stderr = waiting.communicate(timeout=120)
+            check(waiting.returncode == 0, stderr)
+            out = json.loads(stdout)
+            check(out["status"] == "complete" and out["finished"] == 1 and out["finished_now"] == 0, f"{out}")
+            check("was finished by another study" in stderr, stderr)
+            check(not os.path.exists(os.path.join(run_dir, "stdout.json")), "the finished run was started again")
+
+
+@case
 def study_bad_plans():
     with tempfile.TemporaryDirectory() as tmp:
         for plan, word in (({"matrix": [{"w": [0]}], "extra": 1}, "extra"),
