@@ -21,6 +21,8 @@
 #include <capillary/units.hpp>
 #include <capillary/laws/law_concept.hpp>  // has_fluid_factor_v
 
+#include <type_traits>
+
 namespace capillary {
 
 /// Law bound to a fluid in policy U (trivially copyable if Law is).
@@ -41,6 +43,12 @@ class bound_law {
   }
   CAPILLARY_FN const Law& law() const noexcept { return law_; }
   CAPILLARY_FN const fluid<U>& fluid_properties() const noexcept { return fluid_; }
+  /// The law's fluid_factor() of the bound fluid, as evaluated at binding (for a caller that
+  /// evaluates force_given() itself, on another scalar type: the DEM's packs of lanes).
+  template <class L = Law, class = std::enable_if_t<has_fluid_factor_v<L, U>>>
+  CAPILLARY_FN const typename U::surface_tension& fluid_factor() const noexcept {
+    return factor_;
+  }
 
  private:
   Law law_{};

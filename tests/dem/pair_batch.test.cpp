@@ -6,9 +6,12 @@
 // and for every list length (a last pack padded with copies of the last pair). The expected
 // values are pair_force()'s, an independent evaluation (scalar branches, no packs); the lane
 // operations themselves are checked against the scalar ones, including infinities and NaNs.
+// With Eq. 5 bridges (no hysteresis, no viscosity) the bridge force magnitudes are packed too
+// (dem/packed_bridge.hpp); finish_pair() must then give the same bits with them.
 #include <capillary/bound_law.hpp>
 #include <capillary/dem/interactions.hpp>
 #include <capillary/dem/lanes.hpp>
+#include <capillary/dem/packed_bridge.hpp>
 #include <capillary/dem/pair_batch.hpp>
 #include <capillary/laws/lian_rupture.hpp>
 #include <capillary/laws/toroidal.hpp>
@@ -132,9 +135,11 @@ pairs_world make_world(int n_pairs, const dem::contact_coeffs<double>& cc, std::
 /// the force pass's choice.
 enum class lanes { portable, avx, pass };
 
-/// Pairs first .. first + n - 1 of s through pair_force() and through the packs; every
-/// result and record must be the same bits. Returns the number of lanes that slipped.
-int compare(const pairs_world& s, const dem::contact_coeffs<double>& cc, const model& liq, int first, int n, lanes path) {
+/// Pairs first .. first + n - 1 of s through pair_force() and through the packs (the bridge
+/// forces too, where the model allows: bridges_packable()); every result and record must be the
+/// same bits. Returns the number of lanes that slipped; counts the packed bridge evaluations.
+int compare(const pairs_world& s, const dem::contact_coeffs<double>& cc, const model& liq, int first, int n, lanes path,
+            int& packed_bridges) {
   const dem::particle_view<double> pv = s.view();
   std::vector<dem::pair_state<double>> ha = s.hist, hb = s.hist;
   std::vector<std::uint32_t> cand, cand_i, ev;
@@ -150,23 +155,35 @@ int compare(const pairs_world& s, const dem::contact_coeffs<double>& cc, const m
   dem::pair_batch_scratch<double> out;
   out.ensure(std::size_t(n));
   const dem::pair_candidates<double> c{cand.data(), cand_i.data(), cand_d.data()};
-  if (path == lanes::portable) {
-    dem::packed_contacts_portable(pv, cc, hb.data(), s.pc.data(), s.partner.data(), c, ev.data(), std::size_t(n), out);
-  } else if (path == lanes::avx) {
+  const bool bridges = dem::bridges_packable(liq);
+  using bridge_law = dem::packed_bridge_law<capillary::laws::toroidal, double>;
+  const bridge_law with_law{liq.kernel.law(), liq.kernel.fluid_factor()};
+  const auto run = [&](const auto& with) {
+    if (path == lanes::portable) {
+      dem::packed_contacts_portable(pv, cc, hb.data(), s.pc.data(), s.partner.data(), c, ev.data(), std::size_t(n), out,
+                                    with);
+    } else if (path == lanes::avx) {
 #if CAPILLARY_DEM_LANES_AVX
-    dem::packed_contacts_avx(pv, cc, hb.data(), s.pc.data(), s.partner.data(), c, ev.data(), std::size_t(n), out);
+      dem::packed_contacts_avx(pv, cc, hb.data(), s.pc.data(), s.partner.data(), c, ev.data(), std::size_t(n), out, with);
 #endif
+    } else {
+      dem::packed_pairs(pv, cc, liq, bridges, hb.data(), s.pc.data(), s.partner.data(), c, ev.data(), std::size_t(n), out);
+    }
+  };
+  if (bridges) {
+    run(with_law);
+    packed_bridges += n;
   } else {
-    dem::packed_contacts(pv, cc, hb.data(), s.pc.data(), s.partner.data(), c, ev.data(), std::size_t(n), out);
+    run(dem::no_packed_bridge{});
   }
-  const dem::pair_batch_results<double> packed(out);
+  const dem::pair_batch_results<double> packed(out, bridges);
   int slipped = 0;
   for (int k = 0; k < n; ++k) {
     const std::uint32_t p = cand[std::size_t(k)], i = cand_i[std::size_t(k)], j = s.partner[p];
     const dem::separation<double>& sd = cand_d[std::size_t(k)];
     const dem::pair_result<double> a = dem::pair_force(pv, cc, liq, i, j, ha[p], s.pc[p], sd.d, sd.d2);
     const dem::pair_result<double> b = dem::finish_pair(pv, liq, i, j, hb[p], sd.d2, packed.at(std::size_t(k)));
-    INFO("pair " << p << " of " << first << " + " << n);
+    INFO("pair " << p << " of " << first << " + " << n << ", lanes " << int(path) << ", packed bridges " << bridges);
     REQUIRE(same(a, b));
     REQUIRE(same(ha[p], hb[p]));
     slipped += ha[p].slip != 0;
@@ -261,7 +278,12 @@ TEST_CASE("packed pair evaluation: the bits of pair_force() for every kind of pa
   const model dry{kernel, rupture, water, false, false, 0.1, 0.0, kernel, false, false, visc};
   const model wet{kernel, rupture, water, true, false, 0.1, 0.0, kernel, false, false, visc};
   const model moving{kernel, rupture, receding, true, false, 0.1, 0.0, kernel_r, true, true, visc};
-  int slipped = 0, ruptured_or_kept = 0;
+  int slipped = 0, ruptured_or_kept = 0, packed_bridges = 0;
+  // the bridge forces are packable for Eq. 5 bridges without hysteresis and viscosity only
+  // (the force pass packs them with CAPILLARY_DEM_PACKED_BRIDGES=1; here they are always checked)
+  CHECK(dem::bridges_packable(wet));
+  CHECK_FALSE(dem::bridges_packable(dry));
+  CHECK_FALSE(dem::bridges_packable(moving));
   for (const dem::dashpot_mode mode : {dem::dashpot_mode::full, dem::dashpot_mode::no_tension, dem::dashpot_mode::slip_cut,
                                        dem::dashpot_mode::no_tension_slip_cut}) {
     dem::contact_params cp;
@@ -281,14 +303,16 @@ TEST_CASE("packed pair evaluation: the bits of pair_force() for every kind of pa
       for (const model* liq : {&dry, &wet, &moving}) {
         // every length from 1 to 9 (a last pack padded with 1 to 3 copies), at several offsets, and all 64
         for (int n = 1; n <= 9; ++n)
-          for (int first = 0; first + n <= 64; first += 13) slipped += compare(s, cc, *liq, first, n, path);
-        slipped += compare(s, cc, *liq, 0, 64, path);
+          for (int first = 0; first + n <= 64; first += 13)
+            slipped += compare(s, cc, *liq, first, n, path, packed_bridges);
+        slipped += compare(s, cc, *liq, 0, 64, path, packed_bridges);
       }
     }
     ruptured_or_kept += s.bridged_apart;
   }
   CHECK(slipped > 0);  // the limits' selects took their slipping side in some lanes
   CHECK(ruptured_or_kept > 0);
+  CHECK(packed_bridges > 0);
 }
 
 }  // namespace pair_batch_test

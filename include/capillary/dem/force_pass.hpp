@@ -21,6 +21,7 @@
 
 #include <capillary/dem/contact.hpp>
 #include <capillary/dem/interactions.hpp>
+#include <capillary/dem/packed_bridge.hpp>
 #include <capillary/dem/pair_batch.hpp>
 #include <capillary/dem/pair_state.hpp>
 #include <capillary/dem/threads.hpp>
@@ -227,7 +228,8 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
   index* ev = fp.ev[std::size_t(t)].data();
   index* cbeg = fp.cbeg[std::size_t(t)].data();
   pair_batch_scratch<S>& batch = fp.batch[std::size_t(t)];
-  const pair_batch_results<S> packed(batch);  // (the scratch is not resized during the pass)
+  const bool pack_bridges = packs_bridges(liq);  // the pairs' bridge forces in packs too
+  const pair_batch_results<S> packed(batch, pack_bridges);  // (the scratch is not resized during the pass)
   const pair_candidates<S> cands{cand, cand_i, cand_d};
   const index lo = index(lo_), hi = index(hi_);
   const index p_lo = begin[lo];
@@ -245,7 +247,7 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
       cand_d[m] = separation<S>{d, norm2(d)};
       ev[m] = m;
     }
-    if (m > 0) packed_contacts(pv, cc, hs, pcs, js, cands, ev, m, batch);
+    if (m > 0) packed_pairs(pv, cc, liq, pack_bridges, hs, pcs, js, cands, ev, m, batch);
     for (index k = 0; k < m; ++k) {
       const index p = cand[k], i = cand_i[k];
       const pair_result<S> r = finish_pair(pv, liq, i, j, hs[p], cand_d[k].d2, packed.at(k));
@@ -301,7 +303,7 @@ void force_pass(const force_pass_data<S, Kernel, Rupture>& fp, std::ptrdiff_t t,
       ++bend;
     }
     cbeg[bend - blk] = nc;
-    if (ne > 0) packed_contacts(pv, cc, hs, pcs, js, cands, ev, ne, batch);
+    if (ne > 0) packed_pairs(pv, cc, liq, pack_bridges, hs, pcs, js, cands, ev, ne, batch);
     index e = 0;  // the next packed result
     for (index i = blk; i < bend; ++i) {
       v3<S> F{fx[i], fy[i], fz[i]}, T{tx[i], ty[i], tz[i]};

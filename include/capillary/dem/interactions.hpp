@@ -98,9 +98,10 @@ CAPILLARY_DEM_INLINE const Kernel& moving_kernel(const bridge_model<S, Kernel, R
 template <class S, class Kernel, class Rupture, class Motion>
 CAPILLARY_DEM_INLINE void add_bridge_force(const bridge_model<S, Kernel, Rupture>& liq, const pair_geometry<raw<S>>& g,
                                            S volume, const v3<S>& nrm, Motion motion, v3<S>& f2, v3<S>& t1,
-                                           v3<S>& t2) noexcept {
+                                           v3<S>& t2, const S* given = nullptr) noexcept {
   if (!(liq.hysteresis || liq.viscous)) {
-    f2 -= liq.kernel.force(g, volume) * nrm;  // attractive: pulls 2 towards 1
+    // attractive: pulls 2 towards 1 (`given`: the same force, evaluated in a pack)
+    f2 -= (given ? *given : liq.kernel.force(g, volume)) * nrm;
     return;
   }
   const bridge_motion<S> m = motion();
@@ -200,14 +201,18 @@ struct pair_geometry_contact {
   v3<S> f2, t1, t2;
   contact_history<S> c;
   unsigned char slip;  ///< pair_state::slip of a touching pair
+  bool bridge_force = false;  ///< fb is the force magnitude of the pair's Eq. 5 bridge (packed_bridge.hpp)
+  S fb = S(0);
 };
 
 /// The liquid side of pair (i, j) with unit normal nrm and gap (bridge volume V_i/N_i + V_j/N_j,
 /// Eq. 5, or the conserved model): updates the bridge of h, adds its forces to res and sets
-/// res.bridged and res.ruptured.
+/// res.bridged and res.ruptured. `given`: the Eq. 5 bridge's force magnitude, evaluated in a
+/// pack (packed_bridge.hpp), or null.
 template <class S, class Kernel, class Rupture, class I>
 CAPILLARY_DEM_INLINE void pair_liquid(const particle_view<S>& pv, const bridge_model<S, Kernel, Rupture>& liq, I i,
-                                      I j, pair_state<S>& h, const v3<S>& nrm, S gap, pair_result<S>& res) noexcept {
+                                      I j, pair_state<S>& h, const v3<S>& nrm, S gap, pair_result<S>& res,
+                                      const S* given = nullptr) noexcept {
   using policy = raw<S>;
   const S ri = pv.r[i], rj = pv.r[j];
   // the relative motion at the bridge (only read with hysteresis or viscosity)
@@ -240,7 +245,7 @@ CAPILLARY_DEM_INLINE void pair_liquid(const particle_view<S>& pv, const bridge_m
         b.update(gap, gap > S(0) ? liq.rupture.template distance<policy>(g, liq.fl, b.volume()) : S(0));
     h.set_bridge(b);
     if (b.exists()) {
-      add_bridge_force(liq, g, b.volume(), nrm, motion, res.f2, res.t1, res.t2);
+      add_bridge_force(liq, g, b.volume(), nrm, motion, res.f2, res.t1, res.t2, given);
       res.bridged = 1;
     } else {
       res.ruptured = e == bridge_event::ruptured ? 1u : 0u;
@@ -280,7 +285,7 @@ CAPILLARY_DEM_INLINE pair_result<S> finish_pair(const particle_view<S>& pv, cons
     h.touching = 0;
     h.slip = 0;
   }
-  pair_liquid(pv, liq, i, j, h, gc.nrm, gc.gap, res);
+  pair_liquid(pv, liq, i, j, h, gc.nrm, gc.gap, res, gc.bridge_force ? &gc.fb : nullptr);
   return res;
 }
 

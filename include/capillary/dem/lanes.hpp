@@ -17,6 +17,7 @@
 #include <capillary/require_cxx17.hpp>
 
 #include <capillary/dem/vec3.hpp>
+#include <capillary/math.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -126,6 +127,14 @@ struct lane_traits<f64x2> {
 /// is called only after a check that the CPU has AVX. AVX adds no fused multiply-add.
 #  define CAPILLARY_DEM_LANES_AVX 1
 #  define CAPILLARY_DEM_AVX_FN __attribute__((target("avx"))) inline
+/// A packed kernel's entry point, compiled for AVX with everything it calls inlined (flatten).
+/// GCC: noclone too, or its IPA-SRA may clone a template instance that leaves a parameter unused,
+/// and the clone is not flattened: it then calls the AVX lane operations out of line.
+#  if defined(__clang__)
+#    define CAPILLARY_DEM_AVX_KERNEL __attribute__((target("avx"), noinline, flatten)) inline
+#  else
+#    define CAPILLARY_DEM_AVX_KERNEL __attribute__((target("avx"), noinline, noclone, flatten)) inline
+#  endif
 struct f64x4_mask {
   __m256d m;
 };
@@ -198,3 +207,32 @@ struct pass_lanes<double> {
 template <class S> using pass_lanes_t = typename pass_lanes<S>::type;
 
 }  // namespace capillary::dem
+
+/// The lanes as the laws' scalar type (capillary::math): a law whose force_given() uses only
+/// + - * /, sqrt and selects (laws::toroidal; the DEM checks the law's `lane_exact`) runs on
+/// them with, lane by lane, its scalar bits. The other functions are left out on purpose: a
+/// law that needs them does not compile on lanes, rather than rounding differently.
+namespace capillary::math {
+#if CAPILLARY_DEM_LANES_SSE2
+template <>
+struct math_traits<dem::f64x2> {
+  using element = double;
+  using mask = dem::f64x2_mask;
+  static dem::f64x2 sqrt(dem::f64x2 x) noexcept { return dem::lane_sqrt(x); }
+  static dem::f64x2 select(mask m, dem::f64x2 a, dem::f64x2 b) noexcept { return dem::select(m, a, b); }
+  static dem::f64x2 broadcast(double v) noexcept { return dem::f64x2(v); }
+};
+#endif
+#if CAPILLARY_DEM_LANES_AVX
+template <>
+struct math_traits<dem::f64x4> {
+  using element = double;
+  using mask = dem::f64x4_mask;
+  CAPILLARY_DEM_AVX_FN static dem::f64x4 sqrt(dem::f64x4 x) noexcept { return dem::lane_sqrt(x); }
+  CAPILLARY_DEM_AVX_FN static dem::f64x4 select(mask m, dem::f64x4 a, dem::f64x4 b) noexcept {
+    return dem::select(m, a, b);
+  }
+  CAPILLARY_DEM_AVX_FN static dem::f64x4 broadcast(double v) noexcept { return dem::f64x4(v); }
+};
+#endif
+}  // namespace capillary::math

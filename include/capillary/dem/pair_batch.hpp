@@ -12,6 +12,8 @@
 /// (tests/dem/pair_batch.test.cpp) compare the two on random pairs.
 #pragma once
 
+#include <capillary/geometry.hpp>
+#include <capillary/units.hpp>
 #include <capillary/dem/contact.hpp>
 #include <capillary/dem/interactions.hpp>
 #include <capillary/dem/lanes.hpp>
@@ -38,7 +40,8 @@ namespace capillary::dem {
 /// (structure of arrays, so that a pack is one store per quantity).
 template <class S>
 struct pair_batch_scratch {
-  enum field : int { nx, ny, nz, gap, f2x, f2y, f2z, t1x, t1y, t1z, t2x, t2y, t2z, fsx, fsy, fsz, mrx, mry, mrz, count };
+  /// fb: the bridge force magnitude (packed_bridge.hpp), where the pass evaluates it in packs
+  enum field : int { nx, ny, nz, gap, f2x, f2y, f2z, t1x, t1y, t1z, t2x, t2y, t2z, fsx, fsy, fsz, mrx, mry, mrz, fb, count };
   std::vector<S> buf;
   std::vector<unsigned char> slip;  ///< pair_state::slip of a touching pair
   std::size_t cap = 0;
@@ -62,8 +65,10 @@ struct pair_batch_results {
   using field = typename pair_batch_scratch<S>::field;
   const S* f[field::count];
   const unsigned char* slip;
+  bool bridge_force;  ///< field fb holds the pairs' bridge forces (packed_bridge_forces())
 
-  explicit pair_batch_results(const pair_batch_scratch<S>& b) noexcept : slip(b.slip.data()) {
+  explicit pair_batch_results(const pair_batch_scratch<S>& b, bool bridge_forces = false) noexcept
+      : slip(b.slip.data()), bridge_force(bridge_forces) {
     for (int k = 0; k < field::count; ++k) f[k] = b[field(k)];
   }
   /// Pair k's normal, gap and contact, as finish_pair() reads them.
@@ -77,6 +82,8 @@ struct pair_batch_results {
     g.c.fs = {f[field::fsx][k], f[field::fsy][k], f[field::fsz][k]};
     g.c.mr = {f[field::mrx][k], f[field::mry][k], f[field::mrz][k]};
     g.slip = slip[k];
+    g.bridge_force = bridge_force;
+    g.fb = bridge_force ? f[field::fb][k] : S(0);
     return g;
   }
 };
@@ -90,15 +97,27 @@ struct pair_candidates {
   const separation<S>* cand_d;
 };
 
+/// No bridge force in the packs (packed_contacts()' default).
+struct no_packed_bridge {};
+/// The bridge force law a pack also evaluates (packed_bridge.hpp decides when): a lane_exact
+/// law and its fluid factor (bound_law::fluid_factor()).
+template <class Law, class S>
+struct packed_bridge_law {
+  const Law& law;
+  S factor;
+};
+
 /// Normal, gap and contact (pair_force()'s, for gap < 0; the record itself is not written) of
-/// the n pairs ev[0..n-1] of the candidate lists c, into out[0..n-1], in packs of lane type P.
-/// The last pack is filled up with copies of the last pair.
-template <class P, class S>
+/// the n pairs ev[0..n-1] of the candidate lists c, into out[0..n-1], in packs of lane type P;
+/// with a packed_bridge_law b, also the force magnitude of each pair's Eq. 5 bridge (volume
+/// V_i/N_i + V_j/N_j at the pair's gap, as pair_liquid()) into field fb. The last pack is
+/// filled up with copies of the last pair.
+template <class P, class S, class B = no_packed_bridge>
 CAPILLARY_DEM_INLINE void packed_contacts_in(const particle_view<S>& pv, const contact_coeffs<S>& cc,
                                              const pair_state<S>* hs, const contact_pair_base<S>* pcs,
                                              const std::uint32_t* partner, const pair_candidates<S>& c,
                                              const std::uint32_t* ev, std::size_t n,
-                                             pair_batch_scratch<S>& out) noexcept {
+                                             pair_batch_scratch<S>& out, const B& bridge = B{}) noexcept {
   using T = lane_traits<P>;
   using F = typename pair_batch_scratch<S>::field;
   constexpr std::size_t L = T::size;
@@ -153,27 +172,33 @@ CAPILLARY_DEM_INLINE void packed_contacts_in(const particle_view<S>& pv, const c
     T::store(o[F::mrx] + k0, hc.mr.x); T::store(o[F::mry] + k0, hc.mr.y); T::store(o[F::mrz] + k0, hc.mr.z);
     for (std::size_t l = 0; l < L; ++l)
       slip[k0 + l] = (unsigned char)((T::lane(r.slip, l) ? 1 : 0) | (T::lane(r.rr_slip, l) ? 2 : 0));
+    if constexpr (!std::is_same_v<B, no_packed_bridge>) {
+      const P volume = T::gather(pv.share, i) + T::gather(pv.share, j);  // Eq. 5
+      const pair_geometry<raw<P>> g = pair_geometry<raw<P>>::spheres(ri, rj, gap);
+      T::store(o[F::fb] + k0, bridge.law.template force_given<raw<P>>(g, P(bridge.factor), volume));
+    }
   }
 }
 
 /// packed_contacts() in the portable lanes (pass_lanes_t: SSE2 for double on x86-64).
-template <class S>
+template <class S, class B = no_packed_bridge>
 CAPILLARY_DEM_NOINLINE void packed_contacts_portable(const particle_view<S>& pv, const contact_coeffs<S>& cc,
                                                      const pair_state<S>* hs, const contact_pair_base<S>* pcs,
                                                      const std::uint32_t* partner, const pair_candidates<S>& c,
                                                      const std::uint32_t* ev, std::size_t n,
-                                                     pair_batch_scratch<S>& out) noexcept {
-  packed_contacts_in<pass_lanes_t<S>>(pv, cc, hs, pcs, partner, c, ev, n, out);
+                                                     pair_batch_scratch<S>& out, const B& bridge = B{}) noexcept {
+  packed_contacts_in<pass_lanes_t<S>>(pv, cc, hs, pcs, partner, c, ev, n, out, bridge);
 }
 
 #if CAPILLARY_DEM_LANES_AVX
-/// packed_contacts() in four AVX lanes, compiled for AVX (flatten: the generic kernels are
-/// inlined into it, so that they are compiled for AVX too). Only on a CPU with AVX.
-__attribute__((target("avx"), noinline, flatten)) inline void packed_contacts_avx(
+/// packed_contacts() in four AVX lanes, compiled for AVX (flatten: the generic kernels and the
+/// law are inlined into it, so that they are compiled for AVX too). Only on a CPU with AVX.
+template <class B = no_packed_bridge>
+CAPILLARY_DEM_AVX_KERNEL void packed_contacts_avx(
     const particle_view<double>& pv, const contact_coeffs<double>& cc, const pair_state<double>* hs,
     const contact_pair_base<double>* pcs, const std::uint32_t* partner, const pair_candidates<double>& c,
-    const std::uint32_t* ev, std::size_t n, pair_batch_scratch<double>& out) noexcept {
-  packed_contacts_in<f64x4>(pv, cc, hs, pcs, partner, c, ev, n, out);
+    const std::uint32_t* ev, std::size_t n, pair_batch_scratch<double>& out, const B& bridge = B{}) noexcept {
+  packed_contacts_in<f64x4>(pv, cc, hs, pcs, partner, c, ev, n, out, bridge);
 }
 #endif
 
@@ -189,23 +214,24 @@ inline bool use_avx_lanes() noexcept {
 }
 
 /// Normal, gap and contact (pair_force()'s, for gap < 0; the record itself is not written) of
-/// the n pairs ev[0..n-1] of the candidate lists c, into out[0..n-1]: four AVX lanes for double
-/// on a CPU with AVX, else the portable lanes. The lanes are fixed for the process, and the
-/// functions are not inlined, so that every pair of every pass runs the same machine code
-/// (whichever thread, hence loop, evaluates it).
-template <class S>
+/// the n pairs ev[0..n-1] of the candidate lists c, into out[0..n-1], and with a
+/// packed_bridge_law their bridge forces: four AVX lanes for double on a CPU with AVX, else
+/// the portable lanes. The lanes are fixed for the process, and the functions are not inlined,
+/// so that every pair of every pass runs the same machine code (whichever thread, hence loop,
+/// evaluates it).
+template <class S, class B = no_packed_bridge>
 void packed_contacts(const particle_view<S>& pv, const contact_coeffs<S>& cc, const pair_state<S>* hs,
                      const contact_pair_base<S>* pcs, const std::uint32_t* partner, const pair_candidates<S>& c,
-                     const std::uint32_t* ev, std::size_t n, pair_batch_scratch<S>& out) noexcept {
+                     const std::uint32_t* ev, std::size_t n, pair_batch_scratch<S>& out, const B& bridge = B{}) noexcept {
 #if CAPILLARY_DEM_LANES_AVX
   if constexpr (std::is_same_v<S, double>) {
     if (use_avx_lanes()) {
-      packed_contacts_avx(pv, cc, hs, pcs, partner, c, ev, n, out);
+      packed_contacts_avx(pv, cc, hs, pcs, partner, c, ev, n, out, bridge);
       return;
     }
   }
 #endif
-  packed_contacts_portable(pv, cc, hs, pcs, partner, c, ev, n, out);
+  packed_contacts_portable(pv, cc, hs, pcs, partner, c, ev, n, out, bridge);
 }
 
 }  // namespace capillary::dem

@@ -32,6 +32,9 @@ struct toroidal {
       "Langmuir 21, 10992)";
   static constexpr const char* validity = "pendular bridges, V/R^3 <= ~0.1, 0 <= theta < 90 deg";
   using default_rupture = lian_rupture;
+  /// force_given() uses only + - * /, sqrt and selects, each correctly rounded: evaluated on
+  /// packs of lanes (the DEM's dem/packed_bridge.hpp) it gives, lane by lane, the scalar bits.
+  static constexpr bool lane_exact = true;
 
   double lambda = 0.1;                         ///< Eq. 4 minimum-gap coefficient (0 disables it)
   wall_reading wall = wall_reading::harmonic;  ///< particle-wall reading of Eq. 3
