@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
+#include <random>
 
 namespace eigen_test {  // one namespace per file: tests/CMakeLists.txt builds each target as one unit
 
@@ -32,6 +34,32 @@ constexpr double qnan = std::numeric_limits<double>::quiet_NaN();
 constexpr double pinf = std::numeric_limits<double>::infinity();
 
 }  // namespace
+
+TEMPLATE_TEST_CASE("batch sqrt is std::sqrt lane by lane, bit for bit", "[simd][sqrt]", (capillary::batch<8>),
+                   (capillary::batch<16>), (capillary::batch<4>), (capillary::batch<2>), (capillary::batch<3>),
+                   (capillary::batch<12>)) {
+  // The expected value is std::sqrt of each lane (IEEE: correctly rounded). Eigen's own AVX-512
+  // sqrt of double is an approximation (simd/eigen.hpp), so in a build with AVX-512 this fails
+  // without the header's replacement; the other builds check the same property of Eigen's own.
+  using B = TestType;
+  const double denormal = std::numeric_limits<double>::denorm_min() * 12345.0;
+  std::vector<double> xs = {0.0, -0.0, pinf, qnan, -1.0, denormal, 2.0, 1e-300, 1e300, 0.5};
+  std::mt19937_64 g(3);
+  std::uniform_real_distribution<double> u(-12.0, 12.0);
+  for (int k = 0; k < 400; ++k) xs.push_back(std::pow(10.0, u(g)) * (1.0 + 1e-3 * u(g)));
+  int checked = 0;
+  for (std::size_t k0 = 0; k0 < xs.size(); k0 += std::size_t(B::SizeAtCompileTime)) {
+    B x;
+    for (int l = 0; l < B::SizeAtCompileTime; ++l) x[l] = xs[(k0 + std::size_t(l)) % xs.size()];
+    const B r = capillary::math::sqrt(x);
+    for (int l = 0; l < B::SizeAtCompileTime; ++l) {
+      INFO("lane " << l << ", x = " << x[l]);
+      CHECK(same_bits<B>(r[l], std::sqrt(x[l])));
+      ++checked;
+    }
+  }
+  CHECK(checked >= int(xs.size()));
+}
 
 TEMPLATE_TEST_CASE("batch select matches the scalar conditional lane by lane", "[simd][select]",
                    (capillary::batch<8>), (capillary::batch<4>), (capillary::batch<2>),

@@ -58,7 +58,26 @@ struct math_traits<Eigen::Array<S, R, C, O, MR, MC>> {
   using T = Eigen::Array<S, R, C, O, MR, MC>;
   using element = S;
   using mask = Eigen::Array<bool, R, C, O, MR, MC>;
-  static T sqrt(const T& x) { return x.sqrt(); }
+  // Eigen 3.4's AVX-512 packet sqrt of double (under EIGEN_FAST_MATH, its default) is
+  // rsqrt14 and two Newton steps: not correctly rounded (1e-13 relative seen in bench/), NaN
+  // for +inf, 0 for denormals; its SSE2 and AVX ones are the IEEE instruction. So with AVX-512
+  // the double lanes go through _mm512_sqrt_pd (the rest lane by lane): std::sqrt's bits.
+  static T sqrt(const T& x) {
+#if defined(EIGEN_VECTORIZE_AVX512) && EIGEN_FAST_MATH
+    if constexpr (std::is_same_v<S, double>) {
+      T out(x.rows(), x.cols());
+      const Eigen::Index n = x.size();
+      Eigen::Index i = 0;
+      for (; i + 8 <= n; i += 8) _mm512_storeu_pd(out.data() + i, _mm512_sqrt_pd(_mm512_loadu_pd(x.data() + i)));
+      for (; i < n; ++i) out.data()[i] = std::sqrt(x.data()[i]);
+      return out;
+    } else {
+      return x.sqrt();
+    }
+#else
+    return x.sqrt();
+#endif
+  }
   static T cbrt(const T& x) { return x.unaryExpr([](S v) { return std::cbrt(v); }); }
   // Eigen 3.4 has no packet cos for double: x.cos() is one std::cos call per lane. When
   // every lane holds the same angle (one fluid for all pairs, the usual DEM case) call
