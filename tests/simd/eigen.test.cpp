@@ -37,20 +37,22 @@ constexpr double pinf = std::numeric_limits<double>::infinity();
 
 TEMPLATE_TEST_CASE("batch sqrt is std::sqrt lane by lane, bit for bit", "[simd][sqrt]", (capillary::batch<8>),
                    (capillary::batch<16>), (capillary::batch<4>), (capillary::batch<2>), (capillary::batch<3>),
-                   (capillary::batch<12>)) {
-  // The expected value is std::sqrt of each lane (IEEE: correctly rounded). Eigen's own AVX-512
-  // sqrt of double is an approximation (simd/eigen.hpp), so in a build with AVX-512 this fails
-  // without the header's replacement; the other builds check the same property of Eigen's own.
+                   (capillary::batch<12>), (capillary::batch<4, float>), (capillary::batch<8, float>),
+                   (capillary::batch<16, float>), (capillary::batch<3, float>), (capillary::batch<20, float>)) {
+  // The expected value is std::sqrt of each lane (IEEE: correctly rounded). Eigen's own packet
+  // sqrt is an approximation for float (every x86 build) and for double with AVX-512
+  // (simd/eigen.hpp), so those cases fail without the header's replacement.
   using B = TestType;
-  const double denormal = std::numeric_limits<double>::denorm_min() * 12345.0;
-  std::vector<double> xs = {0.0, -0.0, pinf, qnan, -1.0, denormal, 2.0, 1e-300, 1e300, 0.5};
+  using S = typename B::Scalar;
+  const double denormal = double(std::numeric_limits<S>::denorm_min()) * 123.0;
+  std::vector<double> xs = {0.0, -0.0, pinf, qnan, -1.0, denormal, 2.0, 1e-300, 1e300, 0.5, 1e-40, 3e38};
   std::mt19937_64 g(3);
   std::uniform_real_distribution<double> u(-12.0, 12.0);
-  for (int k = 0; k < 400; ++k) xs.push_back(std::pow(10.0, u(g)) * (1.0 + 1e-3 * u(g)));
+  for (int k = 0; k < 400; ++k) xs.push_back(std::pow(10.0, u(g) * (sizeof(S) == 4 ? 3.0 : 25.0)) * (1.0 + 1e-3 * u(g)));
   int checked = 0;
   for (std::size_t k0 = 0; k0 < xs.size(); k0 += std::size_t(B::SizeAtCompileTime)) {
     B x;
-    for (int l = 0; l < B::SizeAtCompileTime; ++l) x[l] = xs[(k0 + std::size_t(l)) % xs.size()];
+    for (int l = 0; l < B::SizeAtCompileTime; ++l) x[l] = S(xs[(k0 + std::size_t(l)) % xs.size()]);
     const B r = capillary::math::sqrt(x);
     for (int l = 0; l < B::SizeAtCompileTime; ++l) {
       INFO("lane " << l << ", x = " << x[l]);

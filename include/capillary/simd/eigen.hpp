@@ -58,25 +58,48 @@ struct math_traits<Eigen::Array<S, R, C, O, MR, MC>> {
   using T = Eigen::Array<S, R, C, O, MR, MC>;
   using element = S;
   using mask = Eigen::Array<bool, R, C, O, MR, MC>;
-  // Eigen 3.4's AVX-512 packet sqrt of double (under EIGEN_FAST_MATH, its default) is
-  // rsqrt14 and two Newton steps: not correctly rounded (1e-13 relative seen in bench/), NaN
-  // for +inf, 0 for denormals; its SSE2 and AVX ones are the IEEE instruction. So with AVX-512
-  // the double lanes go through _mm512_sqrt_pd (the rest lane by lane): std::sqrt's bits.
+  // Eigen 3.4's packet sqrt under EIGEN_FAST_MATH (its default) is an approximation where it
+  // is fast: rsqrt and one Newton step for float on SSE, AVX and AVX-512, rsqrt14 and two steps
+  // for double on AVX-512 (not correctly rounded: 1e-13 relative seen in bench/ for double,
+  // 1-2 bits for float; NaN for +inf; 0 for denormals). Its double sqrt on SSE2 and AVX is the
+  // IEEE instruction. So those lanes go through the IEEE instruction here (exact_sqrt()):
+  // std::sqrt's bits, lane by lane, at the instruction's speed.
   static T sqrt(const T& x) {
-#if defined(EIGEN_VECTORIZE_AVX512) && EIGEN_FAST_MATH
-    if constexpr (std::is_same_v<S, double>) {
-      T out(x.rows(), x.cols());
-      const Eigen::Index n = x.size();
-      Eigen::Index i = 0;
-      for (; i + 8 <= n; i += 8) _mm512_storeu_pd(out.data() + i, _mm512_sqrt_pd(_mm512_loadu_pd(x.data() + i)));
-      for (; i < n; ++i) out.data()[i] = std::sqrt(x.data()[i]);
-      return out;
-    } else {
-      return x.sqrt();
-    }
-#else
-    return x.sqrt();
+#if EIGEN_FAST_MATH
+#  if defined(EIGEN_VECTORIZE_AVX512)
+    constexpr bool approximate = true;
+#  else
+    constexpr bool approximate = std::is_same_v<S, float>;
+#  endif
+    if constexpr (approximate && (std::is_same_v<S, float> || std::is_same_v<S, double>)) return exact_sqrt(x);
 #endif
+    return x.sqrt();
+  }
+  /// sqrt() of every lane with the widest IEEE square-root instruction there is, the rest (and
+  /// a CPU without one) with std::sqrt.
+  static T exact_sqrt(const T& x) {
+    T out(x.rows(), x.cols());
+    const Eigen::Index n = x.size();
+    const S* in = x.data();
+    S* o = out.data();
+    Eigen::Index i = 0;
+    if constexpr (std::is_same_v<S, double>) {
+#if defined(EIGEN_VECTORIZE_AVX512)
+      for (; i + 8 <= n; i += 8) _mm512_storeu_pd(o + i, _mm512_sqrt_pd(_mm512_loadu_pd(in + i)));
+#endif
+    } else if constexpr (std::is_same_v<S, float>) {
+#if defined(EIGEN_VECTORIZE_AVX512)
+      for (; i + 16 <= n; i += 16) _mm512_storeu_ps(o + i, _mm512_sqrt_ps(_mm512_loadu_ps(in + i)));
+#endif
+#if defined(EIGEN_VECTORIZE_AVX)
+      for (; i + 8 <= n; i += 8) _mm256_storeu_ps(o + i, _mm256_sqrt_ps(_mm256_loadu_ps(in + i)));
+#endif
+#if defined(EIGEN_VECTORIZE_SSE)
+      for (; i + 4 <= n; i += 4) _mm_storeu_ps(o + i, _mm_sqrt_ps(_mm_loadu_ps(in + i)));
+#endif
+    }
+    for (; i < n; ++i) o[i] = std::sqrt(in[i]);
+    return out;
   }
   static T cbrt(const T& x) { return x.unaryExpr([](S v) { return std::cbrt(v); }); }
   // Eigen 3.4 has no packet cos for double: x.cos() is one std::cos call per lane. When
