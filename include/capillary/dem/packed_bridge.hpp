@@ -16,10 +16,7 @@
 #pragma once
 
 #include <capillary/bound_law.hpp>
-#include <capillary/geometry.hpp>
-#include <capillary/units.hpp>
 #include <capillary/dem/interactions.hpp>
-#include <capillary/dem/lanes.hpp>
 #include <capillary/dem/pair_batch.hpp>
 
 #include <cstddef>
@@ -55,8 +52,8 @@ bool bridges_packable(const bridge_model<S, Kernel, Rupture>& liq) noexcept {
 
 /// Whether the force pass packs the bridge forces where they are packable: only with the
 /// environment variable CAPILLARY_DEM_PACKED_BRIDGES=1 (read once per process). Off by default:
-/// on the AVX2 machine the packs gave no measurable gain over the scalar law in finish_pair()
-/// (docs/performance.md); the results are the same bits either way.
+/// measured no faster than the scalar law in finish_pair() (docs/performance.md, "The bridge
+/// law in packs"); the results are the same bits either way.
 inline bool packed_bridges_enabled() noexcept {
   static const bool yes = [] {
     const char* e = std::getenv("CAPILLARY_DEM_PACKED_BRIDGES");

@@ -65,7 +65,7 @@ struct pair_batch_results {
   using field = typename pair_batch_scratch<S>::field;
   const S* f[field::count];
   const unsigned char* slip;
-  bool bridge_force;  ///< field fb holds the pairs' bridge forces (packed_bridge_forces())
+  bool bridge_force;  ///< field fb holds the pairs' bridge forces (packed_pairs(), packed_bridge.hpp)
 
   explicit pair_batch_results(const pair_batch_scratch<S>& b, bool bridge_forces = false) noexcept
       : slip(b.slip.data()), bridge_force(bridge_forces) {

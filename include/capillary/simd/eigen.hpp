@@ -60,8 +60,8 @@ struct math_traits<Eigen::Array<S, R, C, O, MR, MC>> {
   using mask = Eigen::Array<bool, R, C, O, MR, MC>;
   // Eigen 3.4's packet sqrt under EIGEN_FAST_MATH (its default) is an approximation where it
   // is fast: rsqrt and one Newton step for float on SSE, AVX and AVX-512, rsqrt14 and two steps
-  // for double on AVX-512 (not correctly rounded: 1e-13 relative seen in bench/ for double,
-  // 1-2 bits for float; NaN for +inf; 0 for denormals). Its double sqrt on SSE2 and AVX is the
+  // for double on AVX-512 (not correctly rounded, NaN for +inf, 0 for denormals; docs/
+  // performance.md, "An AMD EPYC with AVX-512"). Its double sqrt on SSE2 and AVX is the
   // IEEE instruction. So those lanes go through the IEEE instruction here (exact_sqrt()):
   // std::sqrt's bits, lane by lane, at the instruction's speed.
   static T sqrt(const T& x) {
