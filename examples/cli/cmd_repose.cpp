@@ -144,7 +144,7 @@ int run_test(const options& o, cli::repose_run& h, bool resumed, const std::stri
                              cli::liquid_model_name(h.card().liquid.model), h.law_name(), capillary::dem::max_threads());
 
   double last_progress = 0, last_ckpt = 0;
-  std::uint64_t steps_at_progress = h.steps();
+  std::uint64_t steps_at_progress = h.steps(), rebuilds_at_progress = h.list_builds();
   double next_frame = o.frame_every > 0 ? std::floor(h.time() / o.frame_every + 1) * o.frame_every : 0;
   const std::uint64_t stop_at = o.stop_at_step;
   const bool packing_only = o.packing_only;
@@ -159,11 +159,14 @@ int run_test(const options& o, cli::repose_run& h, bool resumed, const std::stri
                                 std::max(now - last_progress, 1e-9);
             std::cerr << fmt::format(
                 "capillary repose: {} t = {:.3f} s, step {}, {} beads, {} contacts, {} bridges, KE = {:.3g} J, "
-                "max|v| = {:.3g} m/s, cylinder bottom {:.1f} mm; {:.0f} s wall, {:.3g} particle-steps/s\n",
+                "max|v| = {:.3g} m/s, cylinder bottom {:.1f} mm; {:.0f} s wall, {:.3g} particle-steps/s, "
+                "{} list builds in {} steps\n",
                 sc::to_string(p.ph), p.time, p.steps, p.particles, p.contacts, p.bridges, p.kinetic_energy,
-                p.max_speed, p.cylinder_bottom * 1e3, wall_before + now, rate);
+                p.max_speed, p.cylinder_bottom * 1e3, wall_before + now, rate, p.rebuilds - rebuilds_at_progress,
+                p.steps - steps_at_progress);
             last_progress = now;
             steps_at_progress = p.steps;
+            rebuilds_at_progress = p.rebuilds;
           }
           if (have_dir && o.checkpoint_every > 0 && now - last_ckpt >= o.checkpoint_every) {
             save_checkpoint();

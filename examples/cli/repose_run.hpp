@@ -43,6 +43,7 @@ class repose_run {
   virtual scenario::phase current_phase() const = 0;
   virtual bool done() const = 0;
   virtual std::uint64_t steps() const = 0;
+  virtual std::uint64_t list_builds() const = 0;  ///< neighbour-list builds so far
   virtual double time() const = 0;
   virtual std::size_t particles() const = 0;
   /// The law's name, e.g. "toroidal", and its JSON object (name, parameters, rupture).

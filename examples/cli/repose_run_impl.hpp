@@ -30,6 +30,7 @@ class repose_run_of final : public repose_run {
   scenario::phase current_phase() const override { return h_.current_phase(); }
   bool done() const override { return h_.done(); }
   std::uint64_t steps() const override { return h_.steps(); }
+  std::uint64_t list_builds() const override { return h_.engine().rebuilds(); }
   double time() const override { return h_.time(); }
   std::size_t particles() const override { return h_.engine().size(); }
   const char* law_name() const override { return L::name; }

@@ -6,13 +6,17 @@ writes a real checkpoint.bin. Then, for bytes flipped at offsets sampled over th
 (every 8th of the first and last 64 bytes, 16 evenly spaced ones, and the reported case: four
 bytes overwritten at offset 200), for truncated copies and for an empty file, `--resume` must
 exit with code 2 and say "checkpoint is corrupt" on stderr, and print nothing on stdout.
-Control: the intact checkpoint resumes (stopped again 200 steps later: exit 130). This is the
+Control: the intact checkpoint resumes (stopped again 200 steps later: exit 130), and its
+progress lines count the list builds since the previous line (at most one per step: a count
+carried over from the checkpoint, 25 builds in the first 3000 steps, would
+exceed the first line's 50 steps). This is the
 command line's path (exit code, message, nothing written); that every byte of every region of
 the file is covered by the checksum is corruption.test.cpp's, in one process.
 
 Usage: resume_corrupt.py CAPILLARY_BINARY WORK_DIR
 """
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -53,9 +57,13 @@ def main():
     os.makedirs(ok_dir)
     with open(os.path.join(ok_dir, "checkpoint.bin"), "wb") as f:
         f.write(good)
-    p = resume(binary, ok_dir, ["--stop-at-step", "3200"])
+    p = resume(binary, ok_dir, ["--stop-at-step", "3200", "--progress", "0"])
     if p.returncode != 130:
         fail(f"intact checkpoint: exit {p.returncode}, expected 130 (stopped again): {p.stderr[-2000:]}")
+    builds = [(int(a), int(b)) for a, b in re.findall(r"(\d+) list builds in (\d+) steps", p.stderr)]
+    if not any(b > 0 for _, b in builds) or any(not 0 <= a <= b for a, b in builds) or sum(b for _, b in builds) > 200:
+        fail(f"resumed run: list builds per progress line {builds} (want 0 <= builds <= steps, "
+             f"at most 200 steps in all): {p.stderr[-1000:]}")
 
     cases = []
     offsets = sorted(set(list(range(0, 64, 8)) + list(range(n - 64, n, 8)) + [k * (n - 1) // 15 for k in range(16)]))

@@ -57,6 +57,7 @@ struct progress_info {
   std::uint64_t steps;
   double time, kinetic_energy, max_speed, cylinder_bottom;
   std::size_t particles, contacts, bridges;
+  std::uint64_t rebuilds = 0;  ///< neighbour-list builds so far (system::rebuilds())
 };
 
 /// Result of a finished test.

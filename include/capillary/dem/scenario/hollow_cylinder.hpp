@@ -413,7 +413,7 @@ class hollow_cylinder {
     if (on_check_) {
       progress_info p{st_.ph, sys_.steps(), sys_.time(), sys_.kinetic_energy(), sys_.max_speed(),
                       sys_.walls().size() > st_.cylinder ? double(sys_.walls()[st_.cylinder].z_bottom) : 0.0,
-                      sys_.size(), sys_.contacts(), sys_.bridges()};
+                      sys_.size(), sys_.contacts(), sys_.bridges(), sys_.rebuilds()};
       on_check_(p);
     }
   }
