@@ -82,6 +82,7 @@ py::dict progress_dict(const sc::progress_info& p, double wall_s) {
   d["kinetic_energy_J"] = p.kinetic_energy;
   d["max_speed_m_per_s"] = p.max_speed;
   d["cylinder_bottom_m"] = p.cylinder_bottom;
+  d["list_builds"] = p.rebuilds;  // neighbour-list builds since step 0 (kept in checkpoints)
   d["wall_s"] = wall_s;
   return d;
 }
@@ -295,7 +296,8 @@ void bind_repose(py::module_& m) {
       "lift_to_fill_top  remove the cylinder only once its bottom is clear of the settled fill's top\n"
       "progress          None: a progress line on stderr every progress_every wall seconds; False:\n"
       "                  silent; a callable: called with a dict (phase, steps, time_s, particles,\n"
-      "                  contacts, bridges, kinetic_energy_J, max_speed_m_per_s, cylinder_bottom_m, wall_s)\n"
+      "                  contacts, bridges, kinetic_energy_J, max_speed_m_per_s, cylinder_bottom_m,\n"
+      "                  list_builds (neighbour-list builds since step 0), wall_s)\n"
       "checkpoint_every  write out/checkpoint.bin every this many wall seconds (0: only on Ctrl-C)\n"
       "save_packing      also write the settled packing to this file (a checkpoint for from_packing)\n"
       "from_packing      start from a packing written by save_packing: the card may differ only in what\n"

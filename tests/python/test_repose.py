@@ -62,6 +62,11 @@ def test_equals_cli_and_from_packing_too(cli_tiny):
         phases = {p["phase"] for p in progress}
         assert {"settle", "lift", "rest"} <= phases
         assert all(set(p) >= {"steps", "time_s", "particles", "kinetic_energy_J"} for p in progress)
+        # list builds: counted from step 0, never more than the steps (a build at most per step),
+        # nondecreasing, and the settle of falling beads needs some
+        builds = [(p["steps"], p["list_builds"]) for p in progress]
+        assert all(0 <= b <= max(s, 1) for s, b in builds) and builds[-1][1] > 0
+        assert all(b0 <= b1 for (_, b0), (_, b1) in zip(builds, builds[1:]))
         # the same run from the saved packing: every field equal, the packing's wall time aside
         again = capillary.repose(W, threads=1, progress=False, from_packing=packing, **TINY)
         assert again["wall_s_packing"] > 0
