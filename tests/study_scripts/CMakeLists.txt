@@ -1,5 +1,6 @@
 # Tests of the study's analysis scripts (scripts/study_analysis.py: the fit of Eq. 13's form and
-# the regimes; scripts/study_size.py: the size table), on synthetic CSVs whose answer is known in
+# the regimes; scripts/study_size.py: the size table; scripts/study_bo_profiles.py: the core
+# heights), on synthetic CSVs and run directories whose answer is known in
 # closed form: pytest through CTest, one entry per test file (study_scripts:<file>). They need
 # numpy, scipy and matplotlib (scripts/install-deps.sh installs them); without them they are
 # skipped here with a message.
