@@ -18,9 +18,10 @@ the parameters on seed 1; a second seed stands in where seed 1's default run is 
 
 The core height is the mean of the mean profile z(rho) over 5 <= rho / R_min <= 25 (inside the
 cylinder's footprint, which ends at 31 R_min, and away from the axis's few beads), in R_min:
-the part of the fill that stood when the cylinder was lifted (the fill itself is 90 R_min high).
-It is drawn for every paper-preset row of every CSV given, each seed, both wall readings, and
-printed as a table.
+the part of the fill that stood when the cylinder was lifted. It is drawn for every paper-preset
+row of every CSV given, each seed, both wall readings, and printed as a table with the fill's
+height in R_min: 90 for every row but the rho_s ones (400 g of denser beads are half as many, a
+fill of 45 R_min), which are drawn hollow and grey, since a lower fill leaves a lower core.
 """
 import argparse
 import csv
@@ -124,6 +125,11 @@ def varied(r):
     return "w (plan_w)"
 
 
+def fill(r):
+    """The settled fill's height in R_min."""
+    return float(r["fill_height_m"]) / float(r["r_min_m"])
+
+
 def core_height(r):
     rm = float(r["r_min_m"])
     z = [z / rm for x, z in profile(out_dir(r["command"])) if 5 <= x / rm <= 25]
@@ -133,18 +139,25 @@ def core_height(r):
 def draw_core_heights(rows, path):
     marks = {"w (plan_w)": "o", "gamma": "s", "theta": "^", "R_min": "D", "rho_s": "v", "g": "P"}
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    print("| Bo printed | varied | w | seed | wall reading | core height / R_min | alpha_A [deg] |")
-    print("| ---: | --- | ---: | ---: | --- | ---: | ---: |")
+    print("| Bo printed | varied | w | seed | wall reading | fill / R_min | core height / R_min | alpha_A [deg] |")
+    print("| ---: | --- | ---: | ---: | --- | ---: | ---: | ---: |")
     for r in sorted(rows, key=lambda r: float(r["Bo_printed"])):
         print(f"| {float(r['Bo_printed']):.3f} | {varied(r)} | {100 * float(r['w']):g} % | {r['seed']} | "
-              f"{r['wall_reading']} | {core_height(r):.1f} | {float(r['alpha_deg']):.1f} |")
+              f"{r['wall_reading']} | {fill(r):.0f} | {core_height(r):.1f} | {float(r['alpha_deg']):.1f} |")
     for kind, m in marks.items():
         for reading, filled in (("harmonic", True), ("printed", False)):
-            pts = [(float(r["Bo_printed"]), core_height(r)) for r in rows
-                   if varied(r) == kind and r["wall_reading"] == reading]
-            if pts:
-                ax.plot(*zip(*pts), m, ms=5, mfc=None if filled else "none",
-                        label=kind + ("" if filled else ", printed wall reading"))
+            for full in (True, False):
+                sel = [r for r in rows if varied(r) == kind and r["wall_reading"] == reading
+                       and (abs(fill(r) / 90 - 1) < 0.05) == full]
+                if not sel:
+                    continue
+                pts = [(float(r["Bo_printed"]), core_height(r)) for r in sel]
+                style = {} if full and filled else {"mfc": "none"}
+                if not full:
+                    style["color"] = "0.5"
+                ax.plot(*zip(*pts), m, ms=5, **style,
+                        label=kind + ("" if filled else ", printed wall reading")
+                        + ("" if full else f", fill {fill(sel[0]):.0f} R_min"))
     ax.axhline(90, color="0.5", lw=0.7, ls=":")
     ax.text(0.02, 88, "the settled fill (90 R_min)", fontsize=6, color="0.4", va="top")
     ax.set_xscale("symlog", linthresh=0.05, linscale=0.5)  # linear near 0: the dry runs at Bo = 0

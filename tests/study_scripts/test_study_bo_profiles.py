@@ -16,7 +16,7 @@ sys.path.insert(0, os.path.join(SRC, "scripts"))
 import study_bo_profiles  # noqa: E402
 
 COLUMNS = ("preset seed w gamma_N_per_m theta_deg r_min_m rho_s_kg_per_m3 g_m_per_s2 wall_reading "
-           "Bo_printed alpha_deg command").split()
+           "Bo_printed alpha_deg fill_height_m command").split()
 
 
 def write_run(d, r_min, z_of_rho_in_radii):
@@ -36,7 +36,7 @@ def write_run(d, r_min, z_of_rho_in_radii):
 def row(out, **kw):
     r = {"preset": "paper", "seed": 1, "w": 0.01, "gamma_N_per_m": 0.072, "theta_deg": 0, "r_min_m": 0.001,
          "rho_s_kg_per_m3": 2500, "g_m_per_s2": 9.81, "wall_reading": "harmonic", "Bo_printed": 1.0,
-         "alpha_deg": 30.0, "command": f"capillary repose --preset paper --w 1% --out {out}"}
+         "alpha_deg": 30.0, "fill_height_m": 0.09, "command": f"capillary repose --preset paper --w 1% --out {out}"}
     r.update(kw)
     return r
 
@@ -80,8 +80,11 @@ def test_varied_names_the_parameter_that_moved():
 
 def test_script_draws_both_figures_and_names_the_missing_runs(tmp_path):
     runs = []
-    for k, (kw, prof) in enumerate([({}, step_profile), ({"r_min_m": 0.002, "Bo_printed": 0.25}, ramp_profile),
-                                    ({"w": 0.0025, "theta_deg": 70, "Bo_printed": 0.12}, ramp_profile)]):
+    for k, (kw, prof) in enumerate([({}, step_profile),
+                                    ({"r_min_m": 0.002, "fill_height_m": 0.18, "Bo_printed": 0.25}, ramp_profile),
+                                    ({"w": 0.0025, "theta_deg": 70, "Bo_printed": 0.12}, ramp_profile),
+                                    ({"rho_s_kg_per_m3": 5000, "fill_height_m": 0.045, "Bo_printed": 0.78},
+                                     step_profile)]):
         d = str(tmp_path / f"run{k}")
         write_run(d, kw.get("r_min_m", 0.001), prof)
         runs.append(row(d, **kw))
@@ -99,6 +102,7 @@ def test_script_draws_both_figures_and_names_the_missing_runs(tmp_path):
     assert out.stat().st_size > 0 and core.stat().st_size > 0
     assert f"left out, no run directory here: {gone}" in p.stderr
     table = [line for line in p.stdout.splitlines() if line.startswith("| 0.") or line.startswith("| 1.")]
-    # three rows with directories, in order of Bo, with their core heights (35, 35, 40)
-    assert [t.split("|")[6].strip() for t in table] == ["35.0", "35.0", "40.0"]
-    assert [t.split("|")[2].strip() for t in table] == ["theta", "R_min", "w (plan_w)"]
+    # four rows with directories, in order of Bo, with their fills and core heights in R_min
+    assert [t.split("|")[2].strip() for t in table] == ["theta", "R_min", "rho_s", "w (plan_w)"]
+    assert [t.split("|")[6].strip() for t in table] == ["90", "90", "45", "90"]
+    assert [t.split("|")[7].strip() for t in table] == ["35.0", "35.0", "40.0", "40.0"]
