@@ -33,28 +33,36 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from render_deposit import read_csv  # noqa: E402
+from study_deposits import options  # noqa: E402
+
+# plan_bo's parameters, their CSV columns, their defaults (the paper preset's) and legend labels
+PARAMETERS = (("R_min", "r_min_m", 1e-3, lambda v: f"R_min {v * 1e3:g} mm"),
+              ("gamma", "gamma_N_per_m", 0.072, lambda v: f"\u03b3 {v * 1e3:g} mN/m"),
+              ("theta", "theta_deg", 0.0, lambda v: f"\u03b8 {v:g}\u00b0"),
+              ("rho_s", "rho_s_kg_per_m3", 2500.0, lambda v: f"\u03c1_s {v:g}"),
+              ("g", "g_m_per_s2", 9.81, lambda v: f"g {v:g}"))
+
+
+def moved(r):
+    """The plan_bo parameters the row moves away from the defaults, in PARAMETERS' order."""
+    return [(name, float(r[col]), text) for name, col, default, text in PARAMETERS
+            if abs(float(r[col]) - default) > 1e-9 * max(abs(default), 1.0)]
+
 
 def out_dir(command):
-    words = command.split()
-    return words[words.index("--out") + 1]
+    return options(command)["--out"]
 
 
 def profile(run_dir):
-    with open(os.path.join(run_dir, "profile.csv"), newline="") as f:
-        f.readline()  # the comment line: heap height, window, bin width
-        return [(float(p["rho_mid_m"]), float(p["z_mean_m"])) for p in csv.DictReader(f)]
+    """The mean profile of a run: (rho, z) pairs [m] from its profile.csv."""
+    _, rows = read_csv(os.path.join(run_dir, "profile.csv"))
+    return [(float(p["rho_mid_m"]), float(p["z_mean_m"])) for p in rows]
 
 
 def label(r, first_seed):
-    parts = [f"R_min {float(r['r_min_m']) * 1e3:g} mm"]
-    if abs(float(r["gamma_N_per_m"]) - 0.072) > 1e-9:
-        parts.append(f"\u03b3 {float(r['gamma_N_per_m']) * 1e3:g} mN/m")
-    if float(r["theta_deg"]) != 0:
-        parts.append(f"\u03b8 {float(r['theta_deg']):g}\u00b0")
-    if float(r["rho_s_kg_per_m3"]) != 2500:
-        parts.append(f"\u03c1_s {float(r['rho_s_kg_per_m3']):g}")
-    if abs(float(r["g_m_per_s2"]) - 9.81) > 1e-9:
-        parts.append(f"g {float(r['g_m_per_s2']):g}")
+    parts = [f"R_min {float(r['r_min_m']) * 1e3:g} mm"] + [text(v) for name, v, text in moved(r) if name != "R_min"]
     if int(r["seed"]) != first_seed:
         parts.append(f"seed {r['seed']}")
     return ", ".join(parts) + f": Bo {float(r['Bo_printed']):.2g}, \u03b1_A {float(r['alpha_deg']):.1f}\u00b0"
@@ -85,10 +93,9 @@ def main():
         for r in sorted((r for r in here if float(r["w"]) == w), key=lambda r: float(r["Bo_printed"])):
             rm = float(r["r_min_m"])
             p = profile(out_dir(r["command"]))
-            scaled = abs(rm - 1e-3) > 1e-9
-            ax.plot([x / rm for x, _ in p], [z / rm for _, z in p], lw=1.6 if scaled else 1.0,
-                    ls="-" if scaled or float(r["gamma_N_per_m"]) == 0.072 and float(r["theta_deg"]) == 0 else "--",
-                    label=label(r, a.seeds[0]))
+            kind = varied(r)
+            ax.plot([x / rm for x, _ in p], [z / rm for _, z in p], lw=1.6 if kind == "R_min" else 1.0,
+                    ls="--" if kind in ("gamma", "theta") else "-", label=label(r, a.seeds[0]))
         # the cylinder's inner radius in bead radii: D = 62 R_min / (1 mm) for every row here
         ax.axvline(31, color="0.5", lw=0.7, ls=":")
         ax.text(31.5, 1, "cylinder wall", fontsize=6, color="0.4", rotation=90, va="bottom")
@@ -111,18 +118,9 @@ def main():
 
 
 def varied(r):
-    """Which of plan_bo's parameters the row moves away from the defaults (w alone: plan_w)."""
-    if abs(float(r["r_min_m"]) - 1e-3) > 1e-9:
-        return "R_min"
-    if abs(float(r["gamma_N_per_m"]) - 0.072) > 1e-9:
-        return "gamma"
-    if float(r["theta_deg"]) != 0:
-        return "theta"
-    if float(r["rho_s_kg_per_m3"]) != 2500:
-        return "rho_s"
-    if abs(float(r["g_m_per_s2"]) - 9.81) > 1e-9:
-        return "g"
-    return "w (plan_w)"
+    """Which of plan_bo's parameters the row moves away from the defaults (none: plan_w's w)."""
+    m = moved(r)
+    return m[0][0] if m else "w (plan_w)"
 
 
 def fill(r):
