@@ -106,6 +106,9 @@ inline const std::vector<repose_card_option>& repose_card_options() {
        [](T& c, double v) { c.wet_settle_time = v; }},
       {"rest-max", k::time, "Cap on the rest phase after removal", "2s",
        [](T& c, double v) { c.rest_max_time = v; }},
+      {"rest-hold", k::time,
+       "How long a criterion must hold: at rest (settle, rest) and clear of the deposit (lift)", "0.1s",
+       [](T& c, double v) { c.rest_hold = v; }},
       {"base-radius", k::length, "Beads beyond this radius are runaway", "150mm",
        [](T& c, double v) { c.base_radius = v; }},
   };

@@ -23,14 +23,13 @@ import tempfile
 
 import cli_test
 from cli_test import BASE, expect_bad_input, run, run_json, with_opt
-from script_cases import Cases, check, main as run_cases
+from script_cases import TINY_CARD, Cases, check, main as run_cases
 
 CASES = Cases()
 case = CASES
 
-# The tiny hollow-cylinder card of the repose tests (tests/dem_analysis/repose_cli.sh): ~60 beads.
-TINY = ["--diameter", "14mm", "--fill-height", "12mm", "--lift-speed", "0.1", "--dt", "2e-5", "--settle-max",
-        "0.25", "--wet-settle", "0.02", "--rest-max", "0.25", "--seed", "3", "--threads", "1", "--progress", "1000"]
+# The tiny hollow-cylinder card (script_cases.py), seed 3, one thread.
+TINY = [*TINY_CARD, "--seed", "3", "--threads", "1", "--progress", "1000"]
 
 
 def raw(*args, env=None, timeout=300):
@@ -412,6 +411,11 @@ def repose_dt_after_settle():
     check(_packed_card("--dt-after-settle", "10us")["run"]["dt_after_settle_s"] == 1e-5, "10us")
     expect_bad_input(["repose", "--w", "1%", *TINY, "--dt-after-settle", "0"], "dt-after-settle", "0", "(0, inf)")
     expect_bad_input(["repose", "--w", "1%", *TINY, "--no-render", "--dt-after-settle", "1ms"], "dt_after_settle", "0.001", "critical step")
+    # --rest-hold (a time; default 0.1 s, the card's rest_hold): in the card's procedure object,
+    # and a negative hold refused naming the parameter
+    check(_packed_card()["procedure"]["rest_hold_s"] == 0.02, "the tiny card's --rest-hold 0.02")
+    check(_packed_card("--rest-hold", "50ms")["procedure"]["rest_hold_s"] == 0.05, "--rest-hold 50ms")
+    expect_bad_input(["repose", "--w", "1%", *TINY, "--rest-hold", "-1s"], "rest_hold", "-1", "[0, inf)")
 
 
 # ---- force: validity warning; CSV carries the JSON's fields -----------------------------------

@@ -24,14 +24,13 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-from script_cases import Cases, check, main as run_cases
+from script_cases import TINY_CARD, Cases, check, main as run_cases
 
 BIN = None
 CASES = Cases()
 case = CASES
 
-TINY = ["--w", "1%", "--diameter", "14mm", "--fill-height", "12mm", "--lift-speed", "0.1", "--dt", "2e-5",
-        "--settle-max", "0.25", "--wet-settle", "0.02", "--rest-max", "0.25", "--seed", "3", "--threads", "1",
+TINY = ["--w", "1%", *TINY_CARD, "--seed", "3", "--threads", "1",
         "--progress", "1000", "--no-render", "--frame-every", "50ms"]
 
 

@@ -5,6 +5,14 @@ that tests/CMakeLists.txt (capillary_add_cli_script_tests) drives."""
 import json
 import subprocess
 
+# The tiny hollow-cylinder card of the CLI's repose and study tests (also tests/dem_analysis/
+# repose_cli.sh): D = 14 mm, about 190 beads, a procedure cut to some 13,700 steps (a capped
+# settle of 0.1 s, a lift at 20 cm/s, criteria that hold for 0.02 s, as in the C++ scenario
+# tests' tiny_card). The heap is a few beads high and its angle no angle: these tests check the
+# plumbing (files, resume, packings, options, bits), which does not depend on the card's length.
+TINY_CARD = ["--diameter", "14mm", "--fill-height", "12mm", "--lift-speed", "0.2", "--dt", "2e-5",
+             "--settle-max", "0.1", "--wet-settle", "0.02", "--rest-max", "0.25", "--rest-hold", "0.02"]
+
 
 class Failure(Exception):
     pass

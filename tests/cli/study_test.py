@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """Tests of `capillary study` (standard library only), on a tiny card (D = 14 mm, ~190 beads,
-a shortened procedure: about a second per run).
+a shortened procedure: a fraction of a second per run; script_cases.py).
 
     study_test.py --list                 # the case names (one ctest each)
     study_test.py CAPILLARY_BINARY CASE  # runs one case; exit 0 = pass
@@ -21,14 +21,14 @@ import sys
 import tempfile
 import time
 
-from script_cases import Cases, Failure, check, main as run_cases
+from script_cases import TINY_CARD, Cases, Failure, check, main as run_cases
 
 BIN = None
 CASES = Cases()
 case = CASES
 
-TINY = {"diameter": "14mm", "fill-height": "12mm", "lift-speed": 0.1, "dt": 2e-5, "settle-max": 0.25,
-        "rest-max": 0.25, "wet-settle": 0.02, "threads": 1, "progress": 1000}
+# the tiny card of script_cases.py as a plan's options
+TINY = dict(zip((k[2:] for k in TINY_CARD[::2]), TINY_CARD[1::2]), threads=1, progress=1000)
 REQUIRED = ("preset diameter_m seed w gamma_N_per_m theta_deg r_min_m rho_s_kg_per_m3 g_m_per_s2 wall_reading "
             "Bo_printed Bo_consistent alpha_deg alpha_std_deg alpha_silhouette_deg alpha_height_deg particles "
             "stuck_to_wall bridges_per_bead porosity fill_height_m wall_s commit command").split()
@@ -121,9 +121,10 @@ def study_resumes_after_interrupt():
     """SIGINT during the study, then the same command: the finished run is skipped, the
     interrupted one resumes from its checkpoint, and the CSV holds both rows in plan order, the
     resumed one with the angle its run gives uninterrupted."""
-    # a short dry run, then a wet one with a slow lift (3 cm/s): the signal, sent as soon as the
-    # second run is stepping, lands inside it (the first finished, the second with a checkpoint)
-    plan = {"base": TINY, "rows": [{"seed": 3, "w": 0}, {"seed": 3, "w": "1%", "lift-speed": 0.03}]}
+    # a short dry run, then a wet one with a slower lift (6 cm/s against the card's 20): the
+    # signal, sent as soon as the second run is stepping, lands inside it (the first finished, the
+    # second with a checkpoint)
+    plan = {"base": TINY, "rows": [{"seed": 3, "w": 0}, {"seed": 3, "w": "1%", "lift-speed": 0.06}]}
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "plan.json")
         with open(path, "w") as f:
@@ -192,7 +193,7 @@ def study_resumes_an_interrupted_packing():
         jobs = json.loads(p.stdout)["jobs"]
         packing = [j for j in jobs if j["kind"] == "packing"]
         check(len(packing) == 1 and "--resume" not in packing[0]["command"], f"jobs {jobs}")
-        # the packing interrupted 3,000 steps into its settle of 12,500, as SIGINT would leave it
+        # the packing interrupted 3,000 steps into its settle of 5,000, as SIGINT would leave it
         args = packing[0]["command"].split()[1:]
         q = subprocess.run([BIN, *args, "--stop-at-step", "3000"], capture_output=True, text=True, timeout=120)
         check(q.returncode == 130, f"interrupted packing exit {q.returncode}: {q.stderr[-400:]}")
@@ -206,9 +207,9 @@ def study_resumes_an_interrupted_packing():
         check(p.returncode == 0, p.stderr)
         with open(os.path.join(pdir, "stdout.json")) as f:
             packed = json.load(f)
-        # the tiny card's settle ends at its cap, settle-max 0.25 s / dt 2e-5 s = 12,500 steps, and the
-        # packing is saved after the step that starts the next phase: 12,501, as an uninterrupted packing
-        check(packed["status"] == "packed" and packed["steps"] == 12501, f"resumed packing {packed}")
+        # the tiny card's settle ends at its cap, settle-max 0.1 s / dt 2e-5 s = 5,000 steps, and the
+        # packing is saved after the step that starts the next phase: 5,001, as an uninterrupted packing
+        check(packed["status"] == "packed" and packed["steps"] == 5001, f"resumed packing {packed}")
         with open(os.path.join(pdir, "log.txt")) as f:
             log = f.read()
         check("resumed in phase settle at t = 0.0600 s (step 3000)" in log and "phase settle at t = 0.0000" not in log,
@@ -228,7 +229,8 @@ def study_start_deadline():
     counts the runs left, and the same command without it goes on from there; 0 starts nothing;
     a negative value is refused naming the parameter."""
     with tempfile.TemporaryDirectory() as tmp:
-        plan = {"base": TINY, "rows": [{"seed": 1, "w": "1%"}]}
+        # the tiny card with its settle capped at 0.25 s instead of 0.1 s: a packing of 12,500 steps
+        plan = {"base": dict(TINY, **{"settle-max": "0.25"}), "rows": [{"seed": 1, "w": "1%"}]}
         p = study(tmp, plan, "--start-deadline", "0s")
         check(p.returncode == 0, p.stderr)
         out = json.loads(p.stdout)

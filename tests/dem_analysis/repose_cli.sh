@@ -10,7 +10,8 @@ bin=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-tiny="--w 1% --diameter 14mm --fill-height 12mm --lift-speed 0.1 --dt 2e-5 --settle-max 0.25 --wet-settle 0.02 --rest-max 0.25 --seed 3 --threads 1 --no-render --progress 1000"
+# the tiny card of the CLI's Python tests (tests/cli/script_cases.py, TINY_CARD), wet, seed 3
+tiny="--w 1% --diameter 14mm --fill-height 12mm --lift-speed 0.2 --dt 2e-5 --settle-max 0.1 --wet-settle 0.02 --rest-max 0.25 --rest-hold 0.02 --seed 3 --threads 1 --no-render --progress 1000"
 fail() { echo "FAIL: $*"; exit 1; }
 field() { grep -o "\"$1\":[^,}]*" "$2" | head -1; }
 
