@@ -38,6 +38,9 @@ if [ "$sanitize" = 1 ]; then
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCAPILLARY_REPOSE_LAWS=toroidal \
         -DCAPILLARY_SANITIZE=ON -DCAPILLARY_WERROR=ON -DCAPILLARY_BUILD_BENCH=OFF >/dev/null
   cmake --build build-sanitize -j"$jobs"
+  # Each Catch2 executable is one ctest entry here (<name>:all, every case in one process; its
+  # output names a failing case), except dem_scenario_tests, whose long cases run side by side
+  # (tests/CMakeLists.txt, PER_CASE): the Release run above keeps one entry per case.
   # Left out here, run once above: the cases that test the build system, not code running:
   # packaging (package:, package_consumers: configure and compile consumer projects against the
   # install tree with their own flags), must-not-compile (fail:) and the C++14 refusal of every

@@ -12,8 +12,13 @@ target_link_libraries(capillary_catch_main PUBLIC Catch2::Catch2 capillary_proje
 # expanded in the test files, at the build's own level. The last -O on the line wins.
 target_compile_options(capillary_catch_main PRIVATE -O0)
 
-# capillary_add_catch_test(<name> [LIGHT] SOURCES a.test.cpp ... LIBS target ...)
-# One executable per call; every TEST_CASE becomes its own ctest entry.
+# capillary_add_catch_test(<name> [LIGHT] [PER_CASE] SOURCES a.test.cpp ... LIBS target ...)
+# One executable per call; every TEST_CASE becomes its own ctest entry <name>:<case>. In the
+# sanitizer build (CAPILLARY_SANITIZE) the executable is one entry, <name>:all, that runs every
+# case in one process: the same cases and assertions, a failure named in its output, without a
+# sanitized process start per case (about 90 ms each: 67 s of test time over 329 cases against
+# 37 s whole; docs/performance.md, "Build and test time"). PER_CASE keeps the entries per case
+# there too, for executables of a few long cases that ctest -j runs side by side.
 # LIGHT: tests that run in a second or so even unoptimised (no DEM runs). In the sanitizer
 # build they compile at -O0, in about half the time of -O1; AddressSanitizer and UBSan
 # instrument the same operations at every level, and at -O0 none is optimised away
@@ -21,7 +26,7 @@ target_compile_options(capillary_catch_main PRIVATE -O0)
 option(CAPILLARY_TEST_UNITY "Compile each Catch2 test executable as one unit (OFF: file by file, for editing one test)" ON)
 
 function(capillary_add_catch_test name)
-  cmake_parse_arguments(ARG "LIGHT" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "LIGHT;PER_CASE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:capillary_catch_main>)
   if(ARG_LIGHT AND CAPILLARY_SANITIZE)
     target_compile_options(${name} PRIVATE -O0)  # the last -O on the line wins
@@ -42,7 +47,12 @@ function(capillary_add_catch_test name)
   # tests, and libgomp's spinning threads then hold a core that the thread they wait for needs
   # (a DEM test of 800 steps on a tiny heap: 0.9 s passive against 7.6 s spinning, with the
   # machine busy; docs/performance.md, "Build and test time"). Thread counts stay as they were.
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
+  if(CAPILLARY_SANITIZE AND NOT ARG_PER_CASE)
+    add_test(NAME ${name}:all COMMAND ${name})
+    set_tests_properties(${name}:all PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive)
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
+  endif()
 endfunction()
 
 # capillary_add_fail_test(<name> SOURCE f.cpp LIBS ...): must-not-compile case. The file is
