@@ -102,8 +102,9 @@ TEST_CASE("the cylinder is removed as soon as it is clear of the deposit", "[dem
     CHECK(ra.deposit == rb.deposit);
     CHECK(ra.stuck_to_wall == rb.stuck_to_wall);
     // the deposits differ only by creep after the early removal (nothing touches the cylinder
-    // then; the rest phases end at different times): measured 0 dry, 1.5e-5 deg wet; 0.5 deg
-    // allowed, a small fraction of the tiny heap's sector scatter
+    // then; the rest phases end at different times): measured 0 dry and wet with this card
+    // (1.5e-5 deg wet with a longer one); 0.5 deg allowed, a small fraction of the tiny heap's
+    // sector scatter
     CHECK(std::abs(ra.angle.alpha_deg - rb.angle.alpha_deg) < 0.5);
   }
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The tiny hollow-cylinder card of the scenario tests: D = 14 mm, H = 12 mm (about 180 beads),
-// the procedure shortened for the test suite (lift at 10 cm/s, dt = 2e-5 s = 0.39 of the
-// critical step, short caps). The physics of the real test is not the point here, the plumbing is.
+// the procedure shortened for the test suite (a settle capped at 0.15 s, which leaves a loose
+// fill of core porosity about 0.53; a lift at 20 cm/s; dt = 2e-5 s = 0.39 of the critical step;
+// short holds). The physics of the real test is not the point here, the plumbing is.
 #pragma once
 
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
@@ -14,8 +15,8 @@ inline capillary::dem::scenario::cylinder_test tiny_card(double w, std::uint64_t
   capillary::dem::scenario::cylinder_test c;
   c.diameter = 14e-3;
   c.fill_height = 12e-3;
-  c.lift_speed = 0.10;
-  c.settle_max_time = 0.25;
+  c.lift_speed = 0.20;
+  c.settle_max_time = 0.15;
   c.wet_settle_time = 0.02;
   c.rest_max_time = 0.25;
   c.rest_hold = 0.02;
