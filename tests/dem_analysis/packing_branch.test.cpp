@@ -80,7 +80,7 @@ TEST_CASE("a packing continued with another card equals that card's run from scr
   card.liquid.contact_angle = 0.5;
   card.contact.fric = 0.4;
   card.contact.rr_fric = 0.1;
-  card.lift_speed = 0.07;
+  card.lift_speed = 0.3;  // the tiny card lifts at 0.2 m/s
   capillary::laws::toroidal law;
   law.lambda = 0.3;
   const cyl scratch = from_scratch(card, nullptr, law);
