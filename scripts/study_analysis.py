@@ -4,7 +4,7 @@
 alpha = a + b Bo^c over the wet runs in both Bond-number conventions, finds the regimes of
 alpha(w), and draws the figures.
 
-    /usr/bin/python3 scripts/study_analysis.py [--csv CSV ...] [--out docs/study]
+    /usr/bin/python3 scripts/study_analysis.py [--csv CSV ...] [--out docs/study] [--without COLUMN=VALUE ...]
 
 (default CSVs: docs/study/results.csv, plan_w.json's, and docs/study/results_bo.csv, plan_bo.json's)
 
@@ -49,6 +49,21 @@ def read(path):
         r["seed"] = int(r["seed"])
         r["stuck_to_wall"] = int(r["stuck_to_wall"])
     return rows
+
+
+def matches(r, spec):
+    """Whether run r has COLUMN = VALUE (spec "COLUMN=VALUE"; numbers compared to 1e-12 relative)."""
+    column, sep, value = spec.partition("=")
+    if not sep or column not in r:
+        sys.exit(f"study_analysis.py: --without {spec!r}: expected COLUMN=VALUE with a CSV column")
+    have = r[column]
+    if isinstance(have, float):
+        try:
+            want = float(value)
+        except ValueError:
+            sys.exit(f"study_analysis.py: --without {spec!r}: {column} is numeric, {value!r} is not a number")
+        return abs(have - want) <= 1e-12 * max(abs(have), abs(want))
+    return str(have) == value
 
 
 def config_key(r):
@@ -98,6 +113,9 @@ def main():
     ap.add_argument("--csv", nargs="+", default=["docs/study/results.csv", "docs/study/results_bo.csv"],
                     help="study CSVs (plan_w, plan_bo, ...); a missing one is reported and skipped")
     ap.add_argument("--out", default="docs/study")
+    ap.add_argument("--without", action="append", default=[], metavar="COLUMN=VALUE",
+                    help="leave out the runs whose COLUMN equals VALUE (a number compared as a number), e.g. "
+                         "--without r_min_m=0.0005; repeatable")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     import matplotlib
@@ -112,6 +130,9 @@ def main():
             print(f"study_analysis.py: {path} not found (no runs of it yet?): skipped", file=sys.stderr)
     if not rows:
         sys.exit(f"{', '.join(a.csv)}: no runs yet")
+    for spec in a.without:
+        rows = [r for r in rows if not matches(r, spec)]
+        print(f"--without {spec}: {len(rows)} runs left", file=sys.stderr)
     g = groups(rows)
     print(f"Runs: {len(rows)} in {len(g)} configurations.\n")
     print("| preset | D [mm] | w | gamma [mN/m] | theta [deg] | R_min [mm] | rho_s | g | seeds | alpha A per seed "

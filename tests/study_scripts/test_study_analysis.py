@@ -161,3 +161,29 @@ def test_merge_keeps_one_row_per_run_and_refuses_a_conflict(tmp_path):
                         str(tmp_path / "bad.csv")], capture_output=True, text=True, timeout=60)
     assert p.returncode != 0 and "seed-1_w-1%" in p.stderr
     assert not (tmp_path / "bad.csv").exists()
+
+
+def test_without_leaves_out_the_matching_runs(tmp_path):
+    # eight runs on Eq. 13's curve and two far off it at r_min 0.5 mm: with --without r_min_m=0.0005
+    # the fit is Eq. 13 again (the two are gone); a column that does not exist is refused
+    bo = np.geomspace(0.1, 10, 8)
+    rows = [row(w=0.001 * (k + 1), Bo_printed=b, Bo_consistent=b / 2, alpha_deg=13.5 + 14.6 * b ** 0.32)
+            for k, b in enumerate(bo)]
+    rows += [row(w=0.01, seed=s, r_min_m=0.0005, Bo_printed=4.0, Bo_consistent=2.0, alpha_deg=80.0) for s in (1, 2)]
+    path = tmp_path / "results.csv"
+    write_csv(path, rows)
+    script = os.path.join(SRC, "scripts", "study_analysis.py")
+    p = subprocess.run([sys.executable, script, "--csv", str(path), "--out", str(tmp_path / "all")],
+                       capture_output=True, text=True, timeout=100)
+    assert p.returncode == 0, p.stderr
+    assert json.loads((tmp_path / "all" / "fit.json").read_text())["runs"] == 10
+    p = subprocess.run([sys.executable, script, "--csv", str(path), "--out", str(tmp_path / "cut"),
+                        "--without", "r_min_m=0.0005"], capture_output=True, text=True, timeout=100)
+    assert p.returncode == 0, p.stderr
+    f = json.loads((tmp_path / "cut" / "fit.json").read_text())
+    assert f["runs"] == 8
+    assert f["printed"]["a"] == pytest.approx(13.5, rel=1e-6)
+    assert f["printed"]["c"] == pytest.approx(0.32, rel=1e-6)
+    p = subprocess.run([sys.executable, script, "--csv", str(path), "--out", str(tmp_path / "bad"),
+                        "--without", "no_such_column=1"], capture_output=True, text=True, timeout=100)
+    assert p.returncode != 0 and "no_such_column" in p.stderr
