@@ -16,9 +16,9 @@ target_compile_options(capillary_catch_main PRIVATE -O0)
 # One executable per call; every TEST_CASE becomes its own ctest entry <name>:<case>. In the
 # sanitizer build (CAPILLARY_SANITIZE) the executable is one entry, <name>:all, that runs every
 # case in one process: the same cases and assertions, a failure named in its output, without a
-# sanitized process start per case (about 90 ms each: 67 s of test time over 329 cases against
-# 37 s whole; docs/performance.md, "Build and test time"). PER_CASE keeps the entries per case
-# there too, for executables of a few long cases that ctest -j runs side by side.
+# sanitized process start per case, which costs more than most cases do (docs/performance.md,
+# "Build and test time", session 18). PER_CASE keeps the entries per case there too, for
+# executables of a few long cases that ctest -j runs side by side.
 # LIGHT: tests that run in a second or so even unoptimised (no DEM runs). In the sanitizer
 # build they compile at -O0, in about half the time of -O1; AddressSanitizer and UBSan
 # instrument the same operations at every level, and at -O0 none is optimised away

@@ -5,7 +5,7 @@ capillary_add_catch_test(dem_analysis_tests
           ${CMAKE_CURRENT_SOURCE_DIR}/packing.test.cpp)
 target_compile_definitions(dem_analysis_tests PRIVATE CAPILLARY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET capillary::dem)
-  # PER_CASE: eleven cases of 4-16 s under the sanitizers, run side by side
+  # PER_CASE: its cases are DEM runs, long under the sanitizers, that ctest -j runs side by side
   capillary_add_catch_test(dem_scenario_tests PER_CASE
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hollow_cylinder.test.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/packing_branch.test.cpp LIBS capillary_dem_default)

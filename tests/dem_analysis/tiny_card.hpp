@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The tiny hollow-cylinder card of the scenario tests: D = 14 mm, H = 12 mm (about 180 beads),
 // the procedure shortened for the test suite (a settle capped at 0.15 s, which leaves a loose
-// fill of core porosity about 0.53; a lift at 20 cm/s; dt = 2e-5 s = 0.39 of the critical step;
-// short holds). The physics of the real test is not the point here, the plumbing is.
+// fill, inside packing_branch.test.cpp's sanity bounds on its porosity; a lift at 20 cm/s;
+// dt = 2e-5 s = 0.39 of the critical step; short holds). The physics of the real test is not the point here, the plumbing is.
 #pragma once
 
 #include <capillary/dem/scenario/hollow_cylinder.hpp>
